@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(stereocast VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STEREOCAST_WERROR "Treat warnings in stereocast's own code as errors" ON)
+option(STEREOCAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(STEREOCAST_BUILD_TESTS "Build the unit tests" ON)
+option(STEREOCAST_BUILD_TOOLS "Build the command-line programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(STEREOCAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings apply to our targets only (third-party headers are included as SYSTEM).
+add_library(stereocast_warnings INTERFACE)
+target_compile_options(stereocast_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wconversion -Wno-sign-conversion $<$<BOOL:${STEREOCAST_WERROR}>:-Werror>)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+
+add_subdirectory(common)
+add_subdirectory(decoder)
+add_subdirectory(samples)
+
+if(STEREOCAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

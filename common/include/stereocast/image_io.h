@@ -1,0 +1,26 @@
+// Image files through OpenImageIO: PNG, JPEG, EXR, TIFF, PNM and whatever else it reads.
+#pragma once
+
+#include <string>
+
+#include "stereocast/image.h"
+#include "stereocast/status.h"
+
+namespace stereocast {
+
+// Reads any image as 8-bit RGB: grey is replicated, alpha dropped, wider types rescaled.
+Result<Image> read_image(const std::string& path);
+// Writes an 8-bit image (1, 3 or 4 channels); the format follows the file extension.
+Status write_image(const std::string& path, const Image& image);
+
+// Reads a generalized-disparity map: the first channel of a float image (any name, any
+// number of channels; a channel named "delta" is preferred when there are several).
+Result<DeltaMap> read_delta(const std::string& path);
+// Writes a δ map as a float EXR with one channel named "delta" (NaN = unknown).
+Status write_delta(const std::string& path, const DeltaMap& delta);
+
+// Reads the first channel of any image as float, without rescaling integer values (a
+// 16-bit PNG value of 1000 reads as 1000.0f): for disparity and depth maps.
+Result<Plane<float>> read_scalar_map(const std::string& path);
+
+}  // namespace stereocast

@@ -1,0 +1,82 @@
+// The one error type of stereocast.
+//
+// Everything that reads input (files, streams, poses, user parameters) returns a Status or a
+// Result<T>. Exceptions thrown by third-party libraries are caught where they are called and
+// turned into a Status; programming mistakes are assertions, never Status values.
+#pragma once
+
+#include <cassert>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+
+namespace stereocast {
+
+// Stable identifiers of what went wrong. Their names (see error_code_name) are part of the
+// interface: tests and scripts match them.
+enum class ErrorCode {
+  kOk = 0,
+  kInvalidArgument,   // a parameter that can never be valid (NaN, negative size, ...)
+  kSingularCamera,    // a projection matrix P that cannot be inverted
+  kSizeMismatch,      // planes that must have equal sizes do not
+  kEyeBehindScreen,   // an eye on or behind the display's screen plane
+  kIoError,           // a file that cannot be opened, read or written
+  kUnsupportedFormat, // a file that is readable but not in a form we accept
+  kParseError,        // malformed text input (JSON, CSV)
+};
+
+std::string_view error_code_name(ErrorCode code);
+
+class [[nodiscard]] Status {
+ public:
+  Status() = default;
+  Status(ErrorCode code, std::string message) : code_(code), message_(std::move(message)) {}
+  static Status Ok() { return {}; }
+
+  bool ok() const { return code_ == ErrorCode::kOk; }
+  ErrorCode code() const { return code_; }
+  const std::string& message() const { return message_; }
+  // "kind: message", e.g. "size_mismatch: colour is 640x480 but delta is 320x240".
+  std::string to_string() const;
+
+ private:
+  ErrorCode code_ = ErrorCode::kOk;
+  std::string message_;
+};
+
+// A value or the Status that explains why there is none.
+template <typename T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(Status status) : state_(std::move(status)) {  // NOLINT: implicit by design
+    assert(!std::get<Status>(state_).ok() && "a Result built from a Status must be an error");
+  }
+
+  bool ok() const { return std::holds_alternative<T>(state_); }
+  const Status& status() const {
+    static const Status kOk;
+    return ok() ? kOk : std::get<Status>(state_);
+  }
+  T& value() & { return std::get<T>(state_); }
+  const T& value() const& { return std::get<T>(state_); }
+  T&& value() && { return std::get<T>(std::move(state_)); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+
+ private:
+  std::variant<T, Status> state_;
+};
+
+}  // namespace stereocast
+
+// Return from the enclosing function if `expr` (a Status) is an error.
+#define STEREOCAST_RETURN_IF_ERROR(expr)            \
+  do {                                              \
+    ::stereocast::Status stereocast_status_ = (expr); \
+    if (!stereocast_status_.ok()) return stereocast_status_; \
+  } while (0)

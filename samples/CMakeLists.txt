@@ -1,0 +1,14 @@
+# samples: the synthetic scene renderer (exact δ, the backbone of testing) and its tool.
+add_library(stereocast_synth
+  synth/src/scene.cpp
+  synth/src/texture.cpp
+  synth/src/render.cpp)
+add_library(stereocast::synth ALIAS stereocast_synth)
+target_include_directories(stereocast_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/synth/include)
+target_link_libraries(stereocast_synth PUBLIC stereocast_common PRIVATE stereocast_warnings)
+
+if(STEREOCAST_BUILD_TOOLS)
+  add_executable(stereocast-synth tools/stereocast_synth.cpp)
+  target_link_libraries(stereocast-synth PRIVATE stereocast_synth stereocast_decoder
+                        stereocast_warnings nlohmann_json::nlohmann_json)
+endif()

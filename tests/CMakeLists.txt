@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per part keeps rebuilds small; gtest_discover_tests makes each TEST a ctest.
+function(stereocast_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main stereocast_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp)
+target_link_libraries(test_common PRIVATE stereocast_common)
+
+stereocast_test(test_synth unit/test_synth.cpp)
+target_link_libraries(test_synth PRIVATE stereocast_synth)
+
+stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
+                unit/test_display.cpp)
+target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)
