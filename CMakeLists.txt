@@ -28,6 +28,11 @@ endif()
 add_library(stereocast_warnings INTERFACE)
 target_compile_options(stereocast_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wconversion -Wno-sign-conversion $<$<BOOL:${STEREOCAST_WERROR}>:-Werror>)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation at -O3
+# (GCC bug 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(stereocast_warnings INTERFACE -Wno-restrict)
+endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO REQUIRED)

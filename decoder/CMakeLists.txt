@@ -5,7 +5,7 @@ option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar 
 add_library(stereocast_decoder
   src/display.cpp
   src/occlusion_order.cpp
-  src/warp_plan.cpp
+  src/warp.cpp
   src/warp_points.cpp
   src/warp_facets.cpp
   src/warp_reference.cpp)

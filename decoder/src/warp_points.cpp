@@ -1,1 +1,101 @@
-// placeholder
+// Point samples and Jacobian-sized splats, painted in occlusion-compatible order.
+#include <algorithm>
+#include <cmath>
+
+#include "warp_kernels.h"
+
+namespace stereocast::detail {
+namespace {
+
+// The warped position of one reference sample in the desired image.
+struct WarpedSample {
+  double u, v;       // desired pixel coordinates
+  double inv_w;      // 1 / w'
+  float delta_prime; // δ / w'
+};
+
+// Warps sample (x, row) with the row's A·(0, y, 1) precomputed. False when δ is unknown or the
+// point is not in front of the desired view (w' <= 0), which drops it.
+inline bool warp_sample(const WarpPlan& plan, const Vec3& row_term, int x, float delta,
+                        WarpedSample& s) {
+  if (!is_known_delta(delta)) return false;
+  const double xd = x;
+  const double hx = row_term.x + xd * plan.A(0, 0) + delta * plan.e.x;
+  const double hy = row_term.y + xd * plan.A(1, 0) + delta * plan.e.y;
+  const double hw = row_term.z + xd * plan.A(2, 0) + delta * plan.e.z;
+  if (!(hw > 0)) return false;
+  s.inv_w = 1.0 / hw;
+  s.u = hx * s.inv_w;
+  s.v = hy * s.inv_w;
+  s.delta_prime = static_cast<float>(delta * s.inv_w);
+  return true;
+}
+
+inline Vec3 row_term(const WarpPlan& plan, int y) { return plan.A.col(1) * y + plan.A.col(2); }
+
+// Pixel centres p with p in (c − half, c + half], clipped to [0, n − 1]. With half = 0.5 this
+// is the one pixel floor(c + 0.5), the point splat's pixel. False when empty.
+inline bool covered_range(double c, double half, int n, int& lo, int& hi) {
+  if (!(c - half < n - 0.5) || !(c + half >= -0.5)) return false;  // also rejects NaN
+  lo = std::max(0, static_cast<int>(std::floor(c - half)) + 1);
+  hi = std::min(n - 1, static_cast<int>(std::floor(c + half)));
+  return lo <= hi;
+}
+
+}  // namespace
+
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out) {
+  const int W = out.colour.width(), H = out.colour.height();
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      const float* delta_row = ref.delta().row(y);
+      const std::uint8_t* colour_row = ref.colour().row(y);
+      const Vec3 rt = row_term(plan, y);
+      for (const IndexRun& cols : order.columns) {
+        for (int x = cols.begin; x != cols.end; x += cols.step) {
+          WarpedSample s;
+          if (!warp_sample(plan, rt, x, delta_row[x], s)) continue;
+          int px, px_hi, py, py_hi;
+          if (!covered_range(s.u, 0.5, W, px, px_hi) || !covered_range(s.v, 0.5, H, py, py_hi))
+            continue;
+          paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
+        }
+      }
+    }
+  }
+}
+
+void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  const int W = out.colour.width(), H = out.colour.height();
+  const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
+  const Vec3 a0 = plan.A.col(0), a1 = plan.A.col(1);
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      const float* delta_row = ref.delta().row(y);
+      const std::uint8_t* colour_row = ref.colour().row(y);
+      const Vec3 rt = row_term(plan, y);
+      for (const IndexRun& cols : order.columns) {
+        for (int x = cols.begin; x != cols.end; x += cols.step) {
+          WarpedSample s;
+          if (!warp_sample(plan, rt, x, delta_row[x], s)) continue;
+          // The local Jacobian ∂(u, v)/∂(x, y) at constant δ; the box bounds the image of the
+          // sample's unit footprint, so neighbouring splats meet without cracks.
+          const double du_dx = (a0.x - s.u * a0.z) * s.inv_w, du_dy = (a1.x - s.u * a1.z) * s.inv_w;
+          const double dv_dx = (a0.y - s.v * a0.z) * s.inv_w, dv_dy = (a1.y - s.v * a1.z) * s.inv_w;
+          const double half_u = std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
+          const double half_v = std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
+          int x0, x1, y0, y1;
+          if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1))
+            continue;
+          for (int py = y0; py <= y1; ++py)
+            for (int px = x0; px <= x1; ++px)
+              paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace stereocast::detail

@@ -1,0 +1,78 @@
+#include <utility>
+
+#include "stereocast/warp.h"
+#include "warp_kernels.h"
+
+namespace stereocast {
+
+Result<Reference> Reference::create(View view, Image colour, DeltaMap delta) {
+  const auto size_text = [](int w, int h) { return std::to_string(w) + "x" + std::to_string(h); };
+  if (colour.channels() != 3)
+    return Status(ErrorCode::kInvalidArgument, "reference colour must be 3-channel RGB, got " +
+                                                   std::to_string(colour.channels()));
+  if (delta.channels() != 1)
+    return Status(ErrorCode::kInvalidArgument, "reference delta map must have one channel");
+  if (colour.width() != view.width() || colour.height() != view.height())
+    return Status(ErrorCode::kSizeMismatch,
+                  "reference colour is " + size_text(colour.width(), colour.height()) +
+                      " but its view is " + size_text(view.width(), view.height()));
+  if (delta.width() != view.width() || delta.height() != view.height())
+    return Status(ErrorCode::kSizeMismatch,
+                  "reference delta map is " + size_text(delta.width(), delta.height()) +
+                      " but its view is " + size_text(view.width(), view.height()));
+  return Reference(std::move(view), std::move(colour), std::move(delta));
+}
+
+WarpPlan WarpPlan::create(const View& reference, const View& desired) {
+  WarpPlan plan;
+  plan.A = desired.P_inverse() * reference.P();
+  plan.e = desired.P_inverse() * (reference.C() - desired.C());
+  plan.epipole = reference.P_inverse() * (desired.C() - reference.C());
+  return plan;
+}
+
+void WarpedImage::reset(int width, int height) {
+  if (colour.width() != width || colour.height() != height) {
+    colour = Image(width, height, 3);
+    delta = DeltaMap(width, height);
+    holes = Mask(width, height);
+  }
+  colour.fill(0);
+  delta.fill(kUnknownDelta);
+  holes.fill(1);
+}
+
+double WarpedImage::hole_fraction() const {
+  if (holes.empty()) return 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < holes.size(); ++i) count += holes.data()[i];
+  return static_cast<double>(count) / static_cast<double>(holes.size());
+}
+
+void warp_into(const Reference& reference, const View& desired, const WarpOptions& options,
+               WarpedImage& out) {
+  out.reset(desired.width(), desired.height());
+  const WarpPlan plan = WarpPlan::create(reference.view(), desired);
+  const int w = reference.view().width(), h = reference.view().height();
+  switch (options.reconstruction) {
+    case Reconstruction::kPoints:
+      detail::paint_points(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), out);
+      break;
+    case Reconstruction::kSplats:
+      detail::paint_splats(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h),
+                           options, out);
+      break;
+    case Reconstruction::kFacets:
+      detail::paint_facets(reference, plan, OcclusionOrder::for_facets(plan.epipole, w, h),
+                           options, out);
+      break;
+  }
+}
+
+WarpedImage warp(const Reference& reference, const View& desired, const WarpOptions& options) {
+  WarpedImage out;
+  warp_into(reference, desired, options, out);
+  return out;
+}
+
+}  // namespace stereocast
