@@ -9,7 +9,7 @@ function(stereocast_test name)
 endfunction()
 
 stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp)
-target_link_libraries(test_common PRIVATE stereocast_common)
+target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO)
 
 stereocast_test(test_synth unit/test_synth.cpp)
 target_link_libraries(test_synth PRIVATE stereocast_synth)
