@@ -25,6 +25,11 @@ Result<Reference> Reference::create(View view, Image colour, DeltaMap delta) {
 
 WarpPlan WarpPlan::create(const View& reference, const View& desired) {
   WarpPlan plan;
+  if (desired.C() == reference.C() && desired.P() == reference.P()) {
+    // The identity warp, exactly: P'⁻¹·P computed in floating point is only close to I.
+    plan.A = Mat3::identity();
+    return plan;
+  }
   plan.A = desired.P_inverse() * reference.P();
   plan.e = desired.P_inverse() * (reference.C() - desired.C());
   plan.epipole = reference.P_inverse() * (desired.C() - reference.C());

@@ -175,6 +175,13 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       }
     }
   }
+  // Samples that no drawn triangle reached still carry a point sample: those on the image
+  // border (pixel centres on the mesh's outer edge) and those beside broken facets. They
+  // only fill what the mesh left empty, in occlusion-compatible order among themselves.
+  Mask left_empty = out.holes;
+  paint_points_into_holes(ref, plan, OcclusionOrder::for_pixels(plan.epipole, ref.view().width(),
+                                                                ref.view().height()),
+                          left_empty, out);
 }
 
 }  // namespace stereocast::detail

@@ -12,6 +12,9 @@ namespace stereocast::detail {
 
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out);
+// paint_points restricted to the desired pixels where `allowed` is 1.
+void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, const Mask& allowed, WarpedImage& out);
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,

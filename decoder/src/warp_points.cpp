@@ -44,8 +44,12 @@ inline bool covered_range(double c, double half, int n, int& lo, int& hi) {
 
 }  // namespace
 
-void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  WarpedImage& out) {
+namespace {
+
+// Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
+template <typename Accept>
+void paint_point_samples(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                         Accept&& accept, WarpedImage& out) {
   const int W = out.colour.width(), H = out.colour.height();
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
@@ -59,11 +63,24 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
           int px, px_hi, py, py_hi;
           if (!covered_range(s.u, 0.5, W, px, px_hi) || !covered_range(s.v, 0.5, H, py, py_hi))
             continue;
-          paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
+          if (accept(px, py)) paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
         }
       }
     }
   }
+}
+
+}  // namespace
+
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out) {
+  paint_point_samples(ref, plan, order, [](int, int) { return true; }, out);
+}
+
+void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, const Mask& allowed, WarpedImage& out) {
+  paint_point_samples(ref, plan, order, [&](int px, int py) { return allowed.at(px, py) != 0; },
+                      out);
 }
 
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,

@@ -62,7 +62,8 @@ struct Pose {
 };
 
 // From a row-major 4x4 matrix. Fails on NaN/inf, a last row other than (0 0 0 1), or an
-// upper-left 3x3 that is not a rotation (to 1e-4, trackers are not exact).
+// upper-left 3x3 that is not a rotation (to 1e-4, trackers are not exact). The pose's R is
+// the rotation nearest to that 3x3 (its polar factor), so the eyes stay exactly IPD apart.
 Result<Pose> pose_from_matrix(const std::array<double, 16>& row_major);
 // From a position and a unit quaternion (w, x, y, z); the quaternion is normalised, and a
 // zero or non-finite one is an error.
@@ -87,14 +88,17 @@ struct Placement {
     return (R.transposed() * (X_tracker - t)) / scale;
   }
   // A tracker-frame view expressed in scene units: C_s = to_scene(C), P_s = Rᵀ·P / s.
+  // Requires a similarity (finite, scale > 0, R a rotation); a placement read from input
+  // must be checked before use.
   View view_to_scene(const View& tracker_view) const;
 };
 
 // The default placement (design note §6): view 0's centre at the display's nominal eye, its
 // optical axis along n̂ through the screen centre, its image x axis along ĥ, and the scale
 // chosen so that the median depth (along the optical axis) of view 0's known δ samples lies
-// on the screen plane. Fails when fewer than half the known samples are at finite depth
-// (δ > 0) or none is known.
+// on the screen plane (the lower median, δ = 0 counting as infinitely far). Fails
+// (kSizeMismatch) when delta0's size is not view 0's, and (kInvalidArgument) when fewer than
+// half the known samples are at finite depth (δ > 0) or none is known.
 Result<Placement> default_placement(const Display& display, const View& view0,
                                     const DeltaMap& delta0);
 
