@@ -3,6 +3,7 @@
 option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar versions only)" ON)
 
 add_library(stereocast_decoder
+  src/composite.cpp
   src/display.cpp
   src/occlusion_order.cpp
   src/warp.cpp

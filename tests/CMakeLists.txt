@@ -15,5 +15,6 @@ stereocast_test(test_synth unit/test_synth.cpp)
 target_link_libraries(test_synth PRIVATE stereocast_synth)
 
 stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
-                unit/test_display.cpp unit/test_head_tracking.cpp)
+                unit/test_display.cpp unit/test_head_tracking.cpp
+                unit/test_composite.cpp)
 target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)

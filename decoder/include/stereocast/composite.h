@@ -1,0 +1,21 @@
+// Combining warped references into one hole-free eye image (McMillan & Bishop §3, §4).
+#pragma once
+
+#include "stereocast/warp.h"
+
+namespace stereocast {
+
+// Adds what `secondary` saw to `primary` (both warped to the same desired view): primary's
+// holes take secondary's samples, and where both cover a pixel the one whose δ' is larger by
+// more than `same_surface_tolerance` (relative) wins, since it is nearer. primary.holes
+// keeps marking only the pixels that neither reference covered.
+void composite_nearer(WarpedImage& primary, const WarpedImage& secondary,
+                      double same_surface_tolerance = 0.02);
+
+// Fills every hole from the background side: of the nearest covered pixels to its left and
+// right on the same row, the one with the smaller δ' (farther) gives its colour and δ'.
+// Disocclusions reveal background, so foreground is never smeared into them. `holes` is left
+// as it was: it still says which pixels were synthesised rather than warped.
+void fill_holes_from_background(WarpedImage& image);
+
+}  // namespace stereocast

@@ -1,0 +1,68 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/image_metrics.h"
+#include "stereocast/composite.h"
+#include "stereocast/synth.h"
+
+namespace stereocast {
+namespace {
+
+TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
+  const synth::Scene scene = synth::make_scene("occluders").value();
+  const synth::Rig rig = synth::default_rig(scene, 320, 240);
+  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
+  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+  const View middle = View::pinhole(320, 240, 320, (rig.left.C() + rig.right.C()) * 0.5).value();
+  const synth::Rendering truth = synth::render(scene, middle);
+
+  WarpedImage eye = warp(left, middle);
+  const double single = eye.hole_fraction();
+  composite_nearer(eye, warp(right, middle));
+  const double both = eye.hole_fraction();
+  EXPECT_GT(single, 0.02);
+  EXPECT_LT(both, single / 4);
+
+  const Mask everywhere(320, 240, 1, 1);
+  const testing::MaskedError covered = testing::masked_psnr(eye.colour, truth.colour, everywhere, eye.holes);
+  EXPECT_GT(covered.psnr_db, 30);
+  fill_holes_from_background(eye);
+  const testing::MaskedError filled =
+      testing::masked_psnr(eye.colour, truth.colour, everywhere, Mask(320, 240, 1, 0));
+  EXPECT_GT(filled.psnr_db, 28);
+  std::printf("two references: holes %.2f%% -> %.3f%%; PSNR %.2f dB covered, %.2f dB after filling\n",
+              100 * single, 100 * both, covered.psnr_db, filled.psnr_db);
+}
+
+TEST(Composite, NearerSampleWinsAndHolesFillFromTheBackgroundSide) {
+  WarpedImage a, b;
+  a.reset(8, 1);
+  b.reset(8, 1);
+  // a: background (δ' 0.1, grey 50) at x = 0..2, foreground (δ' 1, grey 200) at x = 6..7.
+  for (int x : {0, 1, 2, 6, 7}) {
+    const bool near = x >= 6;
+    for (int c = 0; c < 3; ++c) a.colour.at(x, 0, c) = near ? 200 : 50;
+    a.delta.at(x, 0) = near ? 1.0f : 0.1f;
+    a.holes.at(x, 0) = 0;
+  }
+  // b sees something nearer at x = 1, and the same surface (within 2%) at x = 2.
+  for (int x : {1, 2}) {
+    for (int c = 0; c < 3; ++c) b.colour.at(x, 0, c) = 99;
+    b.holes.at(x, 0) = 0;
+  }
+  b.delta.at(1, 0) = 0.5f;
+  b.delta.at(2, 0) = 0.101f;
+  composite_nearer(a, b);
+  EXPECT_EQ(a.colour.at(1, 0), 99);
+  EXPECT_EQ(a.colour.at(2, 0), 50);
+  fill_holes_from_background(a);
+  for (int x = 3; x <= 5; ++x) {
+    EXPECT_EQ(a.colour.at(x, 0), 50) << "background side, not the foreground at x = 6";
+    EXPECT_TRUE(a.holes.at(x, 0)) << "still marked as synthesised";
+  }
+}
+
+}  // namespace
+}  // namespace stereocast
