@@ -11,4 +11,5 @@ if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-synth tools/stereocast_synth.cpp)
   target_link_libraries(stereocast-synth PRIVATE stereocast_synth stereocast_decoder
                         stereocast_warnings nlohmann_json::nlohmann_json)
+  target_compile_definitions(stereocast-synth PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 endif()

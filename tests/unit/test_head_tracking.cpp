@@ -108,6 +108,13 @@ TEST(HeadTracking, SidewaysHeadMotionMovesPointsByTheirDistanceFromTheScreen) {
   EXPECT_GT(on_plane + behind + in_front, 800);
 }
 
+TEST(HeadTracking, TheDefaultRigIsHyperStereoOnTheDisplay) {
+  const Receiver rx = make_receiver();
+  const double baseline_m = rx.placement.scale * norm(rx.rig.right.C() - rx.rig.left.C());
+  EXPECT_GT(baseline_m, rx.display.viewer().ipd_m);
+  EXPECT_LT(baseline_m, 4 * rx.display.viewer().ipd_m);
+}
+
 TEST(HeadTracking, AnEyeBehindTheScreenIsAnError) {
   const Receiver rx = make_receiver();
   const Vec3 behind = rx.display.centre() + rx.display.normal() * 0.1;

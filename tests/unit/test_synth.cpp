@@ -40,8 +40,7 @@ Rectangle wall_at(double z, double half_size = 100) {
 double distance_to_surface(const Shape& shape, const Vec3& X) {
   if (const auto* r = std::get_if<Rectangle>(&shape))
     return std::abs(dot(cross(r->axis_u, r->axis_v), X - r->centre));
-  if (const auto* s = std::get_if<Sphere>(&shape))
-    return std::abs(norm(X - s->centre) - s->radius);
+  if (const auto* s = std::get_if<Sphere>(&shape)) return std::abs(norm(X - s->centre) - s->radius);
   const Box& box = std::get<Box>(shape);
   const Vec3 p = box.axes.transposed() * (X - box.centre);
   double outside = -1e300;
@@ -84,8 +83,8 @@ TEST(SynthDelta, RotatedCameraSeesItsFrontoParallelPlaneAtInverseDepth) {
   const Vec3 C{1, 2, -3};
   const Mat3 K = Mat3::from_rows({80, 0, 31.5}, {0, 80, 23.5}, {0, 0, 1});
   const View view = View::from_krc(K, R, C, 64, 48).value();
-  const Scene scene = scene_of({make_rectangle(C + 4.0 * R.transposed().col(2), R.transposed(),
-                                               100, 100)});
+  const Scene scene =
+      scene_of({make_rectangle(C + 4.0 * R.transposed().col(2), R.transposed(), 100, 100)});
   const Rendering r = render(scene, view);
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 64; ++x) ASSERT_NEAR(r.delta.at(x, y), 0.25f, 1e-6) << x << "," << y;
@@ -131,8 +130,8 @@ TEST(SynthIntersect, AnalyticHits) {
   EXPECT_FALSE(intersect(sphere, {0, 1.01, 0}, {0, 0, 1}));
 
   // A cube turned 45° about y shows its edge: the ray along z meets it at z = 5 − √2.
-  const Scene cube = scene_of({Box{{0, 0, 5}, rotation({0, 1, 0}, std::numbers::pi / 4),
-                                   {1, 1, 1}}});
+  const Scene cube =
+      scene_of({Box{{0, 0, 5}, rotation({0, 1, 0}, std::numbers::pi / 4), {1, 1, 1}}});
   hit = intersect(cube, {0, 0, 0}, {0, 0, 1});
   ASSERT_TRUE(hit);
   EXPECT_NEAR(hit->t, 5 - std::sqrt(2.0), 1e-12);
@@ -189,7 +188,7 @@ TEST(SynthScenes, UnknownNameFailsAndListsTheValidOnes) {
     EXPECT_NE(scene.status().message().find(name), std::string::npos) << name;
 }
 
-TEST(SynthScenes, FillTheDefaultRigWithDepthAndModerateDisparity) {
+TEST(SynthScenes, FillTheDefaultRigWithDepthAndHyperStereoDisparity) {
   ASSERT_GE(scene_names().size(), 3u);
   for (const std::string& name : scene_names()) {
     const Scene scene = make_scene(name).value();
@@ -206,8 +205,8 @@ TEST(SynthScenes, FillTheDefaultRigWithDepthAndModerateDisparity) {
       EXPECT_LT(1 / *lo, 13.0) << name;
       EXPECT_GT(*hi / *lo, 3.0) << name;
       // Classic disparity D = f·b·δ with f = width.
-      EXPECT_LT(kWidth * scene.baseline * *hi, 64.0) << name;
-      EXPECT_GT(kWidth * scene.baseline * *lo, 10.0) << name;
+      EXPECT_LT(kWidth * scene.baseline * *hi, 160.0) << name;
+      EXPECT_GT(kWidth * scene.baseline * *lo, 30.0) << name;
     }
   }
 }
@@ -239,11 +238,12 @@ TEST(SynthScenes, RigViewsSeeTheSameColourAtTheSamePoint) {
       }
     }
     ASSERT_GT(errors.size(), 3u * kWidth * kHeight / 2) << name;
-    // Bilinear interpolation of periods >= 4 px costs a few levels; a 2 px mistake far more.
+    // Bilinear interpolation of periods >= 4 px costs about a level (8-bit rounding
+    // included); sampling 2 px off costs several times more.
     const double median = percentile(errors, 0.5), p99 = percentile(errors, 0.99);
-    EXPECT_LT(median, 2.0) << name;
-    EXPECT_LT(p99, 12.0) << name;
-    EXPECT_GT(percentile(shifted_errors, 0.5), 3 * median) << name;
+    EXPECT_LT(median, 1.0) << name;
+    EXPECT_LT(p99, 4.0) << name;
+    EXPECT_GT(percentile(shifted_errors, 0.5), std::max(2.0, 3 * median)) << name;
   }
 }
 
@@ -263,7 +263,8 @@ TEST(SynthVisibility, MarksTheShadowOfAKnownOccluder) {
   // 0.4 to the right, cannot see the wall for x in [−1.85, −1.25], |y| <= 1.25, which the
   // left one sees at columns 150.7..179.5 and rows 119.5..239.5; nor the wall left of
   // x = −4.6 (outside its image), the left view's columns 0..18.7.
-  const Scene scene = scene_of({wall_at(10.0), make_rectangle({0, 0, 4}, Mat3::identity(), 0.5, 0.5)});
+  const Scene scene =
+      scene_of({wall_at(10.0), make_rectangle({0, 0, 4}, Mat3::identity(), 0.5, 0.5)});
   const View left = pinhole(kWidth, kHeight, kWidth, {0, 0, 0});
   const View right = pinhole(kWidth, kHeight, kWidth, {0.4, 0, 0});
   const Mask mask = visible_from(scene, left, right);
@@ -370,16 +371,26 @@ TEST(SynthTexture, RenderingsAreBandLimited) {
       const Mask ok = resolved_pixels(scene, *view, r);
       EXPECT_GT(std::count(ok.data(), ok.data() + ok.size(), 1), 0.85 * kWidth * kHeight)
           << name << ": most of the image must be resolved";
-      // Spectra of row runs of resolved pixels (in rows and in columns): no energy above
-      // 0.35 cycles/px beyond window leakage and 8-bit rounding.
+      // Spectra of runs of pixels on one surface (silhouettes and grazing faces included),
+      // along rows and along columns: almost no energy above 0.35 cycles/px (an aliased
+      // texture puts several percent there).
       double high = 0;
       int runs = 0;
-      for (int y = 0; y < kHeight; y += 7) {
-        for (int x0 = 0; x0 + kRun <= kWidth; x0 += kRun) {
-          std::vector<double> run;
-          for (int x = x0; x < x0 + kRun && ok.at(x, y); ++x) run.push_back(luminance(r.colour, x, y));
-          if (run.size() < kRun) continue;
-          high += high_band_fraction(run, 0.35), ++runs;
+      for (const bool along_rows : {true, false}) {
+        const int lines = along_rows ? kHeight : kWidth, length = along_rows ? kWidth : kHeight;
+        for (int line = 0; line < lines; line += 7) {
+          for (int start = 0; start + kRun <= length; start += kRun) {
+            std::vector<double> run;
+            for (int i = start; i < start + kRun; ++i) {
+              const int x = along_rows ? i : line, y = along_rows ? line : i;
+              if (r.surface.at(x, y) !=
+                  r.surface.at(along_rows ? start : x, along_rows ? y : start))
+                break;
+              run.push_back(luminance(r.colour, x, y));
+            }
+            if (run.size() < kRun) continue;
+            high += high_band_fraction(run, 0.35), ++runs;
+          }
         }
       }
       ASSERT_GT(runs, 200) << name;
