@@ -8,7 +8,8 @@ target_include_directories(stereocast_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(stereocast_synth PUBLIC stereocast_common PRIVATE stereocast_warnings)
 
 if(STEREOCAST_BUILD_TOOLS)
-  add_executable(stereocast-synth tools/stereocast_synth.cpp)
+  add_executable(stereocast-synth tools/stereocast_synth.cpp tools/synth_demo.cpp
+                 tools/tool_steps.cpp)
   target_link_libraries(stereocast-synth PRIVATE stereocast_synth stereocast_decoder
                         stereocast_warnings nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-synth PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,6 @@
 #include "stereocast/composite.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <vector>
@@ -40,6 +41,24 @@ void fill_holes_from_background(WarpedImage& image) {
       image.delta.at(x, y) = image.delta.at(source, y);
     }
   }
+}
+
+void synthesize_view(std::span<const Reference* const> references, const View& desired,
+                     const WarpOptions& options, WarpedImage& out, WarpedImage& scratch) {
+  std::vector<const Reference*> by_distance(references.begin(), references.end());
+  std::stable_sort(by_distance.begin(), by_distance.end(), [&](const Reference* a, const Reference* b) {
+    return norm(a->view().C() - desired.C()) < norm(b->view().C() - desired.C());
+  });
+  if (by_distance.empty()) {
+    out.reset(desired.width(), desired.height());
+    return;
+  }
+  warp_into(*by_distance.front(), desired, options, out);
+  for (std::size_t i = 1; i < by_distance.size(); ++i) {
+    warp_into(*by_distance[i], desired, options, scratch);
+    composite_nearer(out, scratch);
+  }
+  fill_holes_from_background(out);
 }
 
 }  // namespace stereocast

@@ -3,6 +3,7 @@
 // Subcommands (each registered by its own add_*_command, run by its own function):
 //   pair   the scene's default reference rig: two images, two δ maps and rig.json
 //   truth  ground truth (image + δ map) for every camera of a camera file
+//   demo   render the pair, then warp it to a head track and write stereo frames
 //
 // Camera files: {"cameras": [CAM, ...]} with CAM either
 //   {"name", "width", "height", "K": 3x3, "R": 3x3, "C": [x, y, z]}  (P = Rᵀ·K⁻¹, δ = 1/Z)
@@ -22,12 +23,19 @@
 #include "stereocast/image_io.h"
 #include "stereocast/status.h"
 #include "stereocast/synth.h"
+#include "synth_demo.h"
+#include "tool_steps.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
 #endif
 
 namespace {
+
+using stereocast::synth_tool::kMaxImageSide;
+using stereocast::synth_tool::make_output_directory;
+using stereocast::synth_tool::parse_size;
+using stereocast::synth_tool::Subcommand;
 
 using nlohmann::json;
 using nlohmann::ordered_json;  // written files keep the schema's key order
@@ -38,9 +46,6 @@ using stereocast::Status;
 using stereocast::Vec3;
 using stereocast::View;
 namespace synth = stereocast::synth;
-
-// Larger images are surely a typing mistake, and would take minutes to render.
-constexpr int kMaxImageSide = 16384;
 
 // A camera as a camera file states it. Views built from K, R, C use P = Rᵀ·K⁻¹ exactly.
 struct NamedCamera {
@@ -170,14 +175,6 @@ Status write_json_file(const std::string& path, const ordered_json& document) {
 
 // ---- Shared steps -----------------------------------------------------------------------
 
-Status make_output_directory(const std::string& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error)
-    return Status(ErrorCode::kIoError, "cannot create directory '" + dir + "': " + error.message());
-  return Status::Ok();
-}
-
 // Renders `camera` and writes DIR/<name>.png and DIR/<name>_delta.exr.
 Status render_to_files(const synth::Scene& scene, const NamedCamera& camera,
                        const std::string& dir) {
@@ -190,31 +187,7 @@ Status render_to_files(const synth::Scene& scene, const NamedCamera& camera,
   return Status::Ok();
 }
 
-// "640x480" -> (640, 480).
-Status parse_size(const std::string& text, int& width, int& height) {
-  const Status bad(ErrorCode::kInvalidArgument, "--size must be WIDTHxHEIGHT with sides in 1.." +
-                                                    std::to_string(kMaxImageSide) + ", got '" +
-                                                    text + "'");
-  const std::size_t x = text.find('x');
-  if (x == std::string::npos) return bad;
-  try {
-    std::size_t used_w = 0, used_h = 0;
-    width = std::stoi(text.substr(0, x), &used_w);
-    height = std::stoi(text.substr(x + 1), &used_h);
-    if (used_w != x || used_h != text.size() - x - 1) return bad;
-  } catch (const std::exception&) {
-    return bad;
-  }
-  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide) return bad;
-  return Status::Ok();
-}
-
 // ---- Subcommands ------------------------------------------------------------------------
-
-struct Subcommand {
-  CLI::App* command;
-  std::function<Status()> run;
-};
 
 struct PairOptions {
   std::string scene = "boxes";
@@ -329,9 +302,11 @@ int main(int argc, char** argv) {
   for (const std::string& name : synth::scene_names()) scenes += " " + name;
   app.footer("Scenes:" + scenes +
              "\nExamples:\n"
+             "  stereocast-synth demo -o out/demo\n"
              "  stereocast-synth pair --scene boxes --size 480x360 -o out/boxes\n"
              "  stereocast-synth truth --scene boxes --cameras out/boxes/rig.json -o out/check");
-  const std::vector<Subcommand> subcommands = {add_pair_command(app), add_truth_command(app)};
+  const std::vector<Subcommand> subcommands = {add_pair_command(app), add_truth_command(app),
+                                               stereocast::synth_tool::add_demo_command(app)};
   CLI11_PARSE(app, argc, argv);
   for (const Subcommand& subcommand : subcommands) {
     if (!subcommand.command->parsed()) continue;

@@ -1,6 +1,8 @@
 // Combining warped references into one hole-free eye image (McMillan & Bishop §3, §4).
 #pragma once
 
+#include <span>
+
 #include "stereocast/warp.h"
 
 namespace stereocast {
@@ -17,5 +19,12 @@ void composite_nearer(WarpedImage& primary, const WarpedImage& secondary,
 // Disocclusions reveal background, so foreground is never smeared into them. `holes` is left
 // as it was: it still says which pixels were synthesised rather than warped.
 void fill_holes_from_background(WarpedImage& image);
+
+// A whole view from several references: the one whose centre is nearest the desired centre
+// is warped first, the others fill what it could not see (composite_nearer), then the
+// residual holes are filled from the background side. `out.holes` marks what no reference
+// covered. `scratch` holds each further warp (reused across calls to avoid allocation).
+void synthesize_view(std::span<const Reference* const> references, const View& desired,
+                     const WarpOptions& options, WarpedImage& out, WarpedImage& scratch);
 
 }  // namespace stereocast

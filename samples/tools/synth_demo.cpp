@@ -1,0 +1,153 @@
+#include "synth_demo.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "stereocast/composite.h"
+#include "stereocast/display.h"
+#include "stereocast/image_io.h"
+#include "stereocast/synth.h"
+
+namespace stereocast::synth_tool {
+namespace {
+
+struct DemoOptions {
+  std::string scene = "boxes";
+  std::string size = "480x360";
+  int frames = 24;
+  double sway_m = 0.12;
+  bool truth = false;
+  std::string output;
+};
+
+// A 24-inch 16:9 desktop monitor, shown at a preview resolution, viewed from 0.6 m. Tracker
+// frame: y up, the screen's centre at the origin, the viewer on the +z side.
+Result<Display> desktop_display() {
+  Screen screen;
+  screen.width_px = 640;
+  screen.height_px = 360;
+  screen.width_m = 0.531;
+  screen.height_m = 0.299;
+  screen.right = {1, 0, 0};
+  screen.down = {0, -1, 0};
+  const Vec3 u = screen.right * (screen.width_m / screen.width_px);
+  const Vec3 v = screen.down * (screen.height_m / screen.height_px);
+  screen.origin = -(u * ((screen.width_px - 1) / 2.0) + v * ((screen.height_px - 1) / 2.0));
+  Viewer viewer;
+  viewer.nominal_distance_m = 0.6;
+  return Display::create(screen, viewer);
+}
+
+std::string frame_path(const std::string& dir, int frame, const char* suffix) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%06d_%s.png", frame, suffix);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+double psnr(const Image& a, const Image& b) {
+  double sse = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = double(a.data()[i]) - double(b.data()[i]);
+    sse += d * d;
+  }
+  return sse == 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 * double(a.size()) / sse);
+}
+
+Result<Reference> render_reference(const synth::Scene& scene, const View& view) {
+  synth::Rendering r = synth::render(scene, view);
+  return Reference::create(view, std::move(r.colour), std::move(r.delta));
+}
+
+Status run_demo(const DemoOptions& options) {
+  int width = 0, height = 0;
+  STEREOCAST_RETURN_IF_ERROR(parse_size(options.size, width, height));
+  if (options.frames < 1) return Status(ErrorCode::kInvalidArgument, "--frames must be at least 1");
+  const Result<synth::Scene> scene = synth::make_scene(options.scene);
+  if (!scene.ok()) return scene.status();
+  const synth::Rig rig = synth::default_rig(*scene, width, height);
+  Result<Reference> left = render_reference(*scene, rig.left);
+  Result<Reference> right = render_reference(*scene, rig.right);
+  if (!left.ok()) return left.status();
+  if (!right.ok()) return right.status();
+  const Result<Display> display = desktop_display();
+  if (!display.ok()) return display.status();
+  const Result<Placement> placement = default_placement(*display, rig.left, left->delta());
+  if (!placement.ok()) return placement.status();
+
+  STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
+  const std::string dir = options.output;
+  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_left.png", left->colour()));
+  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_right.png", right->colour()));
+
+  const Reference* references[] = {&*left, &*right};
+  WarpedImage eye_image, scratch;
+  double hole_sum = 0, psnr_sum = 0, seconds = 0;
+  for (int frame = 0; frame < options.frames; ++frame) {
+    const double phase = 2 * std::numbers::pi * frame / options.frames;
+    Pose head;
+    head.p = display->nominal_eye() + display->screen().right * (options.sway_m * std::sin(phase));
+    const EyePair eyes = eyes_for_pose(*display, head);
+    for (const auto& [eye, suffix] : {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
+      const Result<View> eye_view = display->eye_view(eye);
+      if (!eye_view.ok()) return eye_view.status();
+      const View desired = placement->view_to_scene(*eye_view);
+      const auto start = std::chrono::steady_clock::now();
+      synthesize_view(references, desired, WarpOptions{}, eye_image, scratch);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      hole_sum += eye_image.hole_fraction();
+      STEREOCAST_RETURN_IF_ERROR(write_image(frame_path(dir, frame, suffix), eye_image.colour));
+      if (options.truth) {
+        const synth::Rendering truth = synth::render(*scene, desired);
+        psnr_sum += psnr(eye_image.colour, truth.colour);
+        STEREOCAST_RETURN_IF_ERROR(
+            write_image(frame_path(dir, frame, (std::string(suffix) + "_truth").c_str()), truth.colour));
+      }
+    }
+  }
+  const int eyes_written = 2 * options.frames;
+  std::printf("demo: scene '%s', references %dx%d, baseline %.0f mm on the display (IPD %.0f mm)\n",
+              options.scene.c_str(), width, height,
+              1000 * placement->scale * norm(rig.right.C() - rig.left.C()),
+              1000 * display->viewer().ipd_m);
+  std::printf("demo: %d stereo frames %dx%d per eye -> %s/NNNNNN_{left,right}.png\n",
+              options.frames, display->screen().width_px, display->screen().height_px, dir.c_str());
+  std::printf("demo: %.2f%% of each eye synthesised by hole filling; %.1f ms per eye view\n",
+              100 * hole_sum / eyes_written, 1000 * seconds / eyes_written);
+  if (options.truth)
+    std::printf("demo: PSNR against the rendered ground truth %.2f dB (mean over eyes)\n",
+                psnr_sum / eyes_written);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Subcommand add_demo_command(CLI::App& app) {
+  auto options = std::make_shared<DemoOptions>();
+  CLI::App* command = app.add_subcommand(
+      "demo", "Render a reference pair, warp it to a swaying head, write stereo frames");
+  command->add_option("--scene", options->scene, "Scene name")
+      ->check(CLI::IsMember(synth::scene_names()))
+      ->capture_default_str();
+  command->add_option("--size", options->size, "Reference image size WIDTHxHEIGHT")
+      ->capture_default_str();
+  command->add_option("--frames", options->frames, "Frames in one sway cycle")->capture_default_str();
+  command->add_option("--sway", options->sway_m, "Sideways head amplitude, metres")
+      ->capture_default_str();
+  command->add_flag("--truth", options->truth,
+                    "Also render each eye's ground truth (NNNNNN_left_truth.png) and report PSNR");
+  command->add_option("-o,--output", options->output, "Output directory (created if needed)")
+      ->required();
+  command->footer(
+      "The head sways across a 24\" desktop monitor at 0.6 m; the scene is placed with zero\n"
+      "parallax at its median depth. Writes DIR/reference_{left,right}.png and\n"
+      "DIR/NNNNNN_left.png, DIR/NNNNNN_right.png per frame.\n"
+      "Example: stereocast-synth demo --scene occluders --frames 48 --truth -o out/demo");
+  return {command, [options] { return run_demo(*options); }};
+}
+
+}  // namespace stereocast::synth_tool
