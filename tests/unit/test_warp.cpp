@@ -169,6 +169,49 @@ TEST(WarpQuality, PointsMatchGroundTruth) {
   check_quality(Reconstruction::kPoints, {.interior_floor = 30, .all_floor = 30, .ceiling = 60, .max_uncovered = 0.25, .max_wrong_delta = 0.05});
 }
 
+TEST(Warp, FacetMeshBreaksAtDepthDiscontinuities) {
+  // Disoccluded pixels (seen by the desired view, hidden from the reference) must stay holes,
+  // not be bridged by a rubber sheet from foreground to background.
+  const SceneFixture& f = fixture("occluders");
+  const View desired = camera_at({0.35, 0, 0});
+  const Mask seen = synth::visible_from(f.scene, desired, f.rig.left);
+  const auto bridged_fraction = [&](const WarpOptions& options) {
+    const WarpedImage out = warp(f.left, desired, options);
+    long hidden = 0, covered = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x)
+        if (!seen.at(x, y)) {
+          ++hidden;
+          covered += !out.holes.at(x, y);
+        }
+    return double(covered) / double(hidden);
+  };
+  WarpOptions unbroken;
+  unbroken.break_relative_delta = 1e9;  // never break
+  const double with_breaks = bridged_fraction(WarpOptions{});
+  const double without = bridged_fraction(unbroken);
+  std::printf("disoccluded pixels covered: %.1f%% with mesh breaks, %.1f%% without\n",
+              100 * with_breaks, 100 * without);
+  EXPECT_LT(with_breaks, 0.15);
+  EXPECT_GT(without, 0.6);
+}
+
+TEST(Warp, ResultDoesNotDependOnTheScaleOfP) {
+  // (P, δ) and (s·P, s·δ) are the same reference: the warp, its holes and the breaks agree.
+  const SceneFixture& f = fixture("occluders");
+  const View desired = camera_at({0.3, -0.05, 0.2});
+  for (double s : {1e-3, 1e3}) {
+    const View scaled_view = View::from_p(f.left.view().C(), f.left.view().P() * s, kWidth, kHeight).value();
+    DeltaMap scaled_delta = f.left.delta();
+    for (std::size_t i = 0; i < scaled_delta.size(); ++i) scaled_delta.data()[i] *= float(s);
+    const Reference scaled = Reference::create(scaled_view, f.left.colour(), scaled_delta).value();
+    const WarpedImage a = warp(f.left, desired), b = warp(scaled, desired);
+    long differ = 0;
+    for (std::size_t i = 0; i < a.holes.size(); ++i) differ += a.holes.data()[i] != b.holes.data()[i];
+    EXPECT_LT(differ, 50) << "scale " << s;  // float rounding of δ may flip a handful of ties
+  }
+}
+
 TEST(Warp, PointsAtInfinityFollowTheRotationOnly) {
   // δ = 0 everywhere and C' = C: the warp is the homography P'⁻¹·P, whatever the order.
   const View ref_view = camera_at({0, 0, 0});
