@@ -3,8 +3,11 @@ add_library(stereocast_common
   src/camera.cpp
   src/geometry.cpp
   src/image_io.cpp
+  src/placement.cpp
+  src/rig_file.cpp
   src/status.cpp)
 add_library(stereocast::common ALIAS stereocast_common)
 target_include_directories(stereocast_common PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(stereocast_common PRIVATE stereocast_warnings OpenImageIO::OpenImageIO)
+target_link_libraries(stereocast_common PRIVATE stereocast_warnings OpenImageIO::OpenImageIO
+                      nlohmann_json::nlohmann_json)

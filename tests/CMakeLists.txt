@@ -8,7 +8,8 @@ function(stereocast_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp)
+stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp
+                unit/test_rig_file.cpp)
 target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO)
 
 stereocast_test(test_synth unit/test_synth.cpp)

@@ -201,14 +201,6 @@ EyePair eyes_for_pose(const Display& display, const Pose& pose) {
   return {midpoint - half_ipd, midpoint + half_ipd};
 }
 
-View Placement::view_to_scene(const View& tracker_view) const {
-  Result<View> scene_view =
-      View::from_p(to_scene(tracker_view.C()), R.transposed() * tracker_view.P() * (1 / scale),
-                   tracker_view.width(), tracker_view.height());
-  assert(scene_view.ok() && "a Placement is a similarity: finite, scale > 0, R a rotation");
-  return std::move(scene_view).value();
-}
-
 Result<Placement> default_placement(const Display& display, const View& view0,
                                     const DeltaMap& delta0) {
   if (delta0.width() != view0.width() || delta0.height() != view0.height())

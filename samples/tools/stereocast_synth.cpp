@@ -15,12 +15,12 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "stereocast/camera.h"
 #include "stereocast/image_io.h"
+#include "stereocast/rig_file.h"
 #include "stereocast/status.h"
 #include "stereocast/synth.h"
 #include "synth_demo.h"
@@ -37,9 +37,8 @@ using stereocast::synth_tool::make_output_directory;
 using stereocast::synth_tool::parse_size;
 using stereocast::synth_tool::Subcommand;
 
-using nlohmann::json;
-using nlohmann::ordered_json;  // written files keep the schema's key order
 using stereocast::ErrorCode;
+using stereocast::RigCamera;
 using stereocast::Mat3;
 using stereocast::Result;
 using stereocast::Status;
@@ -47,136 +46,8 @@ using stereocast::Vec3;
 using stereocast::View;
 namespace synth = stereocast::synth;
 
-// A camera as a camera file states it. Views built from K, R, C use P = Rᵀ·K⁻¹ exactly.
-struct NamedCamera {
-  std::string name;
-  View view;
-};
-
-// ---- Camera files -----------------------------------------------------------------------
-
-ordered_json vec3_json(const Vec3& v) { return ordered_json::array({v.x, v.y, v.z}); }
-
-ordered_json mat3_json(const Mat3& m) {
-  return ordered_json::array({vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))});
-}
-
-ordered_json krc_camera_json(const std::string& name, int width, int height, const Mat3& K,
-                             const Mat3& R, const Vec3& C) {
-  return {{"name", name},      {"width", width},    {"height", height},
-          {"K", mat3_json(K)}, {"R", mat3_json(R)}, {"C", vec3_json(C)}};
-}
-
-bool read_vec3(const json& value, Vec3& out) {
-  if (!value.is_array() || value.size() != 3) return false;
-  for (const json& e : value)
-    if (!e.is_number()) return false;
-  out = {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
-  return true;
-}
-
-bool read_mat3(const json& value, Mat3& out) {
-  if (!value.is_array() || value.size() != 3) return false;
-  Vec3 rows[3];
-  for (int r = 0; r < 3; ++r)
-    if (!read_vec3(value[r], rows[r])) return false;
-  out = Mat3::from_rows(rows[0], rows[1], rows[2]);
-  return true;
-}
-
-// A name that is safe as the stem of an output file name.
-bool is_file_stem(const std::string& name) {
-  return !name.empty() && name != "." && name != ".." &&
-         name.find_first_of("/\\") == std::string::npos;
-}
-
-// The view of one camera entry, from "K", "R", "C" or from "C", "U", "V", "O".
-Result<View> parse_view(const json& cam, int width, int height) {
-  const Status malformed(ErrorCode::kParseError,
-                         R"(needs "C" ([x, y, z]) and either "K", "R" (3x3, row-major) or )"
-                         R"("U", "V", "O" ([x, y, z]))");
-  Vec3 C;
-  if (!cam.contains("C") || !read_vec3(cam["C"], C)) return malformed;
-  if (cam.contains("K") || cam.contains("R")) {
-    Mat3 K, R;
-    if (!cam.contains("K") || !read_mat3(cam["K"], K) || !cam.contains("R") ||
-        !read_mat3(cam["R"], R))
-      return malformed;
-    return View::from_krc(K, R, C, width, height);
-  }
-  Vec3 U, V, O;
-  if (!cam.contains("U") || !read_vec3(cam["U"], U) || !cam.contains("V") ||
-      !read_vec3(cam["V"], V) || !cam.contains("O") || !read_vec3(cam["O"], O))
-    return malformed;
-  return View::from_uvo(C, U, V, O, width, height);
-}
-
-// One entry of "cameras"; `where` names it in messages, e.g. "cams.json: cameras[1]".
-Result<NamedCamera> parse_camera(const json& cam, const std::string& where) {
-  const auto fail = [&](const std::string& what) {
-    return Status(ErrorCode::kParseError, where + ": " + what);
-  };
-  if (!cam.is_object()) return fail("must be an object");
-  if (!cam.contains("name") || !cam["name"].is_string() ||
-      !is_file_stem(cam["name"].get<std::string>()))
-    return fail("\"name\" must be a non-empty string usable as a file name");
-  const std::string name = cam["name"].get<std::string>();
-  for (const char* key : {"width", "height"}) {
-    if (!cam.contains(key) || !cam[key].is_number_integer() || cam[key].get<long long>() <= 0 ||
-        cam[key].get<long long>() > kMaxImageSide)
-      return fail("\"" + std::string(key) + "\" must be an integer in 1.." +
-                  std::to_string(kMaxImageSide));
-  }
-  const Result<View> view = parse_view(cam, cam["width"].get<int>(), cam["height"].get<int>());
-  if (!view.ok())
-    return Status(view.status().code(), where + " (\"" + name + "\"): " + view.status().message());
-  return NamedCamera{name, *view};
-}
-
-Result<json> read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status(ErrorCode::kIoError, path + ": cannot open for reading");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    // e.what() says where: "[json.exception.parse_error.101] parse error at line 3, ...".
-    return Status(ErrorCode::kParseError, path + ": not valid JSON: " + e.what());
-  }
-}
-
-Result<std::vector<NamedCamera>> read_camera_file(const std::string& path) {
-  Result<json> document = read_json_file(path);
-  if (!document.ok()) return document.status();
-  if (!document->is_object() || !document->contains("cameras") ||
-      !(*document)["cameras"].is_array() || (*document)["cameras"].empty())
-    return Status(ErrorCode::kParseError,
-                  path + ": expected {\"cameras\": [...]} with at least one camera");
-  std::vector<NamedCamera> cameras;
-  for (std::size_t i = 0; i < (*document)["cameras"].size(); ++i) {
-    const std::string where = path + ": cameras[" + std::to_string(i) + "]";
-    Result<NamedCamera> camera = parse_camera((*document)["cameras"][i], where);
-    if (!camera.ok()) return camera.status();
-    for (const NamedCamera& earlier : cameras)
-      if (earlier.name == camera->name)
-        return Status(ErrorCode::kParseError, where + ": duplicate name \"" + earlier.name +
-                                                  "\" (output files would collide)");
-    cameras.push_back(std::move(*camera));
-  }
-  return cameras;
-}
-
-Status write_json_file(const std::string& path, const ordered_json& document) {
-  std::ofstream out(path);
-  out << document.dump(2) << '\n';
-  out.close();
-  if (!out) return Status(ErrorCode::kIoError, path + ": cannot write");
-  return Status::Ok();
-}
-
-// ---- Shared steps -----------------------------------------------------------------------
-
 // Renders `camera` and writes DIR/<name>.png and DIR/<name>_delta.exr.
-Status render_to_files(const synth::Scene& scene, const NamedCamera& camera,
+Status render_to_files(const synth::Scene& scene, const RigCamera& camera,
                        const std::string& dir) {
   const synth::Rendering rendering = synth::render(scene, camera.view);
   const std::string stem = (std::filesystem::path(dir) / camera.name).string();
@@ -198,8 +69,8 @@ struct PairOptions {
 // The rig as K, R, C. synth.h states the rig's cameras: focal = width, principal point at
 // the image centre, R = I; the views are rebuilt from these numbers (and checked against
 // the rig) so that the δ maps written belong exactly to the cameras in rig.json.
-Result<std::vector<NamedCamera>> rig_cameras(const synth::Rig& rig, ordered_json& cameras) {
-  std::vector<NamedCamera> named;
+Result<std::vector<RigCamera>> rig_cameras(const synth::Rig& rig) {
+  std::vector<RigCamera> named;
   const struct {
     const char* name;
     const View& view;
@@ -213,9 +84,7 @@ Result<std::vector<NamedCamera>> rig_cameras(const synth::Rig& rig, ordered_json
     if (stereocast::max_abs_difference(rebuilt->P(), view.P()) > 1e-12)
       return Status(ErrorCode::kInvalidArgument,
                     "the default rig is not the centred pinhole pair synth.h states");
-    cameras.push_back(
-        krc_camera_json(name, view.width(), view.height(), K, Mat3::identity(), view.C()));
-    named.push_back({name, *rebuilt});
+    named.push_back({name, *rebuilt, K, Mat3::identity()});
   }
   return named;
 }
@@ -225,15 +94,13 @@ Status run_pair(const PairOptions& options) {
   STEREOCAST_RETURN_IF_ERROR(parse_size(options.size, width, height));
   Result<synth::Scene> scene = synth::make_scene(options.scene);
   if (!scene.ok()) return scene.status();
-  ordered_json cameras = ordered_json::array();
-  Result<std::vector<NamedCamera>> named =
-      rig_cameras(synth::default_rig(*scene, width, height), cameras);
+  Result<std::vector<RigCamera>> named = rig_cameras(synth::default_rig(*scene, width, height));
   if (!named.ok()) return named.status();
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
-  for (const NamedCamera& camera : *named)
+  for (const RigCamera& camera : *named)
     STEREOCAST_RETURN_IF_ERROR(render_to_files(*scene, camera, options.output));
   const std::string rig_path = (std::filesystem::path(options.output) / "rig.json").string();
-  STEREOCAST_RETURN_IF_ERROR(write_json_file(rig_path, ordered_json{{"cameras", cameras}}));
+  STEREOCAST_RETURN_IF_ERROR(stereocast::write_rig_file(rig_path, *named));
   std::cout << "rig -> " << rig_path << '\n';
   return Status::Ok();
 }
@@ -264,10 +131,10 @@ struct TruthOptions {
 Status run_truth(const TruthOptions& options) {
   Result<synth::Scene> scene = synth::make_scene(options.scene);
   if (!scene.ok()) return scene.status();
-  Result<std::vector<NamedCamera>> cameras = read_camera_file(options.cameras);
+  Result<std::vector<RigCamera>> cameras = stereocast::read_rig_file(options.cameras);
   if (!cameras.ok()) return cameras.status();
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
-  for (const NamedCamera& camera : *cameras)
+  for (const RigCamera& camera : *cameras)
     STEREOCAST_RETURN_IF_ERROR(render_to_files(*scene, camera, options.output));
   return Status::Ok();
 }

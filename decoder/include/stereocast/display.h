@@ -13,6 +13,7 @@
 #include "stereocast/camera.h"
 #include "stereocast/geometry.h"
 #include "stereocast/image.h"
+#include "stereocast/placement.h"
 #include "stereocast/status.h"
 
 namespace stereocast {
@@ -76,22 +77,6 @@ struct EyePair {
 
 // m = p + R·o; left = m − (IPD/2)·R·â, right = m + (IPD/2)·R·â.
 EyePair eyes_for_pose(const Display& display, const Pose& pose);
-
-// A similarity transform from scene units to the tracker frame: X_t = s·R·X_s + t, s > 0.
-struct Placement {
-  double scale = 1;
-  Mat3 R = Mat3::identity();
-  Vec3 t;
-
-  Vec3 to_tracker(const Vec3& X_scene) const { return scale * (R * X_scene) + t; }
-  Vec3 to_scene(const Vec3& X_tracker) const {
-    return (R.transposed() * (X_tracker - t)) / scale;
-  }
-  // A tracker-frame view expressed in scene units: C_s = to_scene(C), P_s = Rᵀ·P / s.
-  // Requires a similarity (finite, scale > 0, R a rotation); a placement read from input
-  // must be checked before use.
-  View view_to_scene(const View& tracker_view) const;
-};
 
 // The default placement (design note §6): view 0's centre at the display's nominal eye, its
 // optical axis along n̂ through the screen centre, its image x axis along ĥ, and the scale

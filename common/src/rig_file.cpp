@@ -1,0 +1,171 @@
+#include "stereocast/rig_file.h"
+
+#include <cctype>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace stereocast {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;  // written files keep the schema's key order
+
+ordered_json vec3_json(const Vec3& v) { return ordered_json::array({v.x, v.y, v.z}); }
+
+ordered_json mat3_json(const Mat3& m) {
+  return ordered_json::array({vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))});
+}
+
+bool read_vec3(const json& value, Vec3& out) {
+  if (!value.is_array() || value.size() != 3) return false;
+  for (const json& e : value)
+    if (!e.is_number()) return false;
+  out = {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+  return true;
+}
+
+bool read_mat3(const json& value, Mat3& out) {
+  if (!value.is_array() || value.size() != 3) return false;
+  Vec3 rows[3];
+  for (int r = 0; r < 3; ++r)
+    if (!read_vec3(value[r], rows[r])) return false;
+  out = Mat3::from_rows(rows[0], rows[1], rows[2]);
+  return true;
+}
+
+bool has_distortion(const json& cam) {
+  if (!cam.contains("distortion")) return false;
+  const json& d = cam["distortion"];
+  if (d.is_null()) return false;
+  if (d.is_array()) {
+    for (const json& k : d)
+      if (!k.is_number() || k.get<double>() != 0) return true;
+    return false;
+  }
+  return true;
+}
+
+// The view of one camera entry, from "K", "R", "C" or from "C", "U", "V", "O".
+Result<RigCamera> parse_view(const json& cam, const std::string& name, int width, int height) {
+  const Status malformed(ErrorCode::kParseError,
+                         R"(needs "C" ([x, y, z]) and either "K", "R" (3x3, row-major) or )"
+                         R"("U", "V", "O" ([x, y, z]))");
+  Vec3 C;
+  if (!cam.contains("C") || !read_vec3(cam["C"], C)) return malformed;
+  if (cam.contains("K") || cam.contains("R")) {
+    Mat3 K, R;
+    if (!cam.contains("K") || !read_mat3(cam["K"], K) || !cam.contains("R") ||
+        !read_mat3(cam["R"], R))
+      return malformed;
+    Result<View> view = View::from_krc(K, R, C, width, height);
+    if (!view.ok()) return view.status();
+    return RigCamera{name, *view, K, R};
+  }
+  Vec3 U, V, O;
+  if (!cam.contains("U") || !read_vec3(cam["U"], U) || !cam.contains("V") ||
+      !read_vec3(cam["V"], V) || !cam.contains("O") || !read_vec3(cam["O"], O))
+    return malformed;
+  Result<View> view = View::from_uvo(C, U, V, O, width, height);
+  if (!view.ok()) return view.status();
+  return RigCamera{name, *view, std::nullopt, std::nullopt};
+}
+
+// One entry of "cameras"; `where` names it in messages, e.g. "cams.json: cameras[1]".
+Result<RigCamera> parse_camera(const json& cam, const std::string& where) {
+  const auto fail = [&](const std::string& what) {
+    return Status(ErrorCode::kParseError, where + ": " + what);
+  };
+  if (!cam.is_object()) return fail("must be an object");
+  if (!cam.contains("name") || !cam["name"].is_string() ||
+      !is_valid_camera_name(cam["name"].get<std::string>()))
+    return fail("\"name\" must be a non-empty string of letters, digits, '-' and '_'");
+  const std::string name = cam["name"].get<std::string>();
+  for (const char* key : {"width", "height"}) {
+    if (!cam.contains(key) || !cam[key].is_number_integer() || cam[key].get<long long>() <= 0 ||
+        cam[key].get<long long>() > kMaxRigImageSide)
+      return fail("\"" + std::string(key) + "\" must be an integer in 1.." +
+                  std::to_string(kMaxRigImageSide));
+  }
+  if (has_distortion(cam))
+    return Status(ErrorCode::kUnsupportedFormat,
+                  where + " (\"" + name + "\"): lens distortion is not supported; undistort the "
+                  "images first and give the undistorted camera");
+  Result<RigCamera> camera =
+      parse_view(cam, name, cam["width"].get<int>(), cam["height"].get<int>());
+  if (!camera.ok())
+    return Status(camera.status().code(),
+                  where + " (\"" + name + "\"): " + camera.status().message());
+  return camera;
+}
+
+}  // namespace
+
+bool is_valid_camera_name(std::string_view name) {
+  if (name.empty()) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') return false;
+  return true;
+}
+
+Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::string& source) {
+  json document;
+  try {
+    document = json::parse(json_text);
+  } catch (const json::exception& e) {
+    // e.what() says where: "[json.exception.parse_error.101] parse error at line 3, ...".
+    return Status(ErrorCode::kParseError, source + ": not valid JSON: " + e.what());
+  }
+  if (!document.is_object() || !document.contains("cameras") || !document["cameras"].is_array() ||
+      document["cameras"].empty())
+    return Status(ErrorCode::kParseError,
+                  source + ": expected {\"cameras\": [...]} with at least one camera");
+  std::vector<RigCamera> cameras;
+  for (std::size_t i = 0; i < document["cameras"].size(); ++i) {
+    const std::string where = source + ": cameras[" + std::to_string(i) + "]";
+    Result<RigCamera> camera = parse_camera(document["cameras"][i], where);
+    if (!camera.ok()) return camera.status();
+    for (const RigCamera& earlier : cameras)
+      if (earlier.name == camera->name)
+        return Status(ErrorCode::kParseError, where + ": duplicate name \"" + earlier.name + "\"");
+    cameras.push_back(std::move(*camera));
+  }
+  return cameras;
+}
+
+Result<std::vector<RigCamera>> read_rig_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status(ErrorCode::kIoError, path + ": cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_rig(text.str(), path);
+}
+
+std::string rig_to_json(const std::vector<RigCamera>& cameras) {
+  ordered_json list = ordered_json::array();
+  for (const RigCamera& c : cameras) {
+    ordered_json cam = {{"name", c.name}, {"width", c.view.width()}, {"height", c.view.height()}};
+    if (c.K && c.R) {
+      cam["K"] = mat3_json(*c.K);
+      cam["R"] = mat3_json(*c.R);
+      cam["C"] = vec3_json(c.view.C());
+    } else {
+      cam["C"] = vec3_json(c.view.C());
+      cam["U"] = vec3_json(c.view.U());
+      cam["V"] = vec3_json(c.view.V());
+      cam["O"] = vec3_json(c.view.O());
+    }
+    list.push_back(cam);
+  }
+  return ordered_json{{"cameras", list}}.dump(2) + "\n";
+}
+
+Status write_rig_file(const std::string& path, const std::vector<RigCamera>& cameras) {
+  std::ofstream out(path, std::ios::binary);
+  out << rig_to_json(cameras);
+  out.close();
+  if (!out) return Status(ErrorCode::kIoError, path + ": cannot write");
+  return Status::Ok();
+}
+
+}  // namespace stereocast

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "stereocast/rig_file.h"
+
+namespace stereocast {
+namespace {
+
+constexpr const char* kRig = R"({"cameras": [
+  {"name": "left", "width": 450, "height": 375,
+   "K": [[450, 0, 224.5], [0, 450, 187], [0, 0, 1]], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+   "C": [0, 0, 0]},
+  {"name": "right_2", "width": 450, "height": 375,
+   "C": [1, 0, 0], "U": [0.002, 0, 0], "V": [0, 0.002, 0], "O": [-0.45, -0.375, 1]}]})";
+
+TEST(RigFile, ReadsBothCameraFormsAndRoundTrips) {
+  const Result<std::vector<RigCamera>> rig = parse_rig(kRig, "rig.json");
+  ASSERT_TRUE(rig.ok()) << rig.status().to_string();
+  ASSERT_EQ(rig->size(), 2u);
+  EXPECT_EQ((*rig)[0].name, "left");
+  EXPECT_DOUBLE_EQ((*rig)[0].view.U().x, 1.0 / 450);  // P = Rᵀ·K⁻¹
+  EXPECT_TRUE((*rig)[0].K.has_value());
+  EXPECT_EQ((*rig)[1].view.C(), (Vec3{1, 0, 0}));
+  EXPECT_FALSE((*rig)[1].K.has_value());
+  const Result<std::vector<RigCamera>> again = parse_rig(rig_to_json(*rig), "again");
+  ASSERT_TRUE(again.ok());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ((*again)[i].view.P(), (*rig)[i].view.P());
+    EXPECT_EQ((*again)[i].view.C(), (*rig)[i].view.C());
+  }
+}
+
+Status parse_error(const std::string& text) { return parse_rig(text, "bad.json").status(); }
+
+TEST(RigFile, ErrorsNameTheFileTheCameraAndTheProblem) {
+  const Status not_json = parse_error("{\"cameras\": [");
+  EXPECT_EQ(not_json.code(), ErrorCode::kParseError);
+  EXPECT_NE(not_json.message().find("bad.json"), std::string::npos);
+
+  EXPECT_EQ(parse_error(R"({"cameras": []})").code(), ErrorCode::kParseError);
+  const Status bad_name = parse_error(
+      R"({"cameras": [{"name": "a b", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]}]})");
+  EXPECT_NE(bad_name.message().find("cameras[0]"), std::string::npos);
+  const std::string cam = R"({"name": "a", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]})";
+  EXPECT_NE(parse_error("{\"cameras\": [" + cam + "," + cam + "]}").message().find("duplicate"),
+            std::string::npos);
+  const Status singular = parse_error(
+      R"({"cameras": [{"name": "s", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [2,0,0], "O": [0,0,1]}]})");
+  EXPECT_EQ(singular.code(), ErrorCode::kSingularCamera);
+  EXPECT_NE(singular.message().find("\"s\""), std::string::npos);
+  const Status distorted = parse_error(
+      R"({"cameras": [{"name": "d", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0.1, 0, 0, 0]}]})");
+  EXPECT_EQ(distorted.code(), ErrorCode::kUnsupportedFormat);
+  EXPECT_TRUE(parse_rig(R"({"cameras": [{"name": "z", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0, 0, 0, 0]}]})", "ok").ok());
+  EXPECT_EQ(parse_error(R"({"cameras": [{"name": "w", "width": 0, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]}]})").code(),
+            ErrorCode::kParseError);
+  EXPECT_EQ(read_rig_file("/nonexistent/rig.json").status().code(), ErrorCode::kIoError);
+}
+
+}  // namespace
+}  // namespace stereocast
