@@ -1,0 +1,52 @@
+// What a stream carries, independent of how it is coded: the encoder fills these, the
+// bitstream writes and reads them, the decoder renders from them.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stereocast/camera.h"
+#include "stereocast/image.h"
+#include "stereocast/placement.h"
+
+namespace stereocast {
+
+// Timestamps count ticks of numerator/denominator seconds.
+struct TimeBase {
+  std::uint32_t numerator = 1;
+  std::uint32_t denominator = 90000;
+  double seconds(std::int64_t ticks) const {
+    return double(ticks) * numerator / denominator;
+  }
+};
+
+// A sparse correspondence between two reference views (the paper's "sparse correspondence
+// information"): the point (x, y) of this view is the point (other_x, other_y) of view
+// `other_view` of the same access unit.
+struct SparseCorrespondence {
+  float x = 0, y = 0;
+  std::uint16_t other_view = 0;
+  float other_x = 0, other_y = 0;
+};
+
+// One reference view: its camera, texture and generalized disparity. δ is relative to
+// exactly this view's P (NaN = unknown).
+struct ReferenceView {
+  std::string name;  // the rig camera's name (letters, digits, '-', '_')
+  View view;
+  Image texture;     // 8-bit RGB, the view's size
+  DeltaMap delta;    // the view's size
+  std::vector<SparseCorrespondence> correspondences;
+};
+
+// One frame: everything needed to render it, given the stream header.
+struct AccessUnit {
+  std::uint64_t index = 0;
+  std::int64_t timestamp = 0;  // in the stream's TimeBase
+  std::vector<ReferenceView> views;
+  std::optional<Placement> placement;  // scene -> tracker frame, if the producer sets one
+};
+
+}  // namespace stereocast
