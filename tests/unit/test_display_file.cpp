@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "stereocast/display_file.h"
+#include "stereocast/head_track.h"
+
+namespace stereocast {
+namespace {
+
+constexpr const char* kDesktop = R"({
+  "screen": {"origin": [-0.265, 0.149, 0], "right": [1, 0, 0], "down": [0, -1, 0],
+             "size_m": [0.531, 0.299], "resolution": [1920, 1080]},
+  "viewer": {"ipd_m": 0.064, "receiver_to_eyes_m": [0, -0.08, 0.02], "nominal_distance_m": 0.65}
+})";
+
+TEST(DisplayFile, ReadsScreenAndViewer) {
+  const Result<DisplaySetup> setup = parse_display(kDesktop, "desktop.json");
+  ASSERT_TRUE(setup.ok()) << setup.status().to_string();
+  const Display& d = setup->display;
+  EXPECT_EQ(d.screen().width_px, 1920);
+  EXPECT_DOUBLE_EQ(d.screen().height_m, 0.299);
+  EXPECT_DOUBLE_EQ(d.viewer().ipd_m, 0.064);
+  EXPECT_EQ(d.viewer().receiver_to_eyes_m, (Vec3{0, -0.08, 0.02}));
+  EXPECT_EQ(d.viewer().eye_axis, (Vec3{1, 0, 0}));  // default
+  EXPECT_EQ(d.normal(), (Vec3{0, 0, -1}));
+  EXPECT_FALSE(setup->placement.has_value());
+}
+
+TEST(DisplayFile, ReadsAPlacementOverride) {
+  std::string text = kDesktop;
+  text.insert(text.rfind('}'), R"(, "placement": {"scale": 0.1, "R": [[1,0,0],[0,-1,0],[0,0,-1]], "t": [0, 0, 0.65]})");
+  const Result<DisplaySetup> setup = parse_display(text, "d.json");
+  ASSERT_TRUE(setup.ok()) << setup.status().to_string();
+  ASSERT_TRUE(setup->placement.has_value());
+  EXPECT_EQ(setup->placement->scale, 0.1);
+}
+
+TEST(DisplayFile, ErrorsNameTheFileAndTheField) {
+  const Status missing = parse_display(R"({"viewer": {}})", "d.json").status();
+  EXPECT_EQ(missing.code(), ErrorCode::kParseError);
+  const Status bad_size =
+      parse_display(R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0,1,0], "size_m": [0.5], "resolution": [10, 10]}})", "d.json").status();
+  EXPECT_NE(bad_size.message().find("screen.size_m"), std::string::npos) << bad_size.message();
+  const Status skewed =
+      parse_display(R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0.5,0.8660254,0], "size_m": [0.5, 0.3], "resolution": [10, 10]}})", "d.json").status();
+  EXPECT_EQ(skewed.code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(skewed.message().find("d.json"), std::string::npos);
+  std::string text = kDesktop;
+  text.insert(text.rfind('}'), R"(, "placement": {"scale": -1, "R": [[1,0,0],[0,1,0],[0,0,1]], "t": [0, 0, 0]})");
+  EXPECT_EQ(parse_display(text, "d.json").status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(read_display_file("/nonexistent.json").status().code(), ErrorCode::kIoError);
+}
+
+TEST(HeadTrack, ReadsMatrixRows) {
+  const Result<HeadTrack> track = parse_head_track(
+      "# t, 4x4 receiver->tracker\n"
+      "0.0, 1,0,0,0.1, 0,1,0,0.2, 0,0,1,0.6, 0,0,0,1\n"
+      "0.5  1 0 0 0.2  0 1 0 0.2  0 0 1 0.6  0 0 0 1\n",
+      "m.csv");
+  ASSERT_TRUE(track.ok()) << track.status().to_string();
+  EXPECT_EQ(track->format, TrackFormat::kMatrix);
+  ASSERT_EQ(track->samples.size(), 2u);
+  EXPECT_EQ(track->samples[1].t, 0.5);
+  EXPECT_EQ(track->samples[1].pose.p, (Vec3{0.2, 0.2, 0.6}));
+}
+
+TEST(HeadTrack, ReadsQuaternionRowsWithAHeader) {
+  const double s = std::sqrt(0.5);
+  const Result<HeadTrack> track = parse_head_track(
+      "t,px,py,pz,qw,qx,qy,qz\n0,0,0,0.6,1,0,0,0\n0.1,0,0,0.6," + std::to_string(s) + ",0," +
+          std::to_string(s) + ",0\n",
+      "q.csv");
+  ASSERT_TRUE(track.ok()) << track.status().to_string();
+  EXPECT_EQ(track->format, TrackFormat::kQuaternion);
+  // 90 degrees about y: x goes to −z.
+  const Vec3 x = track->samples[1].pose.R * Vec3{1, 0, 0};
+  EXPECT_NEAR(x.z, -1, 1e-6);
+}
+
+TEST(HeadTrack, ReadsMpegPoseTracesInTrackerAxes) {
+  TrackReadOptions options;
+  options.trace_origin = {0, 0, 0.6};
+  options.frame_rate = 25;
+  const Result<HeadTrack> track =
+      parse_head_track("X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0.1,0.2,0.05,90,0,0\n", "trace.csv", options);
+  ASSERT_TRUE(track.ok()) << track.status().to_string();
+  EXPECT_EQ(track->format, TrackFormat::kPoseTrace);
+  EXPECT_EQ(track->samples[1].t, 1.0 / 25);
+  // 0.1 forward (toward the screen, −z), 0.2 left (−x), 0.05 up (+y).
+  const Vec3 p = track->samples[1].pose.p;
+  EXPECT_NEAR(p.x, -0.2, 1e-12);
+  EXPECT_NEAR(p.y, 0.05, 1e-12);
+  EXPECT_NEAR(p.z, 0.5, 1e-12);
+  // Yaw 90: turned left (now facing −x), so the right eye axis (+x) points at the screen (−z).
+  const Vec3 right = track->samples[1].pose.R * Vec3{1, 0, 0};
+  EXPECT_NEAR(right.z, -1, 1e-12);
+}
+
+TEST(HeadTrack, MalformedLinesAreErrorsNamingTheLine) {
+  const Status bad = parse_head_track("0,0,0,0.6,1,0,0,0\n0.1,0,0,x,1,0,0,0\n", "q.csv").status();
+  EXPECT_EQ(bad.code(), ErrorCode::kParseError);
+  EXPECT_NE(bad.message().find("q.csv:2"), std::string::npos) << bad.message();
+  const Status columns = parse_head_track("0,0,0,0.6,1,0,0,0\n0.1,0,0\n", "q.csv").status();
+  EXPECT_NE(columns.message().find("q.csv:2"), std::string::npos);
+  const Status backwards = parse_head_track("1,0,0,0.6,1,0,0,0\n0.5,0,0,0.6,1,0,0,0\n", "q.csv").status();
+  EXPECT_NE(backwards.message().find("backwards"), std::string::npos);
+  const Status nan_pose = parse_head_track("0,nan,0,0.6,1,0,0,0\n", "q.csv").status();
+  EXPECT_EQ(nan_pose.code(), ErrorCode::kParseError);
+  const Status zero_q = parse_head_track("0,0,0,0.6,0,0,0,0\n", "q.csv").status();
+  EXPECT_NE(zero_q.message().find("q.csv:1"), std::string::npos);
+  EXPECT_EQ(parse_head_track("# nothing\n", "e.csv").status().code(), ErrorCode::kParseError);
+  EXPECT_EQ(read_head_track("/nonexistent.csv").status().code(), ErrorCode::kIoError);
+}
+
+}  // namespace
+}  // namespace stereocast
+
+namespace stereocast {
+namespace {
+
+TEST(SampleFiles, DisplaysAndTracksParseAndKeepEyesInFrontOfTheScreen) {
+  const std::string samples = std::string(STEREOCAST_SOURCE_DIR) + "/samples/";
+  for (const char* display_file : {"displays/desktop.json", "displays/tv.json"}) {
+    const Result<DisplaySetup> setup = read_display_file(samples + display_file);
+    ASSERT_TRUE(setup.ok()) << setup.status().to_string();
+    const Display& d = setup->display;
+    EXPECT_LT(norm(d.centre()), 1e-4) << display_file << ": the screen is centred on the tracker origin";
+    TrackReadOptions options;
+    options.trace_origin = d.nominal_eye();
+    for (const char* track_file : {"tracks/sway.csv", "tracks/lean.csv", "tracks/walk_past.csv"}) {
+      const Result<HeadTrack> track = read_head_track(samples + track_file, options);
+      ASSERT_TRUE(track.ok()) << track.status().to_string();
+      EXPECT_EQ(track->samples.size(), 120u);
+      for (const TrackSample& s : track->samples) {
+        const EyePair eyes = eyes_for_pose(d, s.pose);
+        EXPECT_TRUE(d.eye_view(eyes.left).ok() && d.eye_view(eyes.right).ok()) << track_file;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stereocast
