@@ -7,6 +7,7 @@ add_library(stereocast_decoder
   src/display.cpp
   src/display_file.cpp
   src/head_track.cpp
+  src/stereo_layout.cpp
   src/occlusion_order.cpp
   src/warp.cpp
   src/warp_points.cpp
