@@ -12,6 +12,9 @@ std::string_view error_code_name(ErrorCode code) {
     case ErrorCode::kIoError: return "io_error";
     case ErrorCode::kUnsupportedFormat: return "unsupported_format";
     case ErrorCode::kParseError: return "parse_error";
+    case ErrorCode::kCorruptStream: return "corrupt_stream";
+    case ErrorCode::kUnsupportedVersion: return "unsupported_version";
+    case ErrorCode::kLimitExceeded: return "limit_exceeded";
   }
   return "unknown";
 }

@@ -25,6 +25,9 @@ enum class ErrorCode {
   kIoError,           // a file that cannot be opened, read or written
   kUnsupportedFormat, // a file that is readable but not in a form we accept
   kParseError,        // malformed text input (JSON, CSV)
+  kCorruptStream,     // a bitstream that violates its specification (spec/bitstream.md)
+  kUnsupportedVersion, // a bitstream of a major version this build does not read
+  kLimitExceeded,     // input larger than the limits the caller set (before allocating)
 };
 
 std::string_view error_code_name(ErrorCode code);

@@ -1,0 +1,221 @@
+// The stereocast bitstream, version 1 (spec/bitstream.md): writing and reading `.scast`
+// streams of access units.
+//
+// Ownership: every function returns values; nothing keeps a pointer into caller memory after
+// it returns. Errors in the data are values (StreamError / Status), never exceptions or
+// crashes; a reader never reads outside the bytes it was given and checks every limit in
+// ReadLimits before allocating.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "stereocast/access_unit.h"
+#include "stereocast/camera.h"
+#include "stereocast/status.h"
+
+namespace stereocast {
+
+// ---------------------------------------------------------------------------------------
+// Writing
+
+// How a texture plane is coded (spec §6). Lossless planes decode bit-identically in every
+// conforming decoder; JPEG planes conform within the error bound of spec §9.3.
+enum class TextureCoding : std::uint8_t { kLossless = 0, kJpeg = 1 };
+
+// The spatial predictor of a lossless plane (spec §6.2): residual = sample − prediction.
+enum class Predictor : std::uint8_t { kNone = 0, kLeft = 1, kMed = 2 /* LOCO-I median */ };
+
+struct StreamOptions {
+  TimeBase time_base;
+  TextureCoding texture = TextureCoding::kLossless;
+  int jpeg_quality = 90;       // 1..100 (libjpeg scale), 4:2:0 chroma
+  int header_interval = 30;    // access units between stream-header repetitions (>= 1)
+
+  // δ quantisation (spec §7): δ = offset + step·code, code a 16-bit integer, per plane.
+  // delta_step is in the δ units of each view's own P. The writer uses
+  // step = max(delta_step, (max δ − min δ) / 65535), so the plane's range always fits; 0 means
+  // "the finest step that covers the range". The decoded δ is within step/2 of the input
+  // (plus float32 rounding). delta_step_for_disparity() turns a disparity precision into a step.
+  double delta_step = 0;
+
+  // Lossless plane coding choices (all decodable by every decoder; they only trade size).
+  Predictor texture_predictor = Predictor::kMed;
+  bool texture_subtract_green = true;  // code G, R−G, B−G instead of R, G, B
+  Predictor delta_predictor = Predictor::kMed;
+  int zstd_level = 9;                  // 1..22
+};
+
+// The δ step whose rounding error, expressed as classic disparity between `view` and a
+// rectified partner `baseline` away along U, is at most `max_error_px`: 2·err·|U|/b
+// (δ = D·|U|/b, spec conventions).
+double delta_step_for_disparity(const View& view, double baseline, double max_error_px);
+
+// Accumulates access units and produces the whole stream. Every unit is coded in add(), so
+// finish() only assembles; the stream header's limits are the maxima over all units.
+class StreamWriter {
+ public:
+  explicit StreamWriter(StreamOptions options);
+  ~StreamWriter();
+  StreamWriter(StreamWriter&&) noexcept;
+  StreamWriter& operator=(StreamWriter&&) noexcept;
+
+  // Checks and codes one unit: at least one view and at most 65535; each texture 8-bit RGB
+  // and each δ map exactly the view's size; names valid rig names; δ samples NaN (unknown)
+  // or finite and >= 0; correspondences naming an existing other view. kInvalidArgument or
+  // kSizeMismatch otherwise (the unit is then not added). Options out of range also fail here.
+  Status add(const AccessUnit& unit);
+  // The stream: signature, then every unit, a stream header before unit 0 and every
+  // header_interval units. The writer is empty afterwards.
+  std::vector<std::uint8_t> finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Writes bytes to a file ("-" = standard output). kIoError naming the path on failure.
+Status write_stream_file(const std::string& path, const std::vector<std::uint8_t>& bytes);
+// Reads a whole file ("-" = standard input). kIoError naming the path on failure.
+Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path);
+
+// ---------------------------------------------------------------------------------------
+// Reading
+
+// One violation of the format. `id` is one of the stable identifiers below (spec §10);
+// `offset` is the byte offset in the stream where the offending structure starts.
+struct StreamError {
+  std::string id;
+  std::uint64_t offset = 0;
+  std::string message;
+};
+
+// The stable error identifiers (spec §10). Tests and scripts match these strings.
+namespace stream_error {
+inline constexpr const char* kBadSignature = "bad_signature";
+inline constexpr const char* kMissingSync = "missing_sync";
+inline constexpr const char* kTruncated = "truncated";
+inline constexpr const char* kChunkCrcMismatch = "chunk_crc_mismatch";
+inline constexpr const char* kChunkOverrunsUnit = "chunk_overruns_unit";
+inline constexpr const char* kBadChunkLength = "bad_chunk_length";
+inline constexpr const char* kUnknownCriticalChunk = "unknown_critical_chunk";
+inline constexpr const char* kUnexpectedChunk = "unexpected_chunk";
+inline constexpr const char* kMissingChunk = "missing_chunk";
+inline constexpr const char* kUnsupportedVersion = "unsupported_version";
+inline constexpr const char* kUnsupportedProfile = "unsupported_profile";
+inline constexpr const char* kMissingStreamHeader = "missing_stream_header";
+inline constexpr const char* kHeaderMismatch = "header_mismatch";
+inline constexpr const char* kLimitExceeded = "limit_exceeded";
+inline constexpr const char* kExceedsStreamLimits = "exceeds_stream_limits";
+inline constexpr const char* kInvalidField = "invalid_field";
+inline constexpr const char* kInvalidCamera = "invalid_camera";
+inline constexpr const char* kInvalidPlacement = "invalid_placement";
+inline constexpr const char* kPlaneDecodeFailed = "plane_decode_failed";
+}  // namespace stream_error
+
+// What a decoder is prepared to allocate. Checked before any plane is allocated: a stream
+// (or view) beyond these is refused with "limit_exceeded".
+struct ReadLimits {
+  int max_width = 16384, max_height = 16384, max_views = 16;
+  std::uint64_t max_chunk_bytes = std::uint64_t{1} << 30;  // payload bytes of one chunk
+  std::uint64_t max_unit_bytes = std::uint64_t{4} << 30;   // bytes of one access unit
+};
+
+// The stream header (spec §4), as last read.
+struct StreamHeader {
+  int version_major = 1, version_minor = 0;
+  int profile = 0;
+  TimeBase time_base;
+  int max_width = 0, max_height = 0, max_views = 0;
+  bool operator==(const StreamHeader&) const = default;
+};
+
+// One chunk as found in the stream (for inspection).
+struct ChunkInfo {
+  std::uint64_t offset = 0;  // of the chunk's length field
+  std::string type;          // four ASCII characters
+  std::uint32_t length = 0;  // payload bytes
+};
+
+// How one view of a unit was coded (for inspection).
+struct ViewCodingInfo {
+  TextureCoding texture_coding = TextureCoding::kLossless;
+  Predictor texture_predictor = Predictor::kNone;
+  bool texture_subtract_green = false;
+  std::uint64_t texture_bytes = 0;  // TXTR payload bytes
+  Predictor delta_predictor = Predictor::kNone;
+  std::uint64_t delta_bytes = 0;    // DLTA payload bytes
+  double delta_offset = 0, delta_step = 0;
+  std::uint64_t unknown_samples = 0;
+};
+
+struct UnitInfo {
+  std::uint64_t offset = 0;      // of the unit's SYNC chunk
+  std::uint64_t size = 0;        // bytes from SYNC to the end of the unit
+  bool has_stream_header = false;
+  std::vector<ChunkInfo> chunks;
+  std::vector<ViewCodingInfo> views;
+};
+
+struct DecodedUnit {
+  AccessUnit unit;
+  UnitInfo info;
+};
+
+// The whole of a stream read at once.
+struct DecodedStream {
+  std::optional<StreamHeader> header;  // the first stream header read
+  std::vector<AccessUnit> units;       // every intact access unit, in stream order
+  std::vector<UnitInfo> unit_info;     // parallel to units
+  std::vector<StreamError> errors;     // every damaged part, in stream order
+};
+
+// Reads a complete stream that starts with the signature. Decodes every intact access unit
+// and lists an error for each damaged part (a damaged unit costs only itself). Fails only
+// when no unit can be decoded: then the Status (kCorruptStream, kUnsupportedVersion or
+// kLimitExceeded) names the first error's id and offset.
+Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const ReadLimits& = {});
+
+// Where a StreamReader's input begins.
+enum class StartMode {
+  kStreamStart,  // at the signature: anything else is an error
+  kMidStream,    // anywhere (tuning in): bytes before the first SYNC, and units before the
+                 // first stream header, are skipped without error
+};
+
+// An incremental reader: bytes arrive in pieces of any size (a chunk may straddle pushes);
+// next() returns each access unit as soon as it is complete. After damage it resynchronises
+// at the next SYNC marker. Memory held: at most one unit plus the bytes pushed past it.
+class StreamReader {
+ public:
+  explicit StreamReader(ReadLimits limits = {}, StartMode mode = StartMode::kStreamStart);
+  ~StreamReader();
+  StreamReader(StreamReader&&) noexcept;
+  StreamReader& operator=(StreamReader&&) noexcept;
+
+  void push(std::span<const std::uint8_t> bytes);
+  // No more bytes will come: a unit still incomplete is reported "truncated".
+  void close();
+  // The next complete access unit, or nothing when more input is needed (or, after close(),
+  // when the stream is exhausted). Errors met on the way are collected in errors().
+  std::optional<DecodedUnit> next();
+  // True after close() once every byte has been consumed, or after a fatal error (an
+  // unsupported major version): a fatal error leaves the reader dead.
+  bool done() const;
+  const std::optional<StreamHeader>& header() const;
+  const std::vector<StreamError>& errors() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The stream format version this library writes and reads.
+inline constexpr int kBitstreamVersionMajor = 1;
+inline constexpr int kBitstreamVersionMinor = 0;
+
+}  // namespace stereocast
