@@ -6,6 +6,7 @@ add_library(stereocast_decoder
   src/composite.cpp
   src/display.cpp
   src/display_file.cpp
+  src/exposure.cpp
   src/head_track.cpp
   src/stereo_layout.cpp
   src/occlusion_order.cpp

@@ -9,16 +9,30 @@
 
 namespace stereocast {
 
-void composite_nearer(WarpedImage& primary, const WarpedImage& secondary,
-                      double same_surface_tolerance) {
-  assert(primary.colour.same_size(secondary.colour));
-  const double keep_factor = 1.0 + same_surface_tolerance;
-  for (int y = 0; y < primary.colour.height(); ++y) {
-    for (int x = 0; x < primary.colour.width(); ++x) {
-      if (secondary.holes.at(x, y)) continue;
-      const float d2 = secondary.delta.at(x, y);
-      if (!primary.holes.at(x, y) && !(d2 > keep_factor * primary.delta.at(x, y))) continue;
-      detail::paint_pixel(primary, x, y, &secondary.colour.at(x, y), d2);
+void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance) {
+  assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
+  const float nearer = float(1.0 + same_surface_tolerance);
+  for (int y = 0; y < accumulated.colour.height(); ++y) {
+    for (int x = 0; x < accumulated.colour.width(); ++x) {
+      if (next.holes.at(x, y)) continue;
+      const float d_next = next.delta.at(x, y);
+      float& w = weight.at(x, y);
+      if (!accumulated.holes.at(x, y)) {
+        const float d_acc = accumulated.delta.at(x, y);
+        if (d_acc > nearer * d_next) continue;  // what is there is nearer
+        if (!(d_next > nearer * d_acc)) {       // one surface: blend
+          const float f = next_weight / (w + next_weight);
+          std::uint8_t* c = &accumulated.colour.at(x, y);
+          const std::uint8_t* n = &next.colour.at(x, y);
+          for (int k = 0; k < 3; ++k) c[k] = std::uint8_t(std::lround(c[k] + f * (n[k] - c[k])));
+          accumulated.delta.at(x, y) = d_acc + f * (d_next - d_acc);
+          w += next_weight;
+          continue;
+        }
+      }
+      detail::paint_pixel(accumulated, x, y, &next.colour.at(x, y), d_next);
+      w = next_weight;
     }
   }
 }
@@ -44,19 +58,23 @@ void fill_holes_from_background(WarpedImage& image) {
 }
 
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
-                     const WarpOptions& options, WarpedImage& out, WarpedImage& scratch) {
+                     const WarpOptions& options, WarpedImage& out, SynthesisScratch& scratch) {
   std::vector<const Reference*> by_distance(references.begin(), references.end());
-  std::stable_sort(by_distance.begin(), by_distance.end(), [&](const Reference* a, const Reference* b) {
-    return norm(a->view().C() - desired.C()) < norm(b->view().C() - desired.C());
-  });
+  const auto distance = [&](const Reference* r) { return norm(r->view().C() - desired.C()); };
+  std::stable_sort(by_distance.begin(), by_distance.end(),
+                   [&](const Reference* a, const Reference* b) { return distance(a) < distance(b); });
+  // 1 / distance, bounded where a reference sits at the eye.
+  const auto blend_weight = [&](const Reference* r) { return float(1.0 / std::max(distance(r), 1e-9)); };
   if (by_distance.empty()) {
     out.reset(desired.width(), desired.height());
     return;
   }
   warp_into(*by_distance.front(), desired, options, out);
+  if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
+  scratch.weight.fill(blend_weight(by_distance.front()));
   for (std::size_t i = 1; i < by_distance.size(); ++i) {
-    warp_into(*by_distance[i], desired, options, scratch);
-    composite_nearer(out, scratch);
+    warp_into(*by_distance[i], desired, options, scratch.warped);
+    composite(out, scratch.weight, scratch.warped, blend_weight(by_distance[i]));
   }
   fill_holes_from_background(out);
 }

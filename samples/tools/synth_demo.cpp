@@ -85,7 +85,8 @@ Status run_demo(const DemoOptions& options) {
   STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_right.png", right->colour()));
 
   const Reference* references[] = {&*left, &*right};
-  WarpedImage eye_image, scratch;
+  WarpedImage eye_image;
+  SynthesisScratch scratch;
   double hole_sum = 0, psnr_sum = 0, seconds = 0;
   for (int frame = 0; frame < options.frames; ++frame) {
     const double phase = 2 * std::numbers::pi * frame / options.frames;

@@ -4,6 +4,7 @@
 
 #include "../support/image_metrics.h"
 #include "stereocast/composite.h"
+#include "stereocast/exposure.h"
 #include "stereocast/synth.h"
 
 namespace stereocast {
@@ -20,7 +21,8 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
 
   WarpedImage eye = warp(left, middle);
   const double single = eye.hole_fraction();
-  composite_nearer(eye, warp(right, middle));
+  Plane<float> weight(320, 240, 1, 1.0f);
+  composite(eye, weight, warp(right, middle), 1.0f);
   const double both = eye.hole_fraction();
   EXPECT_GT(single, 0.02);
   EXPECT_LT(both, single / 4);
@@ -36,7 +38,7 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
               100 * single, 100 * both, covered.psnr_db, filled.psnr_db);
 }
 
-TEST(Composite, NearerSampleWinsAndHolesFillFromTheBackgroundSide) {
+TEST(Composite, NearerSampleWinsSameSurfaceBlendsAndHolesFillFromTheBackgroundSide) {
   WarpedImage a, b;
   a.reset(8, 1);
   b.reset(8, 1);
@@ -54,14 +56,42 @@ TEST(Composite, NearerSampleWinsAndHolesFillFromTheBackgroundSide) {
   }
   b.delta.at(1, 0) = 0.5f;
   b.delta.at(2, 0) = 0.101f;
-  composite_nearer(a, b);
-  EXPECT_EQ(a.colour.at(1, 0), 99);
-  EXPECT_EQ(a.colour.at(2, 0), 50);
+  Plane<float> weight(8, 1, 1, 3.0f);
+  composite(a, weight, b, 1.0f);
+  EXPECT_EQ(a.colour.at(1, 0), 99);               // nearer wins
+  EXPECT_EQ(a.colour.at(2, 0), 62);               // 50 + (99 − 50)·1/(3 + 1), rounded
+  EXPECT_FLOAT_EQ(weight.at(2, 0), 4.0f);
   fill_holes_from_background(a);
   for (int x = 3; x <= 5; ++x) {
-    EXPECT_EQ(a.colour.at(x, 0), 50) << "background side, not the foreground at x = 6";
+    EXPECT_EQ(a.colour.at(x, 0), 62) << "background side (x = 2), not the foreground at x = 6";
     EXPECT_TRUE(a.holes.at(x, 0)) << "still marked as synthesised";
   }
+}
+
+TEST(Exposure, FitBetweenReferencesUndoesAGainAndOffset) {
+  const synth::Scene scene = synth::make_scene("boxes").value();
+  const synth::Rig rig = synth::default_rig(scene, 320, 240);
+  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+  for (std::size_t i = 0; i < r.colour.size(); ++i)  // the right camera exposes darker
+    r.colour.data()[i] = std::uint8_t(std::lround(0.8 * r.colour.data()[i] + 10));
+  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
+  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+  const ExposureCorrection c = fit_exposure(left, right);
+  EXPECT_GT(c.samples, 20000);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(c.gain[k], 1.25, 0.03) << k;
+    EXPECT_NEAR(c.offset[k], -12.5, 3.0) << k;
+  }
+  // After correction the right reference warped into the left view matches it again.
+  const Reference corrected = apply_exposure(right, c);
+  const Mask everywhere(320, 240, 1, 1);
+  const WarpedImage before = warp(right, rig.left), after = warp(corrected, rig.left);
+  const double psnr_before = testing::masked_psnr(before.colour, left.colour(), everywhere, before.holes).psnr_db;
+  const double psnr_after = testing::masked_psnr(after.colour, left.colour(), everywhere, after.holes).psnr_db;
+  EXPECT_GT(psnr_after, psnr_before + 3);
+  // Identical exposures fit the identity.
+  const ExposureCorrection same = fit_exposure(left, Reference::create(rig.right, synth::render(scene, rig.right).colour, r.delta).value());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(same.gain[k], 1.0, 0.02);
 }
 
 }  // namespace

@@ -7,12 +7,15 @@
 
 namespace stereocast {
 
-// Adds what `secondary` saw to `primary` (both warped to the same desired view): primary's
-// holes take secondary's samples, and where both cover a pixel the one whose δ' is larger by
-// more than `same_surface_tolerance` (relative) wins, since it is nearer. primary.holes
-// keeps marking only the pixels that neither reference covered.
-void composite_nearer(WarpedImage& primary, const WarpedImage& secondary,
-                      double same_surface_tolerance = 0.02);
+// Adds `next` (another reference warped to the same desired view, with blending weight
+// `next_weight` > 0) to `accumulated`, whose per-pixel blending weights are `weight`:
+//  - where `accumulated` has a hole, `next` fills it;
+//  - where both cover a pixel and one δ' is larger by more than `same_surface_tolerance`
+//    (relative), the nearer wins;
+//  - otherwise both see the same surface and are blended by weight.
+// accumulated.holes keeps marking only the pixels that no reference covered.
+void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance = 0.02);
 
 // Fills every hole from the background side: of the nearest covered pixels to its left and
 // right on the same row, the one with the smaller δ' (farther) gives its colour and δ'.
@@ -20,11 +23,18 @@ void composite_nearer(WarpedImage& primary, const WarpedImage& secondary,
 // as it was: it still says which pixels were synthesised rather than warped.
 void fill_holes_from_background(WarpedImage& image);
 
+// Storage a synthesis reuses from call to call (no per-frame allocation once sized).
+struct SynthesisScratch {
+  WarpedImage warped;
+  Plane<float> weight;
+};
+
 // A whole view from several references: the one whose centre is nearest the desired centre
-// is warped first, the others fill what it could not see (composite_nearer), then the
+// is warped first, the others add what it could not see and blend where they see the same
+// surface, each weighted by 1 / (distance of its centre to the desired centre); then the
 // residual holes are filled from the background side. `out.holes` marks what no reference
-// covered. `scratch` holds each further warp (reused across calls to avoid allocation).
+// covered.
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
-                     const WarpOptions& options, WarpedImage& out, WarpedImage& scratch);
+                     const WarpOptions& options, WarpedImage& out, SynthesisScratch& scratch);
 
 }  // namespace stereocast

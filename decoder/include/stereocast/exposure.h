@@ -1,0 +1,30 @@
+// Exposure compensation between reference views: cameras of one rig rarely agree exactly on
+// brightness, and a blend of two references would show a seam where one takes over.
+#pragma once
+
+#include <array>
+
+#include "stereocast/warp.h"
+
+namespace stereocast {
+
+// Per channel: corrected = gain · value + offset.
+struct ExposureCorrection {
+  std::array<double, 3> gain{1, 1, 1};
+  std::array<double, 3> offset{0, 0, 0};
+  long samples = 0;  // co-visible samples the fit used (0: too few, identity)
+};
+
+// Fits the correction that maps `other`'s colours onto `anchor`'s where both see the same
+// surface: `other` is warped into `anchor`'s view, and samples whose warped δ' agrees with
+// the anchor's δ to 1% (and whose 3x3 neighbourhood does too, away from edges) are fitted by
+// least squares, twice, the second time without the samples beyond 3 sigma. Fewer than
+// `min_samples` co-visible samples give the identity. Only the references are used, never a
+// view being synthesised.
+ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
+                                long min_samples = 1000);
+
+// `reference` with the correction applied to its texture (rounded, clamped to 0..255).
+Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction);
+
+}  // namespace stereocast

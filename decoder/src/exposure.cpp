@@ -1,0 +1,92 @@
+#include "stereocast/exposure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace stereocast {
+namespace {
+
+// Samples of `anchor` that `warped` (the other reference in the anchor's view) reproduces
+// as the same surface, with a margin of one pixel where δ agrees all around.
+std::vector<std::size_t> co_visible_samples(const Reference& anchor, const WarpedImage& warped) {
+  const int W = anchor.view().width(), H = anchor.view().height();
+  const auto agrees = [&](int x, int y) {
+    const float a = anchor.delta().at(x, y), w = warped.delta.at(x, y);
+    return !warped.holes.at(x, y) && is_known_delta(a) && std::abs(w - a) <= 0.01f * a;
+  };
+  std::vector<std::size_t> samples;
+  for (int y = 1; y + 1 < H; ++y) {
+    for (int x = 1; x + 1 < W; ++x) {
+      bool all = true;
+      for (int dy = -1; dy <= 1 && all; ++dy)
+        for (int dx = -1; dx <= 1 && all; ++dx) all = agrees(x + dx, y + dy);
+      if (all) samples.push_back(std::size_t(y) * W + x);
+    }
+  }
+  return samples;
+}
+
+struct LineFit {
+  double gain = 1, offset = 0, sigma = 0;
+};
+
+// Least squares a ≈ gain·b + offset over the samples with keep[i].
+LineFit fit_line(const std::vector<double>& a, const std::vector<double>& b,
+                 const std::vector<char>& keep) {
+  double n = 0, sa = 0, sb = 0, sbb = 0, sab = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!keep[i]) continue;
+    n += 1, sa += a[i], sb += b[i], sbb += b[i] * b[i], sab += a[i] * b[i];
+  }
+  LineFit f;
+  const double var_b = n * sbb - sb * sb;
+  if (n < 2 || var_b <= 1e-9 * n * n) {  // flat colour: an offset only
+    f.offset = n > 0 ? (sa - sb) / n : 0;
+  } else {
+    f.gain = (n * sab - sa * sb) / var_b;
+    f.offset = (sa - f.gain * sb) / n;
+  }
+  double sse = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (keep[i]) sse += std::pow(a[i] - (f.gain * b[i] + f.offset), 2);
+  f.sigma = n > 0 ? std::sqrt(sse / n) : 0;
+  return f;
+}
+
+}  // namespace
+
+ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other, long min_samples) {
+  ExposureCorrection correction;
+  const WarpedImage warped = warp(other, anchor.view());
+  const std::vector<std::size_t> samples = co_visible_samples(anchor, warped);
+  if (long(samples.size()) < min_samples) return correction;
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> a(samples.size()), b(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      a[i] = anchor.colour().data()[3 * samples[i] + c];
+      b[i] = warped.colour.data()[3 * samples[i] + c];
+    }
+    std::vector<char> keep(samples.size(), 1);
+    LineFit f = fit_line(a, b, keep);
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      keep[i] = std::abs(a[i] - (f.gain * b[i] + f.offset)) <= 3 * f.sigma + 0.5;
+    f = fit_line(a, b, keep);
+    correction.gain[c] = f.gain;
+    correction.offset[c] = f.offset;
+  }
+  correction.samples = long(samples.size());
+  return correction;
+}
+
+Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction) {
+  Image texture = reference.colour();
+  for (std::size_t i = 0; i < texture.size(); ++i) {
+    const int c = int(i % 3);
+    const double v = correction.gain[c] * texture.data()[i] + correction.offset[c];
+    texture.data()[i] = std::uint8_t(std::clamp(std::lround(v), 0L, 255L));
+  }
+  return Reference::create(reference.view(), std::move(texture), reference.delta()).value();
+}
+
+}  // namespace stereocast
