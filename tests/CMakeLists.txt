@@ -21,3 +21,10 @@ stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
                 unit/test_stereo_layout.cpp)
 target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)
 target_compile_definitions(test_decoder PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Evaluations: programs that measure, run by .ci/run (not unit tests).
+add_executable(stereocast-eval-head-motion eval/head_motion_range.cpp)
+target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder stereocast_synth
+                      stereocast_warnings)
+
+
