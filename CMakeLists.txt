@@ -38,6 +38,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 
 add_subdirectory(common)
+add_subdirectory(bitstream)
 add_subdirectory(decoder)
 add_subdirectory(samples)
 

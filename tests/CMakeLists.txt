@@ -27,4 +27,5 @@ add_executable(stereocast-eval-head-motion eval/head_motion_range.cpp)
 target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder stereocast_synth
                       stereocast_warnings)
 
-
+stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp)
+target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene)

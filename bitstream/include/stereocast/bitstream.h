@@ -131,8 +131,8 @@ struct StreamHeader {
   int profile = 0;
   TimeBase time_base;
   int max_width = 0, max_height = 0, max_views = 0;
-  bool operator==(const StreamHeader&) const = default;
 };
+bool operator==(const StreamHeader& a, const StreamHeader& b);
 
 // One chunk as found in the stream (for inspection).
 struct ChunkInfo {

@@ -1,0 +1,30 @@
+# bitstream: the v1 stream format (spec/bitstream.md). Reading needs zstd, zlib (CRC-32) and
+# libjpeg's decoder; the encoders (prediction, zstd, JPEG compression) are in the same library
+# but in files of their own (*_write / *_encode), used by StreamWriter only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+find_package(ZLIB REQUIRED)
+find_package(JPEG REQUIRED)
+
+add_library(stereocast_bitstream
+  src/chunk.cpp
+  src/delta_coding.cpp
+  src/file_io.cpp
+  src/jpeg_decode.cpp
+  src/jpeg_encode.cpp
+  src/md5.cpp
+  src/plane_digest.cpp
+  src/read_stream.cpp
+  src/segment_parser.cpp
+  src/stream_reader.cpp
+  src/stream_writer.cpp
+  src/syntax.cpp
+  src/texture_lossless.cpp
+  src/zstd_frame.cpp)
+add_library(stereocast::bitstream ALIAS stereocast_bitstream)
+target_include_directories(stereocast_bitstream PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(stereocast_bitstream PUBLIC stereocast_common
+                      PRIVATE stereocast_warnings PkgConfig::ZSTD ZLIB::ZLIB JPEG::JPEG)
+
+add_subdirectory(tools)

@@ -1,0 +1,47 @@
+// Plane coding (spec §6-7): lossless texture (prediction + zstd), JPEG texture, quantised δ.
+// Encoders are used by the writer only; decoders check every size against the view's before
+// writing a sample and return a ParseError (plane_decode_failed) instead of failing hard.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "stereocast/image.h"
+#include "syntax.h"
+
+namespace stereocast::bitstream_internal {
+
+// zstd single frame with its content size declared (spec §6.3).
+std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> raw, int level);
+// Checks, without decoding, that `frame` is one zstd frame declaring `expected` bytes: run
+// before the plane is allocated, so a small chunk cannot make the reader allocate much.
+ParseStatus check_zstd_frame(std::span<const std::uint8_t> frame, std::uint64_t expected);
+// Decodes a frame that must declare exactly `expected` bytes and fill `span` completely.
+ParseStatus zstd_decompress_exact(std::span<const std::uint8_t> frame, std::span<std::uint8_t> out);
+
+std::vector<std::uint8_t> encode_texture_lossless(const Image& texture,
+                                                  const TexturePlaneHeader& header, int level);
+ParseStatus decode_texture_lossless(std::span<const std::uint8_t> data,
+                                    const TexturePlaneHeader& header, Image& texture);
+
+// JPEG through libjpeg(-turbo): baseline, 3 components, 4:2:0.
+std::vector<std::uint8_t> encode_texture_jpeg(const Image& texture, int quality);
+// `texture` must already have the view's size: the JPEG's size must match it exactly.
+ParseStatus decode_texture_jpeg(std::span<const std::uint8_t> data, Image& texture);
+
+// The writer's quantisation: offset = min known δ, step = max(requested, range / 65535).
+DeltaPlaneHeader choose_delta_quantisation(const DeltaMap& delta, double requested_step,
+                                           Predictor predictor);
+std::vector<std::uint8_t> encode_delta(const DeltaMap& delta, const DeltaPlaneHeader& header,
+                                       int level);
+// `delta` must already have the view's size. Counts unknown samples.
+// Raw (pre-zstd) sizes of lossless planes of n samples.
+inline std::uint64_t texture_raw_bytes(std::uint64_t n) { return 3 * n; }
+inline std::uint64_t delta_raw_bytes(std::uint64_t n) { return (n + 7) / 8 + 2 * n; }
+ParseStatus decode_delta(std::span<const std::uint8_t> data, const DeltaPlaneHeader& header,
+                         DeltaMap& delta, std::uint64_t& unknown_samples);
+// δ of a code (spec §7.2): float32(offset + step·code), evaluated in binary64 without fusion.
+float delta_of_code(const DeltaPlaneHeader& header, std::uint16_t code);
+
+}  // namespace stereocast::bitstream_internal

@@ -1,0 +1,70 @@
+// The spatial predictors of lossless planes (spec §6.2). Samples are unsigned integers and
+// residuals are taken modulo 2^bits, so prediction is exactly invertible for any input.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#include "stereocast/bitstream.h"
+
+namespace stereocast::bitstream_internal {
+
+// LOCO-I / JPEG-LS median edge detector: a = left, b = above, c = above-left.
+template <typename T>
+inline T med(T a, T b, T c) {
+  const T lo = std::min(a, b), hi = std::max(a, b);
+  if (c >= hi) return lo;
+  if (c <= lo) return hi;
+  return static_cast<T>(a + b - c);
+}
+
+// The prediction of sample (x, y) from already decoded samples of one w-wide plane.
+// Edges (spec §6.2): (0, 0) predicts 0; the rest of row 0 predicts its left neighbour; column
+// 0 predicts the sample above it.
+template <typename T>
+inline T predict(Predictor p, const T* s, std::size_t w, std::size_t x, std::size_t y) {
+  if (p == Predictor::kNone) return 0;
+  const std::size_t i = y * w + x;
+  if (y == 0) return x == 0 ? T{0} : s[i - 1];
+  if (x == 0) return s[i - w];
+  if (p == Predictor::kLeft) return s[i - 1];
+  return med<T>(s[i - 1], s[i - w], s[i - w - 1]);
+}
+
+// Reconstruction: on entry `s` holds residuals, on exit samples (in place, raster order, so
+// each prediction reads only samples already reconstructed). Interior samples take a loop
+// without edge tests; this is the definition the spec states, written for speed.
+template <typename T>
+void reconstruct_plane(T* s, std::size_t w, std::size_t h, Predictor p) {
+  if (p == Predictor::kNone || w == 0) return;
+  for (std::size_t x = 1; x < w; ++x) s[x] = static_cast<T>(s[x] + s[x - 1]);
+  for (std::size_t y = 1; y < h; ++y) {
+    T* row = s + y * w;
+    const T* above = row - w;
+    row[0] = static_cast<T>(row[0] + above[0]);
+    if (p == Predictor::kLeft) {
+      for (std::size_t x = 1; x < w; ++x) row[x] = static_cast<T>(row[x] + row[x - 1]);
+    } else {
+      for (std::size_t x = 1; x < w; ++x)
+        row[x] = static_cast<T>(row[x] + med<T>(row[x - 1], above[x], above[x - 1]));
+    }
+  }
+}
+
+// Residuals of a plane: residual[i] = s[i] − prediction. Where skip[i] is set (an unknown δ
+// sample) the residual is 0 and s[i] is replaced by its prediction, so that the decoder,
+// which reconstructs every sample the same way, sees the same neighbours.
+template <typename T>
+void residual_plane(T* s, const std::uint8_t* skip, std::size_t w, std::size_t h, Predictor p,
+                    T* residual) {
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::size_t i = y * w + x;
+      const T pred = predict<T>(p, s, w, x, y);
+      if (skip && skip[i]) s[i] = pred;
+      residual[i] = static_cast<T>(s[i] - pred);
+    }
+}
+
+}  // namespace stereocast::bitstream_internal

@@ -1,0 +1,155 @@
+// The writer: checks a unit, codes its planes and lays out its chunks (spec §2, §5).
+#include <cmath>
+
+#include "chunk.h"
+#include "plane_coding.h"
+#include "stereocast/bitstream.h"
+#include "stereocast/rig_file.h"
+#include "syntax.h"
+
+namespace stereocast {
+
+using namespace bitstream_internal;
+
+double delta_step_for_disparity(const View& view, double baseline, double max_error_px) {
+  return 2.0 * max_error_px * norm(view.U()) / baseline;
+}
+
+namespace {
+
+Status check_options(const StreamOptions& o) {
+  if (o.time_base.numerator == 0 || o.time_base.denominator == 0)
+    return {ErrorCode::kInvalidArgument, "time base with a zero term"};
+  if (o.jpeg_quality < 1 || o.jpeg_quality > 100)
+    return {ErrorCode::kInvalidArgument, "JPEG quality outside 1..100"};
+  if (o.header_interval < 1) return {ErrorCode::kInvalidArgument, "header interval < 1"};
+  if (!(std::isfinite(o.delta_step) && o.delta_step >= 0))
+    return {ErrorCode::kInvalidArgument, "δ step not finite and >= 0"};
+  if (o.zstd_level < 1 || o.zstd_level > 22)
+    return {ErrorCode::kInvalidArgument, "zstd level outside 1..22"};
+  return {};
+}
+
+Status check_view(const AccessUnit& unit, std::size_t v) {
+  const ReferenceView& rv = unit.views[v];
+  const std::string who = "view " + std::to_string(v) + " (" + rv.name + ")";
+  if (!is_valid_camera_name(rv.name) || rv.name.size() > 255)
+    return {ErrorCode::kInvalidArgument, who + ": name not a valid camera name of <= 255 chars"};
+  const int w = rv.view.width(), h = rv.view.height();
+  if (rv.texture.width() != w || rv.texture.height() != h || rv.texture.channels() != 3)
+    return {ErrorCode::kSizeMismatch, who + ": texture is not " + std::to_string(w) + "x" +
+                                          std::to_string(h) + " RGB"};
+  if (rv.delta.width() != w || rv.delta.height() != h || rv.delta.channels() != 1)
+    return {ErrorCode::kSizeMismatch, who + ": δ map is not the view's size"};
+  for (std::size_t i = 0; i < rv.delta.size(); ++i) {
+    const float d = rv.delta.data()[i];
+    if (!std::isnan(d) && !(std::isfinite(d) && d >= 0))
+      return {ErrorCode::kInvalidArgument, who + ": δ sample neither NaN nor finite >= 0"};
+  }
+  for (const auto& c : rv.correspondences)
+    if (c.other_view >= unit.views.size() ||
+        !(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.other_x) &&
+          std::isfinite(c.other_y)))
+      return {ErrorCode::kInvalidArgument, who + ": correspondence to a missing view or not finite"};
+  return {};
+}
+
+ViewHeader view_header_of(const ReferenceView& rv, std::size_t index) {
+  ViewHeader h;
+  h.view_index = static_cast<std::uint16_t>(index);
+  h.width = static_cast<std::uint32_t>(rv.view.width());
+  h.height = static_cast<std::uint32_t>(rv.view.height());
+  const auto arr = [](const Vec3& v) { return std::array<double, 3>{v.x, v.y, v.z}; };
+  h.C = arr(rv.view.C());
+  h.U = arr(rv.view.U());
+  h.V = arr(rv.view.V());
+  h.O = arr(rv.view.O());
+  h.name = rv.name;
+  return h;
+}
+
+}  // namespace
+
+struct StreamWriter::Impl {
+  StreamOptions options;
+  Status options_status;
+  // Each unit's AUHD chunk followed by its body; SYNC and SHDR are added by finish().
+  std::vector<std::vector<std::uint8_t>> units;
+  int max_width = 0, max_height = 0, max_views = 0;
+
+  void code_view(const ReferenceView& rv, std::size_t index, std::vector<std::uint8_t>& body) {
+    write_chunk(body, chunk_type::kView, write_view_header(view_header_of(rv, index)));
+    TexturePlaneHeader th;
+    th.coding = options.texture;
+    std::vector<std::uint8_t> data;
+    if (options.texture == TextureCoding::kJpeg) {
+      data = encode_texture_jpeg(rv.texture, options.jpeg_quality);
+    } else {
+      th.predictor = options.texture_predictor;
+      th.subtract_green = options.texture_subtract_green;
+      data = encode_texture_lossless(rv.texture, th, options.zstd_level);
+    }
+    write_chunk(body, chunk_type::kTexture, write_texture_plane(th, data));
+    const DeltaPlaneHeader dh =
+        choose_delta_quantisation(rv.delta, options.delta_step, options.delta_predictor);
+    write_chunk(body, chunk_type::kDelta,
+                write_delta_plane(dh, encode_delta(rv.delta, dh, options.zstd_level)));
+    if (!rv.correspondences.empty())
+      write_chunk(body, chunk_type::kCorrespondences, write_correspondences(rv.correspondences));
+  }
+};
+
+StreamWriter::StreamWriter(StreamOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  impl_->options_status = check_options(options);
+}
+StreamWriter::~StreamWriter() = default;
+StreamWriter::StreamWriter(StreamWriter&&) noexcept = default;
+StreamWriter& StreamWriter::operator=(StreamWriter&&) noexcept = default;
+
+Status StreamWriter::add(const AccessUnit& unit) {
+  STEREOCAST_RETURN_IF_ERROR(impl_->options_status);
+  if (unit.views.empty() || unit.views.size() > 65535)
+    return {ErrorCode::kInvalidArgument, "an access unit needs 1..65535 views"};
+  for (std::size_t v = 0; v < unit.views.size(); ++v) STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
+  std::vector<std::uint8_t> body;
+  if (unit.placement) write_chunk(body, chunk_type::kPlacement, write_placement(*unit.placement));
+  for (std::size_t v = 0; v < unit.views.size(); ++v) {
+    impl_->code_view(unit.views[v], v, body);
+    impl_->max_width = std::max(impl_->max_width, unit.views[v].view.width());
+    impl_->max_height = std::max(impl_->max_height, unit.views[v].view.height());
+  }
+  impl_->max_views = std::max(impl_->max_views, static_cast<int>(unit.views.size()));
+  UnitHeader uh;
+  uh.index = unit.index;
+  uh.timestamp = unit.timestamp;
+  uh.view_count = static_cast<std::uint16_t>(unit.views.size());
+  uh.has_placement = unit.placement.has_value();
+  uh.body_bytes = body.size();
+  std::vector<std::uint8_t> coded;
+  write_chunk(coded, chunk_type::kUnitHeader, write_unit_header(uh));
+  coded.insert(coded.end(), body.begin(), body.end());
+  impl_->units.push_back(std::move(coded));
+  return {};
+}
+
+std::vector<std::uint8_t> StreamWriter::finish() {
+  StreamHeader header;
+  header.time_base = impl_->options.time_base;
+  header.max_width = std::max(impl_->max_width, 1);
+  header.max_height = std::max(impl_->max_height, 1);
+  header.max_views = std::max(impl_->max_views, 1);
+  const std::vector<std::uint8_t> shdr = write_stream_header(header);
+  std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end());
+  const auto& sync = sync_chunk_bytes();
+  for (std::size_t i = 0; i < impl_->units.size(); ++i) {
+    out.insert(out.end(), sync.begin(), sync.end());
+    if (i % static_cast<std::size_t>(impl_->options.header_interval) == 0)
+      write_chunk(out, chunk_type::kStreamHeader, shdr);
+    out.insert(out.end(), impl_->units[i].begin(), impl_->units[i].end());
+  }
+  impl_->units.clear();
+  return out;
+}
+
+}  // namespace stereocast

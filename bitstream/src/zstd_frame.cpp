@@ -1,0 +1,43 @@
+#include <zstd.h>
+
+#include "plane_coding.h"
+
+namespace stereocast::bitstream_internal {
+
+std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> raw, int level) {
+  std::vector<std::uint8_t> out(ZSTD_compressBound(raw.size()));
+  const std::size_t n = ZSTD_compress(out.data(), out.size(), raw.data(), raw.size(), level);
+  // Compressing into a buffer of ZSTD_compressBound bytes cannot fail.
+  out.resize(ZSTD_isError(n) ? 0 : n);
+  return out;
+}
+
+ParseStatus check_zstd_frame(std::span<const std::uint8_t> frame, std::uint64_t expected) {
+  const auto fail = [](const std::string& what) {
+    return ParseError{stream_error::kPlaneDecodeFailed, what};
+  };
+  const unsigned long long declared = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (declared == ZSTD_CONTENTSIZE_ERROR || declared == ZSTD_CONTENTSIZE_UNKNOWN)
+    return fail("zstd frame without a valid content size");
+  if (declared != expected)
+    return fail("zstd frame declares " + std::to_string(declared) + " bytes, the plane needs " +
+                std::to_string(expected));
+  const std::size_t frame_size = ZSTD_findFrameCompressedSize(frame.data(), frame.size());
+  if (ZSTD_isError(frame_size) || frame_size != frame.size())
+    return fail("plane data is not exactly one zstd frame");
+  return std::nullopt;
+}
+
+ParseStatus zstd_decompress_exact(std::span<const std::uint8_t> frame,
+                                  std::span<std::uint8_t> out) {
+  const auto fail = [](const std::string& what) {
+    return ParseError{stream_error::kPlaneDecodeFailed, what};
+  };
+  if (auto e = check_zstd_frame(frame, out.size())) return e;
+  const std::size_t n = ZSTD_decompress(out.data(), out.size(), frame.data(), frame.size());
+  if (ZSTD_isError(n)) return fail(std::string("zstd: ") + ZSTD_getErrorName(n));
+  if (n != out.size()) return fail("zstd frame decoded to fewer bytes than declared");
+  return std::nullopt;
+}
+
+}  // namespace stereocast::bitstream_internal
