@@ -36,11 +36,13 @@ endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(OpenCV 4.5 REQUIRED COMPONENTS core imgproc features2d flann calib3d)
 
 add_subdirectory(common)
 add_subdirectory(bitstream)
 add_subdirectory(decoder)
 add_subdirectory(samples)
+add_subdirectory(encoder)
 
 if(STEREOCAST_BUILD_TESTS)
   enable_testing()

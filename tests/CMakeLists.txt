@@ -29,3 +29,9 @@ target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder ste
 
 stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp)
 target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene)
+
+stereocast_test(test_encoder unit/test_encoder_sgm.cpp unit/test_encoder_pipeline.cpp
+                unit/test_encoder_inputs.cpp)
+target_link_libraries(test_encoder PRIVATE stereocast_encoder stereocast_synth)
+
+add_subdirectory(eval)

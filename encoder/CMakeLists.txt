@@ -1,0 +1,37 @@
+# encoder: sparse correspondences -> dense generalized disparity -> reference views.
+# Depends on common and on OpenCV (features2d, flann, calib3d, imgproc); the data model it
+# fills (access_unit.h) is header-only, so the library does not link the bitstream.
+add_library(stereocast_encoder
+  src/background_fill.cpp
+  src/band_refinement.cpp
+  src/census_cost.cpp
+  src/delta_conversion.cpp
+  src/dense_disparity.cpp
+  src/disparity_selection.cpp
+  src/edge_aware_smoothing.cpp
+  src/encoder.cpp
+  src/epipolar.cpp
+  src/features.cpp
+  src/sgm.cpp
+  src/sgm_reference.cpp)
+add_library(stereocast::encoder ALIAS stereocast_encoder)
+target_include_directories(stereocast_encoder
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/bitstream/include>
+         $<INSTALL_INTERFACE:include>
+  # Internal headers, for the encoder's own tests.
+  INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_include_directories(stereocast_encoder SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(stereocast_encoder PUBLIC stereocast_common
+                      PRIVATE stereocast_warnings opencv_core opencv_imgproc opencv_features2d
+                              opencv_flann opencv_calib3d)
+
+if(STEREOCAST_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/stereocast_enc.cpp)
+  add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp)
+  target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings)
+  target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+  if(TARGET stereocast_bitstream)
+    target_link_libraries(stereocast-enc PRIVATE stereocast_bitstream)
+    target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_HAVE_BITSTREAM=1)
+  endif()
+endif()

@@ -1,0 +1,65 @@
+#include "census_cost.h"
+
+#include <algorithm>
+
+#include "parallel_rows.h"
+
+namespace stereocast::encoder_internal {
+
+namespace {
+constexpr int kHalfWidth = 4, kHalfHeight = 3;
+}  // namespace
+
+GreyImage to_grey(const Image& rgb) {
+  GreyImage grey(rgb.width(), rgb.height());
+  const std::uint8_t* in = rgb.data();
+  std::uint8_t* out = grey.data();
+  for (std::size_t i = 0; i < grey.size(); ++i, in += 3)
+    out[i] = static_cast<std::uint8_t>((299 * in[0] + 587 * in[1] + 114 * in[2] + 500) / 1000);
+  return grey;
+}
+
+CensusImage census_transform(const GreyImage& grey, int threads) {
+  const int w = grey.width(), h = grey.height();
+  CensusImage census(w, h);
+  parallel_rows(threads, h, [&](int y) {
+    std::uint64_t* out = census.row(y);
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t centre = grey.at(x, y);
+      std::uint64_t code = 0;
+      for (int dy = -kHalfHeight; dy <= kHalfHeight; ++dy) {
+        const std::uint8_t* row = grey.row(std::clamp(y + dy, 0, h - 1));
+        for (int dx = -kHalfWidth; dx <= kHalfWidth; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          code = (code << 1) | (row[std::clamp(x + dx, 0, w - 1)] < centre ? 1u : 0u);
+        }
+      }
+      out[x] = code;
+    }
+  });
+  return census;
+}
+
+CostVolume census_cost_volume(const CensusImage& left, const CensusImage& right,
+                              DisparityRange range, int threads) {
+  CostVolume volume;
+  volume.width = left.width();
+  volume.height = left.height();
+  volume.range = range;
+  const int count = range.count();
+  volume.cost.resize(static_cast<std::size_t>(volume.width) * volume.height * count);
+  parallel_rows(threads, volume.height, [&](int y) {
+    const std::uint64_t* l = left.row(y);
+    const std::uint64_t* r = right.row(y);
+    std::uint8_t* out = volume.cost.data() + static_cast<std::size_t>(y) * volume.width * count;
+    for (int x = 0; x < volume.width; ++x, out += count) {
+      for (int k = 0; k < count; ++k) {
+        const int xr = x - (range.min + k);
+        out[k] = (xr >= 0 && xr < volume.width) ? census_distance(l[x], r[xr]) : kOutsideCost;
+      }
+    }
+  });
+  return volume;
+}
+
+}  // namespace stereocast::encoder_internal

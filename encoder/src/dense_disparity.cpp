@@ -1,0 +1,111 @@
+#include "dense_disparity.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "band_refinement.h"
+#include "census_cost.h"
+#include "disparity_selection.h"
+#include "edge_aware_smoothing.h"
+#include "stereocast/encoder.h"
+
+namespace stereocast::encoder_internal {
+
+Image half_size(const Image& image) {
+  const int w = (image.width() + 1) / 2, h = (image.height() + 1) / 2;
+  Image half(w, h, 3);
+  for (int y = 0; y < h; ++y) {
+    const int y0 = 2 * y, y1 = std::min(2 * y + 1, image.height() - 1);
+    for (int x = 0; x < w; ++x) {
+      const int x0 = 2 * x, x1 = std::min(2 * x + 1, image.width() - 1);
+      for (int c = 0; c < 3; ++c) {
+        const int sum = image.at(x0, y0, c) + image.at(x1, y0, c) + image.at(x0, y1, c) +
+                        image.at(x1, y1, c);
+        half.at(x, y, c) = static_cast<std::uint8_t>((sum + 2) / 4);
+      }
+    }
+  }
+  return half;
+}
+
+namespace {
+
+// Inconsistent pixels: filled from the background side, then given the weighted median of
+// their trusted neighbours. Returns the number of pixels that were inconsistent.
+long fill_inconsistent(DisparityMap& disparity, const Image& guide, int threads) {
+  Mask inconsistent(disparity.width(), disparity.height());
+  long count = 0;
+  for (std::size_t i = 0; i < disparity.size(); ++i)
+    if (std::isnan(disparity.data()[i])) inconsistent.data()[i] = 1, ++count;
+  if (count == 0) return 0;
+  if (!fill_unknown_from_background(disparity)) {
+    disparity.fill(0.0f);  // nothing consistent at all: no evidence of any depth
+    return count;
+  }
+  weighted_median_at(disparity, inconsistent, guide, WeightedMedianParameters{}, threads);
+  return count;
+}
+
+long finish_pair(PairDisparities& pair, const Image& left, const Image& right,
+                 const DenseParameters& parameters) {
+  left_right_check(pair, parameters.consistency_tolerance);
+  return fill_inconsistent(pair.left, left, parameters.threads) +
+         fill_inconsistent(pair.right, right, parameters.threads);
+}
+
+PairDisparities match_full_resolution(const Image& left, const Image& right,
+                                      DisparityRange range, const DenseParameters& parameters) {
+  const GreyImage left_grey = to_grey(left), right_grey = to_grey(right);
+  const CensusImage left_census = census_transform(left_grey, parameters.threads);
+  const CensusImage right_census = census_transform(right_grey, parameters.threads);
+  const CostVolume volume =
+      census_cost_volume(left_census, right_census, range, parameters.threads);
+  const AggregatedCost aggregated =
+      aggregate_sgm(volume, left_grey, parameters.sgm, parameters.threads);
+  return select_disparities(aggregated, parameters.threads);
+}
+
+PairDisparities refine_from_coarse(const Image& left, const Image& right,
+                                   const PairDisparities& coarse,
+                                   const DenseParameters& parameters) {
+  const int w = left.width(), h = left.height();
+  const CensusImage left_census = census_transform(to_grey(left), parameters.threads);
+  const CensusImage right_census = census_transform(to_grey(right), parameters.threads);
+  PairDisparities fine;
+  fine.left = refine_in_band(left_census, right_census, upsample_twice(coarse.left, w, h),
+                             -1.0f, parameters.refinement_band, parameters.refinement_window,
+                             parameters.threads);
+  fine.right = refine_in_band(right_census, left_census, upsample_twice(coarse.right, w, h),
+                              +1.0f, parameters.refinement_band, parameters.refinement_window,
+                              parameters.threads);
+  return fine;
+}
+
+}  // namespace
+
+PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
+                                  const DenseParameters& parameters,
+                                  DenseStatistics* statistics) {
+  const double volume = double(left.width()) * left.height() * range.count();
+  const bool coarse_first = volume > parameters.max_volume && left.width() >= 64 &&
+                            left.height() >= 64;
+  PairDisparities pair;
+  if (coarse_first) {
+    const DisparityRange half_range{static_cast<int>(std::floor(range.min / 2.0)) - 1,
+                                    static_cast<int>(std::ceil(range.max / 2.0)) + 1};
+    const PairDisparities coarse = dense_disparities(half_size(left), half_size(right),
+                                                     half_range, parameters, statistics);
+    pair = refine_from_coarse(left, right, coarse, parameters);
+  } else {
+    pair = match_full_resolution(left, right, range, parameters);
+  }
+  const long inconsistent = finish_pair(pair, left, right, parameters);
+  if (statistics) {
+    if (coarse_first) ++statistics->levels;
+    else statistics->levels = 1;
+    statistics->inconsistent_fraction = double(inconsistent) / (2.0 * double(left.size() / 3));
+  }
+  return pair;
+}
+
+}  // namespace stereocast::encoder_internal

@@ -1,0 +1,36 @@
+// Dense disparities for both views of a rectified pair (left camera first).
+#pragma once
+
+#include "disparity_types.h"
+#include "sgm.h"
+
+namespace stereocast::encoder_internal {
+
+struct DenseParameters {
+  SgmParameters sgm;
+  float consistency_tolerance = 1.0f;  // px, left-right check
+  // Pixels x candidates above which the pair is matched at half resolution first.
+  double max_volume = 48e6;
+  int refinement_band = 2;   // ±px searched around the upsampled coarse disparity
+  int refinement_window = 2; // box radius of the refinement cost
+  int threads = 1;
+};
+
+// What the stages found, for reports and tests.
+struct DenseStatistics {
+  int levels = 1;              // 1 = matched at full resolution
+  double inconsistent_fraction = 0;  // of both views' pixels at full resolution
+};
+
+// Disparities for every pixel of both views (no NaN): SGM over `range` (at the finest
+// level whose volume fits), left-right check, inconsistent pixels filled from the
+// background side and then set by an edge-aware weighted median of their trusted
+// neighbours. Preconditions: equal sizes, range.min <= range.max.
+PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
+                                  const DenseParameters& parameters,
+                                  DenseStatistics* statistics = nullptr);
+
+// Half-size image: the mean of each 2x2 block (the last row/column repeated for odd sizes).
+Image half_size(const Image& image);
+
+}  // namespace stereocast::encoder_internal

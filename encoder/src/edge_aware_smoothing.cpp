@@ -1,0 +1,73 @@
+#include "edge_aware_smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+#include "parallel_rows.h"
+
+namespace stereocast::encoder_internal {
+
+namespace {
+
+struct WeightTables {
+  std::vector<float> colour;   // by the sum of |Δ| over the 3 channels, 0..765
+  std::vector<float> spatial;  // by dx² + dy²
+};
+
+WeightTables make_tables(const WeightedMedianParameters& p) {
+  WeightTables t;
+  t.colour.resize(766);
+  for (int s = 0; s <= 765; ++s)
+    t.colour[s] = static_cast<float>(std::exp(-(s / 3.0) / p.colour_sigma));
+  t.spatial.resize(2 * p.radius * p.radius + 1);
+  for (std::size_t r2 = 0; r2 < t.spatial.size(); ++r2)
+    t.spatial[r2] =
+        static_cast<float>(std::exp(-double(r2) / (2 * p.spatial_sigma * p.spatial_sigma)));
+  return t;
+}
+
+float weighted_median(std::vector<std::pair<float, float>>& samples, float total) {
+  std::sort(samples.begin(), samples.end());
+  float running = 0;
+  for (const auto& [value, weight] : samples) {
+    running += weight;
+    if (running >= 0.5f * total) return value;
+  }
+  return samples.back().first;
+}
+
+}  // namespace
+
+void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                        const WeightedMedianParameters& parameters, int threads) {
+  const DisparityMap source = disparity;
+  const WeightTables tables = make_tables(parameters);
+  const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
+  parallel_rows(threads, h, [&](int y) {
+    std::vector<std::pair<float, float>> samples;
+    for (int x = 0; x < w; ++x) {
+      if (!targets.at(x, y)) continue;
+      const std::uint8_t* centre = &guide.at(x, y);
+      samples.clear();
+      float total = 0;
+      for (int qy = std::max(0, y - r); qy <= std::min(h - 1, y + r); ++qy) {
+        for (int qx = std::max(0, x - r); qx <= std::min(w - 1, x + r); ++qx) {
+          if (targets.at(qx, qy)) continue;
+          const std::uint8_t* q = &guide.at(qx, qy);
+          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
+                             std::abs(q[2] - centre[2]);
+          const int r2 = (qx - x) * (qx - x) + (qy - y) * (qy - y);
+          const float weight = tables.colour[colour] * tables.spatial[r2];
+          samples.emplace_back(source.at(qx, qy), weight);
+          total += weight;
+        }
+      }
+      if (total > 0) disparity.at(x, y) = weighted_median(samples, total);
+    }
+  });
+}
+
+}  // namespace stereocast::encoder_internal

@@ -1,0 +1,22 @@
+// Edge-aware smoothing of filled disparities: a weighted median whose weights follow the
+// colour image, so a hole next to an edge takes the disparity of the side that looks like it.
+#pragma once
+
+#include "disparity_types.h"
+
+namespace stereocast::encoder_internal {
+
+struct WeightedMedianParameters {
+  int radius = 7;             // window (2r + 1)²
+  double colour_sigma = 12;   // per-channel mean absolute difference, grey levels
+  double spatial_sigma = 5;   // pixels
+};
+
+// Replaces each disparity where `targets` is 1 by the weighted median of the disparities in
+// its window at pixels where `targets` is 0 (trusted), weighted by colour similarity to the
+// centre in `guide` (RGB) and by distance. A target without trusted neighbours keeps its
+// value. `disparity` has no NaN. The output depends only on the inputs (reads from a copy).
+void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                        const WeightedMedianParameters& parameters, int threads);
+
+}  // namespace stereocast::encoder_internal

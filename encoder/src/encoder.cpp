@@ -1,0 +1,250 @@
+// The encoder's pipeline (encoder.h): checks, sparse stage, dense stage, δ.
+#include "stereocast/encoder.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "delta_conversion.h"
+#include "dense_disparity.h"
+#include "parallel_rows.h"
+#include "sparse_matching.h"
+
+namespace stereocast {
+
+using namespace encoder_internal;
+
+namespace {
+
+constexpr int kFeatureMaxSide = 1024;
+
+class StageClock {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+RigCamera default_camera(const char* name, int width, int height, double x) {
+  const double f = width;
+  Mat3 K = Mat3::identity();
+  K(0, 0) = K(1, 1) = f;
+  K(0, 2) = (width - 1) / 2.0;
+  K(1, 2) = (height - 1) / 2.0;
+  Result<View> view = View::from_krc(K, Mat3::identity(), {x, 0, 0}, width, height);
+  assert(view.ok());
+  return RigCamera{name, std::move(view).value(), K, Mat3::identity()};
+}
+
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+Status check_view(const ViewInput& input, const char* which) {
+  const View& v = input.camera.view;
+  if (input.texture.empty() || input.texture.channels() != 3)
+    return Status(ErrorCode::kInvalidArgument, std::string(which) + " image is empty or not RGB");
+  if (input.texture.width() != v.width() || input.texture.height() != v.height())
+    return Status(ErrorCode::kSizeMismatch,
+                  std::string(which) + " image is " +
+                      size_text(input.texture.width(), input.texture.height()) +
+                      " but its camera '" + input.camera.name + "' is " +
+                      size_text(v.width(), v.height()));
+  if (input.known_delta && !input.known_delta->same_size(input.texture))
+    return Status(ErrorCode::kSizeMismatch,
+                  std::string(which) + " δ map is " +
+                      size_text(input.known_delta->width(), input.known_delta->height()) +
+                      " but its image is " + size_text(v.width(), v.height()));
+  return Status::Ok();
+}
+
+// A rectified pair: equal P up to a positive scale, centres apart along U.
+struct RectifiedPair {
+  double baseline = 0;
+  bool second_is_right = true;  // the second camera lies in the +U direction of the first
+};
+
+Result<RectifiedPair> rectified_pair(const View& first, const View& second) {
+  const double scale = norm(second.U()) / norm(first.U());
+  double largest = 0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(first.P()(r, c)));
+  const Vec3 offset = second.C() - first.C();
+  const double baseline = norm(offset);
+  const bool same_p = max_abs_difference(second.P(), first.P() * scale) <= 1e-6 * scale * largest;
+  const bool along_u = baseline > 0 &&
+                       norm(cross(offset, first.U())) <= 1e-6 * baseline * norm(first.U());
+  if (!same_p || !along_u || first.width() != second.width() ||
+      first.height() != second.height())
+    return Status(ErrorCode::kInvalidArgument,
+                  "the rig's cameras are not a rectified pair (equal K and R, centres apart "
+                  "along the image x-axis); rectify the images and the rig first");
+  return RectifiedPair{baseline, dot(offset, first.U()) > 0};
+}
+
+ReferenceView reference_of(const ViewInput& input, DeltaMap delta) {
+  return ReferenceView{input.camera.name, input.camera.view, input.texture, std::move(delta), {}};
+}
+
+Status fail(EncodeDiagnostics& diagnostics, EncodeFailure failure, Status status) {
+  diagnostics.failure = failure;
+  return status;
+}
+
+// The sparse stage: matches, inliers, the row alignment check, the disparity range.
+Result<DisparityRange> sparse_stage(const Image& left, const Image& right,
+                                    const EncoderOptions& options, int threads,
+                                    EncodeDiagnostics& diagnostics) {
+  StageClock clock;
+  Result<FeatureMatches> matches =
+      match_features(left, right, options.features, kFeatureMaxSide, threads);
+  diagnostics.times.features = clock.lap();
+  if (!matches.ok()) return fail(diagnostics, EncodeFailure::kInconsistentInput, matches.status());
+  MatchReport& report = diagnostics.matches;
+  report.keypoints_left = matches->keypoints_left;
+  report.keypoints_right = matches->keypoints_right;
+  report.matches = static_cast<int>(matches->pairs.size());
+  const EpipolarFit fit = fit_epipolar_geometry(matches->pairs);
+  diagnostics.times.matching = clock.lap();
+  report.inliers = static_cast<int>(fit.inliers.size());
+  report.residual_px = fit.residual_px;
+  report.median_row_offset_px = fit.median_row_offset_px;
+  const std::vector<PointPair> support = row_aligned(fit.inliers);
+  for (const PointPair& p : support)
+    report.inlier_pairs.push_back({p.left_x, p.left_y, 1, p.right_x, p.right_y});
+  if (static_cast<int>(support.size()) < options.min_inliers)
+    return fail(diagnostics, EncodeFailure::kTooFewMatches,
+                Status(ErrorCode::kInvalidArgument,
+                       "too few matches: " + std::to_string(report.keypoints_left) + " and " +
+                           std::to_string(report.keypoints_right) + " keypoints, " +
+                           std::to_string(report.matches) + " matches, " +
+                           std::to_string(support.size()) + " row-aligned inliers (need " +
+                           std::to_string(options.min_inliers) +
+                           "): a textureless pair, or two images of different scenes"));
+  if (!rows_are_aligned(fit))
+    return fail(diagnostics, EncodeFailure::kUnsupported,
+                Status(ErrorCode::kInvalidArgument,
+                       "the pair is not rectified: the inliers' rows differ by a median of " +
+                           std::to_string(fit.median_row_offset_px) +
+                           " px; rectify the images first"));
+  const DisparityRange range = disparity_range_from(support, left.width());
+  report.disparity_min = static_cast<float>(range.min);
+  report.disparity_max = static_cast<float>(range.max);
+  return range;
+}
+
+// Estimated δ for both views of a rectified pair (`first` is the camera on the left).
+Result<std::pair<DeltaMap, DeltaMap>> estimate_pair(const ViewInput& first,
+                                                    const ViewInput& second,
+                                                    const RectifiedPair& geometry,
+                                                    const EncoderOptions& options, int threads,
+                                                    EncodeDiagnostics& diagnostics) {
+  Result<DisparityRange> range =
+      sparse_stage(first.texture, second.texture, options, threads, diagnostics);
+  if (!range.ok()) return range.status();
+  StageClock clock;
+  DenseParameters parameters;
+  parameters.max_volume = options.max_full_resolution_volume;
+  parameters.threads = threads;
+  const PairDisparities disparities =
+      dense_disparities(first.texture, second.texture, *range, parameters);
+  diagnostics.times.densification = clock.lap();
+  std::pair<DeltaMap, DeltaMap> deltas{
+      delta_from_pair_disparity(first.camera.view, disparities.left, geometry.baseline),
+      delta_from_pair_disparity(second.camera.view, disparities.right, geometry.baseline)};
+  diagnostics.times.conversion += clock.lap();
+  return deltas;
+}
+
+// A given map, with its unknown samples filled from the background side.
+Result<DeltaMap> given_delta(const ViewInput& input, EncodeDiagnostics& diagnostics) {
+  DeltaMap delta = *input.known_delta;
+  if (!fill_unknown_from_background(delta))
+    return fail(diagnostics, EncodeFailure::kInconsistentInput,
+                Status(ErrorCode::kInvalidArgument,
+                       "the δ given for '" + input.camera.name + "' has no known sample"));
+  return delta;
+}
+
+}  // namespace
+
+RigCamera default_left_camera(int width, int height) {
+  return default_camera("left", width, height, 0.0);
+}
+RigCamera default_right_camera(int width, int height) {
+  return default_camera("right", width, height, 1.0);
+}
+
+Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
+                                                const std::optional<ViewInput>& right,
+                                                const EncoderOptions& options,
+                                                EncodeDiagnostics* diagnostics_out) {
+  EncodeDiagnostics local;
+  EncodeDiagnostics& diagnostics = diagnostics_out ? *diagnostics_out : local;
+  diagnostics = EncodeDiagnostics{};
+  if (options.threads < 0 || options.min_inliers < 8)
+    return fail(diagnostics, EncodeFailure::kInconsistentInput,
+                Status(ErrorCode::kInvalidArgument, "threads must be >= 0, min_inliers >= 8"));
+  const int threads = resolve_thread_count(options.threads);
+  if (Status s = check_view(left, "left"); !s.ok())
+    return fail(diagnostics, EncodeFailure::kInconsistentInput, s);
+  if (right) {
+    if (Status s = check_view(*right, "right"); !s.ok())
+      return fail(diagnostics, EncodeFailure::kInconsistentInput, s);
+    if (!left.texture.same_size(right->texture))
+      return fail(diagnostics, EncodeFailure::kInconsistentInput,
+                  Status(ErrorCode::kSizeMismatch,
+                         "left image is " + size_text(left.texture.width(), left.texture.height()) +
+                             " but right image is " +
+                             size_text(right->texture.width(), right->texture.height())));
+  } else if (!left.known_delta) {
+    return fail(diagnostics, EncodeFailure::kInconsistentInput,
+                Status(ErrorCode::kInvalidArgument,
+                       "a single view needs its δ, depth or disparity: there is no second "
+                       "image to estimate it from"));
+  }
+  std::vector<const ViewInput*> inputs{&left};
+  if (right) inputs.push_back(&*right);
+  std::vector<std::optional<DeltaMap>> deltas(inputs.size());
+  StageClock clock;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (!inputs[i]->known_delta) continue;
+    Result<DeltaMap> given = given_delta(*inputs[i], diagnostics);
+    if (!given.ok()) return given.status();
+    deltas[i] = std::move(given).value();
+  }
+  diagnostics.times.conversion = clock.lap();
+  bool swapped = false;  // the sparse stage saw the right image first
+  if (right && !(deltas[0] && deltas[1])) {
+    Result<RectifiedPair> geometry = rectified_pair(left.camera.view, right->camera.view);
+    if (!geometry.ok()) return fail(diagnostics, EncodeFailure::kUnsupported, geometry.status());
+    swapped = !geometry->second_is_right;
+    const ViewInput& first = swapped ? *right : left;
+    const ViewInput& second = swapped ? left : *right;
+    auto estimated = estimate_pair(first, second, *geometry, options, threads, diagnostics);
+    if (!estimated.ok()) return estimated.status();
+    auto& [first_delta, second_delta] = estimated.value();
+    if (swapped) std::swap(first_delta, second_delta);
+    if (!deltas[0]) deltas[0] = std::move(first_delta);
+    if (!deltas[1]) deltas[1] = std::move(second_delta);
+  }
+  std::vector<ReferenceView> views;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    views.push_back(reference_of(*inputs[i], std::move(*deltas[i])));
+  if (views.size() == 2) {
+    for (const SparseCorrespondence& c : diagnostics.matches.inlier_pairs) {
+      ReferenceView& first = views[swapped ? 1 : 0];
+      ReferenceView& second = views[swapped ? 0 : 1];
+      first.correspondences.push_back({c.x, c.y, std::uint16_t(swapped ? 0 : 1), c.other_x, c.other_y});
+      second.correspondences.push_back({c.other_x, c.other_y, std::uint16_t(swapped ? 1 : 0), c.x, c.y});
+    }
+  }
+  return views;
+}
+
+}  // namespace stereocast
