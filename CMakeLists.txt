@@ -36,6 +36,7 @@ endif()
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(Threads REQUIRED)
 find_package(OpenCV 4.5 REQUIRED COMPONENTS core imgproc features2d flann calib3d)
 
 add_subdirectory(common)

@@ -1,5 +1,6 @@
 # decoder: the receiver. Warp engine (occlusion-compatible order, reconstruction) and the
-# head-tracked display model. Depends on common only: no OpenCV on the receiver.
+# head-tracked display model, stream access units to references. Depends on common and the
+# bitstream: no OpenCV on the receiver.
 option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar versions only)" ON)
 
 add_library(stereocast_decoder
@@ -9,6 +10,7 @@ add_library(stereocast_decoder
   src/exposure.cpp
   src/head_track.cpp
   src/stereo_layout.cpp
+  src/unit_references.cpp
   src/occlusion_order.cpp
   src/warp.cpp
   src/warp_points.cpp
@@ -17,8 +19,16 @@ add_library(stereocast_decoder
 add_library(stereocast::decoder ALIAS stereocast_decoder)
 target_include_directories(stereocast_decoder PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(stereocast_decoder PUBLIC stereocast_common PRIVATE stereocast_warnings
+target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bitstream
+                      PRIVATE stereocast_warnings
                       nlohmann_json::nlohmann_json)
 if(STEREOCAST_FAST_PATHS)
   target_compile_definitions(stereocast_decoder PRIVATE STEREOCAST_FAST_PATHS=1)
+endif()
+
+if(STEREOCAST_BUILD_TOOLS)
+  add_executable(stereocast-dec tools/stereocast_dec.cpp tools/render_jobs.cpp)
+  target_link_libraries(stereocast-dec PRIVATE stereocast_decoder stereocast_bitstream
+                        stereocast_warnings Threads::Threads)
+  target_compile_definitions(stereocast-dec PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 endif()

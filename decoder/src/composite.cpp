@@ -38,21 +38,51 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
 }
 
 void fill_holes_from_background(WarpedImage& image) {
-  const int W = image.colour.width();
-  std::vector<int> left(W), right(W);
-  for (int y = 0; y < image.colour.height(); ++y) {
+  const int W = image.colour.width(), H = image.colour.height();
+  // below[y·W + x]: the nearest covered row at or below y in column x, or -1.
+  std::vector<int> below(std::size_t(W) * H);
+  std::vector<int> above(W, -1), left(W), right(W);
+  for (int x = 0; x < W; ++x)
+    for (int y = H - 1, last = -1; y >= 0; --y)
+      below[std::size_t(y) * W + x] = last = image.holes.at(x, y) ? last : y;
+  struct Candidate {
+    int x, y;
+    float distance, delta;
+  };
+  for (int y = 0; y < H; ++y) {
     const std::uint8_t* holes = image.holes.row(y);
-    // left[x] / right[x]: the nearest covered pixel at or before / at or after x, or -1.
     for (int x = 0, last = -1; x < W; ++x) left[x] = last = holes[x] ? last : x;
     for (int x = W - 1, last = -1; x >= 0; --x) right[x] = last = holes[x] ? last : x;
     for (int x = 0; x < W; ++x) {
-      if (!holes[x]) continue;
-      const int l = left[x], r = right[x];
-      if (l < 0 && r < 0) continue;  // an empty row stays empty
-      int source = l < 0 ? r : l;
-      if (l >= 0 && r >= 0 && image.delta.at(r, y) < image.delta.at(l, y)) source = r;
-      for (int c = 0; c < 3; ++c) image.colour.at(x, y, c) = image.colour.at(source, y, c);
-      image.delta.at(x, y) = image.delta.at(source, y);
+      if (!holes[x]) {
+        above[x] = y;
+        continue;
+      }
+      // The nearest covered pixel in each of the four directions.
+      Candidate c[4];
+      int n = 0;
+      const auto add = [&](int cx, int cy) {
+        c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy)};
+      };
+      if (left[x] >= 0) add(left[x], y);
+      if (right[x] >= 0) add(right[x], y);
+      if (above[x] >= 0) add(x, above[x]);
+      if (below[std::size_t(y) * W + x] >= 0) add(x, below[std::size_t(y) * W + x]);
+      if (n == 0) continue;  // nothing covered in any direction
+      // The background side: the candidates within 10% of the farthest (smallest δ'), blended
+      // by inverse distance, so the fill is smooth but never takes the occluder's colour.
+      float farthest = c[0].delta;
+      for (int i = 1; i < n; ++i) farthest = std::min(farthest, c[i].delta);
+      float rgb[3] = {0, 0, 0}, total = 0;
+      for (int i = 0; i < n; ++i) {
+        if (!(c[i].delta <= 1.1f * farthest + 1e-12f)) continue;
+        const float w = 1.0f / c[i].distance;
+        const std::uint8_t* src = &image.colour.at(c[i].x, c[i].y);
+        for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
+        total += w;
+      }
+      for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = std::uint8_t(std::lround(rgb[k] / total));
+      image.delta.at(x, y) = farthest;
     }
   }
 }

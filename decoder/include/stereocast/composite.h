@@ -17,10 +17,11 @@ namespace stereocast {
 void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance = 0.02);
 
-// Fills every hole from the background side: of the nearest covered pixels to its left and
-// right on the same row, the one with the smaller δ' (farther) gives its colour and δ'.
-// Disocclusions reveal background, so foreground is never smeared into them. `holes` is left
-// as it was: it still says which pixels were synthesised rather than warped.
+// Fills every hole from the background side: of the nearest covered pixels to its left,
+// right, above and below, those within 10% of the farthest (smallest δ') are blended by
+// inverse distance, and the hole takes the farthest δ'. Disocclusions reveal background, so
+// foreground is never smeared into them. `holes` is left as it was: it still says which
+// pixels were synthesised rather than warped.
 void fill_holes_from_background(WarpedImage& image);
 
 // Storage a synthesis reuses from call to call (no per-frame allocation once sized).

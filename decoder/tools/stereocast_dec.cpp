@@ -1,0 +1,181 @@
+// stereocast-dec: the receiver. Reads a stream and synthesises what each camera of a camera
+// file, or each eye of a tracked viewer, should see.
+//
+// Exit codes (scripts may rely on them):
+//   0 success; 1 usage error; 2 unreadable input (stream, camera, display or track file);
+//   3 damaged stream (the intact units were decoded and rendered, the damage reported);
+//   4 some poses could not be rendered (eye on or behind the screen; the others were);
+//   5 output failure (a file could not be written).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "render_jobs.h"
+#include "stereocast/bitstream.h"
+#include "stereocast/display.h"
+
+#ifndef STEREOCAST_VERSION
+#define STEREOCAST_VERSION "unknown"
+#endif
+
+namespace stereocast::dec {
+namespace {
+
+enum ExitCode { kSuccess = 0, kUsage = 1, kUnreadable = 2, kDamaged = 3, kBadPose = 4, kOutput = 5 };
+
+struct Options {
+  std::string input, output_dir, cameras, display, track, delta_dir, holes_dir;
+  std::string layout = "separate", reconstruction = "facets";
+  int threads = 1;
+  double fps = 30;
+  bool no_exposure = false, verbose = false;
+};
+
+int fail(ExitCode code, const Status& status) {
+  std::cerr << "stereocast-dec: " << status.to_string() << '\n';
+  return code;
+}
+
+struct DecodedInput {
+  std::vector<UnitReferences> units;
+  std::vector<double> unit_seconds;
+  bool damaged = false;
+};
+
+// Reads and decodes the stream; damaged parts are reported and skipped.
+Result<DecodedInput> decode_input(const Options& o) {
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
+  if (!bytes.ok()) return bytes.status();
+  Result<DecodedStream> stream = read_stream(*bytes);
+  if (!stream.ok()) return Status(stream.status().code(), o.input + ": " + stream.status().message());
+  DecodedInput in;
+  for (const StreamError& e : stream->errors)
+    std::cerr << "stereocast-dec: " << o.input << ": " << e.id << " at byte " << e.offset << ": "
+              << e.message << " (skipped)\n";
+  in.damaged = !stream->errors.empty();
+  const TimeBase time_base = stream->header ? stream->header->time_base : TimeBase{};
+  for (AccessUnit& unit : stream->units) {
+    const double seconds = time_base.seconds(unit.timestamp);
+    Result<UnitReferences> refs = prepare_references(std::move(unit), !o.no_exposure);
+    if (!refs.ok()) return Status(refs.status().code(), o.input + ": " + refs.status().message());
+    if (!in.unit_seconds.empty() && seconds < in.unit_seconds.back())
+      return Status(ErrorCode::kCorruptStream, o.input + ": access unit timestamps go backwards");
+    in.unit_seconds.push_back(seconds);
+    in.units.push_back(std::move(*refs));
+  }
+  if (o.verbose)
+    std::cerr << "stereocast-dec: " << in.units.size() << " access units, "
+              << in.units.front().references.size() << " reference views\n";
+  return in;
+}
+
+Status make_directory(const std::string& dir) {
+  if (dir.empty()) return Status::Ok();
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) return Status(ErrorCode::kIoError, "cannot create directory '" + dir + "': " + error.message());
+  return Status::Ok();
+}
+
+Result<RenderSettings> settings_from(const Options& o) {
+  RenderSettings s;
+  s.output_dir = o.output_dir;
+  s.delta_dir = o.delta_dir;
+  s.holes_dir = o.holes_dir;
+  s.threads = o.threads;
+  s.verbose = o.verbose;
+  s.layout = *parse_stereo_layout(o.layout);
+  s.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
+                          : o.reconstruction == "splats" ? Reconstruction::kSplats
+                                                         : Reconstruction::kFacets;
+  for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
+    STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
+  return s;
+}
+
+// The placement: the display file's, else the stream's, else the default from the first
+// unit's view 0 (kept for the whole stream, so the scene does not move between frames).
+Result<Placement> choose_placement(const DisplaySetup& display, const DecodedInput& in) {
+  if (display.placement) return *display.placement;
+  if (in.units.front().placement) return *in.units.front().placement;
+  const Reference& view0 = in.units.front().references.front();
+  return default_placement(display.display, view0.view(), view0.delta());
+}
+
+int report(const RenderSummary& summary, bool damaged, const std::string& what) {
+  std::cout << "stereocast-dec: " << summary.images << " " << what << ", "
+            << (summary.images ? 1000 * summary.seconds / double(summary.images) : 0.0)
+            << " ms each, " << 100 * summary.hole_fraction << "% synthesised by hole filling";
+  if (summary.skipped) std::cout << ", " << summary.skipped << " skipped";
+  std::cout << '\n';
+  if (!summary.first_error.ok())
+    return summary.first_error.code() == ErrorCode::kIoError ? kOutput : kBadPose;
+  return damaged ? kDamaged : kSuccess;
+}
+
+int run(const Options& o) {
+  if (o.cameras.empty() == o.display.empty())
+    return fail(kUsage, Status(ErrorCode::kInvalidArgument, "give either --cameras or --display with --track"));
+  if (!o.display.empty() && o.track.empty())
+    return fail(kUsage, Status(ErrorCode::kInvalidArgument, "--display needs --track"));
+  Result<DecodedInput> in = decode_input(o);
+  if (!in.ok()) return fail(kUnreadable, in.status());
+  Result<RenderSettings> settings = settings_from(o);
+  if (!settings.ok()) return fail(kOutput, settings.status());
+  if (!o.cameras.empty()) {
+    Result<std::vector<RigCamera>> cameras = read_rig_file(o.cameras);
+    if (!cameras.ok()) return fail(kUnreadable, cameras.status());
+    return report(render_cameras(in->units, *cameras, *settings), in->damaged, "camera images");
+  }
+  Result<DisplaySetup> display = read_display_file(o.display);
+  if (!display.ok()) return fail(kUnreadable, display.status());
+  TrackReadOptions track_options;
+  track_options.trace_origin = display->display.nominal_eye();
+  track_options.frame_rate = o.fps;
+  Result<HeadTrack> track = read_head_track(o.track, track_options);
+  if (!track.ok()) return fail(kUnreadable, track.status());
+  Result<Placement> placement = choose_placement(*display, *in);
+  if (!placement.ok()) return fail(kUnreadable, placement.status());
+  return report(render_track(in->units, in->unit_seconds, display->display, *placement, *track, *settings),
+                in->damaged, "eye images");
+}
+
+}  // namespace
+}  // namespace stereocast::dec
+
+int main(int argc, char** argv) {
+  using namespace stereocast::dec;
+  Options o;
+  CLI::App app{"stereocast-dec: synthesise each camera's or each tracked eye's view from a stream"};
+  app.set_version_flag("--version", std::string("stereocast-dec ") + STEREOCAST_VERSION);
+  app.add_option("input", o.input, "Stream (.scast), '-' for standard input")->required();
+  app.add_option("-o,--output", o.output_dir, "Output directory (created if needed)")->required();
+  app.add_option("--cameras", o.cameras, "Camera file (rig schema): render each camera");
+  app.add_option("--display", o.display, "Display file (JSON): render tracked eyes");
+  app.add_option("--track", o.track, "Head track: t + 4x4, t + position + quaternion, or MPEG pose trace");
+  app.add_option("--layout", o.layout, "Stereo output layout")
+      ->check(CLI::IsMember({"separate", "top-bottom", "side-by-side", "anaglyph"}))
+      ->capture_default_str();
+  app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
+      ->check(CLI::IsMember({"facets", "splats", "points"}))
+      ->capture_default_str();
+  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--delta", o.delta_dir, "Also write each output's δ' (float EXR) here");
+  app.add_option("--holes", o.holes_dir, "Also write each output's hole mask (PNG) here");
+  app.add_option("--threads", o.threads, "Worker threads (output identical for any N)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_flag("--no-exposure", o.no_exposure, "Do not compensate exposure between references");
+  app.add_flag("-v,--verbose", o.verbose, "Progress and details on standard error");
+  app.footer(
+      "Examples:\n"
+      "  stereocast-dec cones.scast --cameras im4.json -o out/            # out/<name>.png\n"
+      "  stereocast-dec scene.scast --display samples/displays/desktop.json \\\n"
+      "      --track samples/tracks/sway.csv --layout anaglyph -o out/frames   # out/NNNNNN.png\n"
+      "Exit codes: 0 ok, 1 usage, 2 unreadable input, 3 damaged stream (intact parts decoded),\n"
+      "4 some poses not renderable (eye on or behind the screen), 5 output failure.");
+  CLI11_PARSE(app, argc, argv);
+  return run(o);
+}
