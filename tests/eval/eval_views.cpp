@@ -1,0 +1,208 @@
+// Synthesised views against real held-out cameras (../shared/data): the whole chain —
+// stereocast's encoder, a lossless stream, the receiver — decodes the photographed pair at
+// the camera between them and is compared with that camera's photograph.
+//
+//   stereocast-eval-views DATA_DIR
+//
+// For each case it reports PSNR and SSIM over the whole image and over the interior (a
+// 16 px border removed), for: stereocast (own encoder); the same stream decoded by a naive
+// decoder (nearest-pixel splats with a Z-buffer from both references, then OpenCV's Telea
+// inpainting); and, for Cones, a stream encoded from the ground-truth disparity.
+//   Cones:   im2 + im6 -> im4 (α = 0.5)         cameras f = 450, centres (0,0,0), (1,0,0)
+//   Tsukuba: view1 + view5 -> view2, 3, 4       cameras f = 384, centres (0,0,0), (1,0,0)
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <tuple>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stereocast/bitstream.h"
+#include "stereocast/composite.h"
+#include "stereocast/encoder.h"
+#include "stereocast/image_io.h"
+#include "stereocast/unit_references.h"
+
+namespace stereocast {
+namespace {
+
+constexpr int kBorder = 16;
+
+cv::Mat as_mat(const Image& image) {
+  return cv::Mat(image.height(), image.width(), CV_8UC3, const_cast<std::uint8_t*>(image.data()));
+}
+
+struct Quality {
+  double psnr = 0, ssim = 0, psnr_interior = 0, ssim_interior = 0;
+};
+
+// Mean SSIM (Wang et al. 2004: 11x11 Gaussian window, σ = 1.5, K1 = 0.01, K2 = 0.03) over the
+// three channels, and PSNR, within `roi`.
+Quality measure(const Image& test, const Image& truth) {
+  cv::Mat a, b;
+  as_mat(test).convertTo(a, CV_64F);
+  as_mat(truth).convertTo(b, CV_64F);
+  const double c1 = std::pow(0.01 * 255, 2), c2 = std::pow(0.03 * 255, 2);
+  const auto blur = [](const cv::Mat& m) {
+    cv::Mat r;
+    cv::GaussianBlur(m, r, cv::Size(11, 11), 1.5);
+    return r;
+  };
+  const cv::Mat mu_a = blur(a), mu_b = blur(b);
+  const cv::Mat aa = blur(a.mul(a)) - mu_a.mul(mu_a), bb = blur(b.mul(b)) - mu_b.mul(mu_b);
+  const cv::Mat ab = blur(a.mul(b)) - mu_a.mul(mu_b);
+  cv::Mat num = (2 * mu_a.mul(mu_b) + c1).mul(2 * ab + c2);
+  cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + c1).mul(aa + bb + c2);
+  cv::Mat ssim_map;
+  cv::divide(num, den, ssim_map);
+  const auto psnr_of = [](const cv::Mat& x, const cv::Mat& y) {
+    const double mse = cv::norm(x, y, cv::NORM_L2SQR) / double(x.total() * x.channels());
+    return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
+  };
+  const auto mean3 = [](const cv::Scalar& s) { return (s[0] + s[1] + s[2]) / 3; };
+  const cv::Rect inner(kBorder, kBorder, a.cols - 2 * kBorder, a.rows - 2 * kBorder);
+  return {psnr_of(a, b), mean3(cv::mean(ssim_map)), psnr_of(a(inner), b(inner)),
+          mean3(cv::mean(ssim_map(inner)))};
+}
+
+struct Pair {
+  Image left, right;
+  std::optional<DeltaMap> delta_left, delta_right;  // ground truth, when used
+  RigCamera left_camera, right_camera;
+};
+
+// Encoded, written as a lossless stream and read back: what a receiver gets.
+Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
+  ViewInput left{pair.left_camera, pair.left, pair.delta_left};
+  ViewInput right{pair.right_camera, pair.right, pair.delta_right};
+  Result<std::vector<ReferenceView>> views = encode_frame(left, right, EncoderOptions{}, &diagnostics);
+  if (!views.ok()) return views.status();
+  AccessUnit unit;
+  unit.views = std::move(*views);
+  StreamWriter writer{StreamOptions{}};
+  STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
+  const std::vector<std::uint8_t> bytes = writer.finish();
+  Result<DecodedStream> stream = read_stream(bytes);
+  if (!stream.ok()) return stream.status();
+  if (stream->units.size() != 1 || !stream->errors.empty())
+    return Status(ErrorCode::kCorruptStream, "the stream did not read back whole");
+  return prepare_references(std::move(stream->units.front()));
+}
+
+Image stereocast_view(const UnitReferences& refs, const View& desired) {
+  std::vector<const Reference*> ptrs;
+  for (const Reference& r : refs.references) ptrs.push_back(&r);
+  WarpedImage out;
+  SynthesisScratch scratch;
+  synthesize_view(ptrs, desired, WarpOptions{}, out, scratch);
+  return out.colour;
+}
+
+// Nearest-pixel splats with a Z-buffer from every reference, then inpainting.
+Image naive_view(const UnitReferences& refs, const View& desired) {
+  WarpedImage out = warp_reference_zbuffer(refs.references[0], desired);
+  for (std::size_t i = 1; i < refs.references.size(); ++i) {
+    const WarpedImage next = warp_reference_zbuffer(refs.references[i], desired);
+    for (int y = 0; y < desired.height(); ++y)
+      for (int x = 0; x < desired.width(); ++x)
+        if (!next.holes.at(x, y) && (out.holes.at(x, y) || next.delta.at(x, y) > out.delta.at(x, y))) {
+          for (int c = 0; c < 3; ++c) out.colour.at(x, y, c) = next.colour.at(x, y, c);
+          out.delta.at(x, y) = next.delta.at(x, y);
+          out.holes.at(x, y) = 0;
+        }
+  }
+  cv::Mat mask(desired.height(), desired.width(), CV_8U, out.holes.data()), inpainted;
+  cv::inpaint(as_mat(out.colour), mask, inpainted, 3, cv::INPAINT_TELEA);
+  Image result(desired.width(), desired.height(), 3);
+  std::memcpy(result.data(), inpainted.data, result.size());
+  return result;
+}
+
+RigCamera camera_at(const std::string& name, int w, int h, double x) {
+  RigCamera c = default_left_camera(w, h);
+  c.name = name;
+  c.view = View::pinhole(w, h, w, {x, 0, 0}).value();
+  return c;
+}
+
+void print_row(const char* scene, const char* target, const char* method, const Quality& q) {
+  std::printf("| %s | %s | %s | %.2f | %.4f | %.2f | %.4f |\n", scene, target, method, q.psnr, q.ssim,
+              q.psnr_interior, q.ssim_interior);
+}
+
+// Evaluates one pair at the held-out views; `label` names the stream in the table.
+Status evaluate(const char* scene, const char* label, const Pair& pair,
+                const std::vector<std::pair<std::string, double>>& targets, const std::string& dir,
+                bool with_naive) {
+  EncodeDiagnostics diagnostics;
+  Result<UnitReferences> refs = broadcast(pair, diagnostics);
+  if (!refs.ok()) return refs.status();
+  for (const auto& [file, alpha] : targets) {
+    const Result<Image> truth = read_image(dir + "/" + file);
+    if (!truth.ok()) return truth.status();
+    const View desired = View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
+    print_row(scene, file.c_str(), label, measure(stereocast_view(*refs, desired), *truth));
+    if (with_naive) print_row(scene, file.c_str(), "naive decoder, same stream", measure(naive_view(*refs, desired), *truth));
+  }
+  return Status::Ok();
+}
+
+Result<Pair> load_pair(const std::string& dir, const std::string& left, const std::string& right) {
+  Result<Image> l = read_image(dir + "/" + left), r = read_image(dir + "/" + right);
+  if (!l.ok()) return l.status();
+  if (!r.ok()) return r.status();
+  const int w = l->width(), h = l->height();
+  return Pair{*l, *r, std::nullopt, std::nullopt, camera_at("left", w, h, 0), camera_at("right", w, h, 1)};
+}
+
+Status with_ground_truth(Pair& pair, const std::string& dir) {
+  for (auto [file, camera, out] : {std::tuple{"disp2.pgm", &pair.left_camera, &pair.delta_left},
+                                   std::tuple{"disp6.pgm", &pair.right_camera, &pair.delta_right}}) {
+    Result<Plane<float>> raw = read_scalar_map(dir + "/" + file);
+    if (!raw.ok()) return raw.status();
+    Result<DeltaMap> delta = delta_from_disparity_map(camera->view, *raw, 1.0, 4.0, 0.0f);
+    if (!delta.ok()) return delta.status();
+    fill_unknown_from_background(*delta);
+    *out = *delta;
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+}  // namespace stereocast
+
+int main(int argc, char** argv) {
+  using namespace stereocast;
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s DATA_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::string data = argv[1];
+  if (!std::filesystem::exists(data + "/middlebury2003/cones/im4.png")) {
+    std::printf("stereocast-eval-views: no data in %s: skipped\n", data.c_str());
+    return 0;
+  }
+  std::printf("| scene | held-out view | method | PSNR | SSIM | PSNR interior | SSIM interior |\n"
+              "|---|---|---|---|---|---|---|\n");
+  const std::string cones = data + "/middlebury2003/cones", tsukuba = data + "/tsukuba";
+  Result<Pair> pair = load_pair(cones, "im2.png", "im6.png");
+  Status s = pair.ok() ? evaluate("Cones", "stereocast", *pair, {{"im4.png", 0.5}}, cones, true) : pair.status();
+  if (s.ok()) s = with_ground_truth(*pair, cones);
+  if (s.ok()) s = evaluate("Cones", "stereocast, ground-truth disparity", *pair, {{"im4.png", 0.5}}, cones, false);
+  Result<Pair> tsu = load_pair(tsukuba, "view1.png", "view5.png");
+  if (s.ok()) s = tsu.ok() ? evaluate("Tsukuba", "stereocast", *tsu,
+                                      {{"view2.png", 0.25}, {"view3.png", 0.5}, {"view4.png", 0.75}},
+                                      tsukuba, true)
+                           : tsu.status();
+  if (!s.ok()) {
+    std::fprintf(stderr, "stereocast-eval-views: %s\n", s.to_string().c_str());
+    return 1;
+  }
+  return 0;
+}
