@@ -27,8 +27,13 @@ add_executable(stereocast-eval-head-motion eval/head_motion_range.cpp)
 target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder stereocast_synth
                       stereocast_warnings)
 
-stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp)
-target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene)
+stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp
+                unit/test_bitstream_conformance.cpp)
+target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(test_bitstream PRIVATE
+  STEREOCAST_CONFORMANCE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance"
+  STEREOCAST_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
 
 stereocast_test(test_encoder unit/test_encoder_sgm.cpp unit/test_encoder_pipeline.cpp
                 unit/test_encoder_inputs.cpp)

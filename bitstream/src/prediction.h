@@ -11,12 +11,13 @@
 namespace stereocast::bitstream_internal {
 
 // LOCO-I / JPEG-LS median edge detector: a = left, b = above, c = above-left.
+// Definition: min(a, b) if c >= max(a, b); max(a, b) if c <= min(a, b); else a + b − c.
+// Written as the equivalent clamp of a + b − c (exact integer arithmetic) to [min, max],
+// which compiles without branches.
 template <typename T>
 inline T med(T a, T b, T c) {
-  const T lo = std::min(a, b), hi = std::max(a, b);
-  if (c >= hi) return lo;
-  if (c <= lo) return hi;
-  return static_cast<T>(a + b - c);
+  const int lo = std::min<int>(a, b), hi = std::max<int>(a, b);
+  return static_cast<T>(std::clamp(int(a) + int(b) - int(c), lo, hi));
 }
 
 // The prediction of sample (x, y) from already decoded samples of one w-wide plane.
@@ -32,24 +33,37 @@ inline T predict(Predictor p, const T* s, std::size_t w, std::size_t x, std::siz
   return med<T>(s[i - 1], s[i - w], s[i - w - 1]);
 }
 
-// Reconstruction: on entry `s` holds residuals, on exit samples (in place, raster order, so
-// each prediction reads only samples already reconstructed). Interior samples take a loop
-// without edge tests; this is the definition the spec states, written for speed.
+// Reconstruction of N planes of w x h samples, `stride` elements apart: on entry `s` holds
+// residuals, on exit samples (in place, raster order, so each prediction reads only samples
+// already reconstructed). The N planes are independent; stepping through them together
+// gives the CPU N dependency chains to overlap. Interior samples take a loop without edge
+// tests; the result is exactly predict() + residual for every sample.
+template <typename T, int N>
+void reconstruct_planes(T* s, std::size_t stride, std::size_t w, std::size_t h, Predictor p) {
+  if (p == Predictor::kNone || w == 0) return;
+  for (std::size_t x = 1; x < w; ++x)
+    for (int k = 0; k < N; ++k) {
+      T* q = s + k * stride;
+      q[x] = static_cast<T>(q[x] + q[x - 1]);
+    }
+  for (std::size_t y = 1; y < h; ++y) {
+    for (int k = 0; k < N; ++k) {
+      T* row = s + k * stride + y * w;
+      row[0] = static_cast<T>(row[0] + row[-static_cast<std::ptrdiff_t>(w)]);
+    }
+    for (std::size_t x = 1; x < w; ++x)
+      for (int k = 0; k < N; ++k) {
+        T* row = s + k * stride + y * w;
+        const T* above = row - w;
+        const T pred = p == Predictor::kLeft ? row[x - 1] : med<T>(row[x - 1], above[x], above[x - 1]);
+        row[x] = static_cast<T>(row[x] + pred);
+      }
+  }
+}
+
 template <typename T>
 void reconstruct_plane(T* s, std::size_t w, std::size_t h, Predictor p) {
-  if (p == Predictor::kNone || w == 0) return;
-  for (std::size_t x = 1; x < w; ++x) s[x] = static_cast<T>(s[x] + s[x - 1]);
-  for (std::size_t y = 1; y < h; ++y) {
-    T* row = s + y * w;
-    const T* above = row - w;
-    row[0] = static_cast<T>(row[0] + above[0]);
-    if (p == Predictor::kLeft) {
-      for (std::size_t x = 1; x < w; ++x) row[x] = static_cast<T>(row[x] + row[x - 1]);
-    } else {
-      for (std::size_t x = 1; x < w; ++x)
-        row[x] = static_cast<T>(row[x] + med<T>(row[x - 1], above[x], above[x - 1]));
-    }
-  }
+  reconstruct_planes<T, 1>(s, 0, w, h, p);
 }
 
 // Residuals of a plane: residual[i] = s[i] − prediction. Where skip[i] is set (an unknown δ

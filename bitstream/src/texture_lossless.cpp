@@ -35,8 +35,7 @@ ParseStatus decode_texture_lossless(std::span<const std::uint8_t> data,
   const std::size_t n = w * h;  // the caller checked w, h against the limits
   std::vector<std::uint8_t> planar(3 * n);
   if (auto e = zstd_decompress_exact(data, planar)) return e;
-  for (std::size_t c = 0; c < 3; ++c)
-    reconstruct_plane<std::uint8_t>(planar.data() + c * n, w, h, header.predictor);
+  reconstruct_planes<std::uint8_t, 3>(planar.data(), n, w, h, header.predictor);
   std::uint8_t* rgb = texture.data();
   const std::uint8_t* p0 = planar.data();
   const std::uint8_t* p1 = p0 + n;

@@ -5,3 +5,19 @@ add_library(stereocast_conformance_scene STATIC conformance_scene.cpp stream_sur
 target_include_directories(stereocast_conformance_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stereocast_conformance_scene PUBLIC stereocast_bitstream
                       PRIVATE stereocast_warnings ZLIB::ZLIB)
+
+if(STEREOCAST_BUILD_TOOLS)
+  add_executable(stereocast-inspect stereocast_inspect.cpp)
+  target_link_libraries(stereocast-inspect PRIVATE stereocast_bitstream stereocast_warnings
+                        nlohmann_json::nlohmann_json)
+  target_compile_definitions(stereocast-inspect PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+
+  add_executable(stereocast-conformance-gen conformance_gen.cpp)
+  target_link_libraries(stereocast-conformance-gen PRIVATE stereocast_conformance_scene
+                        stereocast_warnings nlohmann_json::nlohmann_json)
+endif()
+
+if(STEREOCAST_BUILD_TOOLS)
+  add_executable(stereocast-plane-sizes plane_sizes.cpp)
+  target_link_libraries(stereocast-plane-sizes PRIVATE stereocast_bitstream stereocast_warnings)
+endif()

@@ -1,0 +1,232 @@
+// stereocast-conformance-gen OUTDIR: writes the conformance suite (spec/conformance.md):
+// every stream, its expected --log, reference decodes of lossy planes and manifest.json.
+// Deterministic: the same build writes the same bytes.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "conformance_scene.h"
+#include "stereocast/bitstream.h"
+#include "stereocast/plane_digest.h"
+#include "stream_surgery.h"
+
+namespace {
+
+using namespace stereocast;
+using conformance::EditableStream;
+using conformance::make_unit;
+using nlohmann::json;
+
+std::vector<std::uint8_t> write(const std::vector<AccessUnit>& units, const StreamOptions& o) {
+  StreamWriter w(o);
+  for (const AccessUnit& u : units)
+    if (Status s = w.add(u); !s.ok()) {
+      std::cerr << "conformance-gen: " << s.to_string() << "\n";
+      std::exit(2);
+    }
+  return w.finish();
+}
+
+std::vector<AccessUnit> units_of(int n, int w, int h, int views) {
+  std::vector<AccessUnit> out;
+  for (int i = 0; i < n; ++i) out.push_back(make_unit(w, h, views, i, 3000 * i));
+  return out;
+}
+
+struct Suite {
+  std::string dir;
+  json manifest = json::array();
+
+  void save(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+    if (Status s = write_stream_file(dir + "/" + name, bytes); !s.ok()) {
+      std::cerr << "conformance-gen: " << s.message() << "\n";
+      std::exit(2);
+    }
+  }
+
+  void valid(const std::string& name, const std::string& what, const std::vector<std::uint8_t>& bytes) {
+    Result<DecodedStream> s = read_stream(bytes);
+    if (!s.ok() || !s->errors.empty()) {
+      std::cerr << "conformance-gen: " << name << " does not read back cleanly\n";
+      std::exit(2);
+    }
+    save(name + ".scast", bytes);
+    json planes = json::array();
+    std::string log;
+    for (std::size_t u = 0; u < s->units.size(); ++u) {
+      log += unit_log_lines(s->units[u], s->unit_info[u]);
+      for (std::size_t v = 0; v < s->units[u].views.size(); ++v) {
+        const ReferenceView& rv = s->units[u].views[v];
+        const bool exact = s->unit_info[u].views[v].texture_coding == TextureCoding::kLossless;
+        json p = {{"unit", u}, {"view", v},
+                  {"texture_md5", md5_hex(texture_plane_bytes(rv.texture))},
+                  {"texture_exact", exact},
+                  {"delta_md5", md5_hex(delta_plane_bytes(rv.delta))}};
+        if (!exact) {
+          const std::string ref = name + ".u" + std::to_string(u) + "v" + std::to_string(v) + ".rgb";
+          save(ref, texture_plane_bytes(rv.texture));
+          p["texture_reference"] = ref;
+        }
+        planes.push_back(p);
+      }
+    }
+    save(name + ".log", std::vector<std::uint8_t>(log.begin(), log.end()));
+    manifest.push_back({{"file", name + ".scast"}, {"valid", true}, {"description", what},
+                        {"units", s->units.size()}, {"log", name + ".log"}, {"planes", planes}});
+  }
+
+  void invalid(const std::string& name, const std::string& what, const std::vector<std::uint8_t>& bytes) {
+    StreamReader r;
+    r.push(bytes);
+    r.close();
+    std::size_t units = 0;
+    while (r.next()) ++units;
+    if (r.errors().empty()) {
+      std::cerr << "conformance-gen: " << name << " is not invalid\n";
+      std::exit(2);
+    }
+    save(name + ".scast", bytes);
+    manifest.push_back({{"file", name + ".scast"}, {"valid", false}, {"description", what},
+                        {"error", r.errors().front().id}, {"offset", r.errors().front().offset},
+                        {"intact_units", units}});
+  }
+};
+
+void make_valid(Suite& s) {
+  StreamOptions o;
+  s.valid("v01_one_view", "one 64x48 view, lossless, one access unit", write(units_of(1, 64, 48, 1), o));
+  std::vector<AccessUnit> two = units_of(1, 64, 48, 2);
+  two[0].placement = *Placement::create(0.5, Mat3::identity(), Vec3{0, 0, 1.2});
+  s.valid("v02_two_views", "two views with sparse correspondences and a placement", write(two, o));
+  StreamOptions every2 = o;
+  every2.header_interval = 2;
+  every2.time_base = {1, 30};
+  s.valid("v03_units_header_repeat", "five access units, stream header every second unit",
+          write(units_of(5, 32, 24, 1), every2));
+  StreamOptions jpeg = o;
+  jpeg.texture = TextureCoding::kJpeg;
+  jpeg.jpeg_quality = 90;
+  s.valid("v04_jpeg", "JPEG texture at quality 90, two access units", write(units_of(2, 64, 48, 1), jpeg));
+  StreamOptions none = o;
+  none.texture_predictor = none.delta_predictor = Predictor::kNone;
+  none.texture_subtract_green = false;
+  s.valid("v05_predictor_none", "no prediction, no colour transform", write(units_of(1, 40, 30, 1), none));
+  StreamOptions left = o;
+  left.texture_predictor = left.delta_predictor = Predictor::kLeft;
+  s.valid("v06_predictor_left", "left prediction with G, R-G, B-G", write(units_of(1, 40, 30, 1), left));
+  s.valid("v07_odd_size", "37x23 view (δ mask padding), δ step for 1/20 px at baseline 0.1",
+          [&] {
+            StreamOptions q = o;
+            const auto units = units_of(1, 37, 23, 1);
+            q.delta_step = delta_step_for_disparity(units[0].views[0].view, 0.1, 1.0 / 20);
+            return write(units, q);
+          }());
+
+  EditableStream anc = EditableStream::split(write(units_of(1, 32, 24, 1), o));
+  conformance::EditableChunk extra;
+  extra.type = {'n', 'o', 't', 'e'};
+  extra.payload = {'s', 'k', 'i', 'p', ' ', 'm', 'e'};
+  anc.chunks.insert(anc.chunks.begin() + anc.find("TXTR"), extra);
+  anc.fix_unit_sizes();
+  s.valid("v08_ancillary_chunk", "an unknown ancillary chunk, which a decoder skips", anc.join());
+
+  EditableStream minor = EditableStream::split(write(units_of(1, 32, 24, 1), o));
+  auto& shdr = minor.chunks[minor.find("SHDR")].payload;
+  shdr[1] = 7;  // version 1.7, with 4 more header bytes a 1.0 decoder ignores
+  shdr.insert(shdr.end(), {1, 2, 3, 4});
+  s.valid("v09_higher_minor", "version 1.7 with an extended stream header", minor.join());
+}
+
+void make_invalid(Suite& s) {
+  StreamOptions o;
+  const auto one = write(units_of(1, 64, 48, 1), o);
+  StreamOptions every2 = o;
+  every2.header_interval = 2;
+  const auto five = write(units_of(5, 32, 24, 1), every2);
+
+  EditableStream cut = EditableStream::split(five);
+  auto truncated = five;
+  truncated.resize(cut.offset_of(cut.find("TXTR", 3)) + 40);
+  s.invalid("i01_truncated", "five units cut inside unit 3's texture", truncated);
+
+  EditableStream crc = EditableStream::split(one);
+  const int t = crc.find("TXTR");
+  crc.chunks[t].keep_crc = true;
+  crc.chunks[t].crc = 0x12345678u;  // not the CRC of this chunk (invalid() checks it fails)
+  s.invalid("i02_bad_crc", "texture chunk with a wrong CRC", crc.join());
+
+  EditableStream crit = EditableStream::split(one);
+  conformance::EditableChunk quux;
+  quux.type = {'Q', 'U', 'U', 'X'};
+  quux.payload = {0};
+  crit.chunks.insert(crit.chunks.begin() + crit.find("DLTA"), quux);
+  crit.fix_unit_sizes();
+  s.invalid("i03_unknown_critical", "an unknown critical chunk inside the unit", crit.join());
+
+  EditableStream major = EditableStream::split(one);
+  major.chunks[major.find("SHDR")].payload[0] = 2;
+  s.invalid("i04_unknown_major", "stream version 2.0", major.join());
+
+  EditableStream huge = EditableStream::split(one);
+  conformance::put_u32(huge.chunks[huge.find("SHDR")].payload, 12, 100000);
+  conformance::put_u32(huge.chunks[huge.find("SHDR")].payload, 16, 100000);
+  conformance::put_u32(huge.chunks[huge.find("VIEW")].payload, 2, 100000);
+  conformance::put_u32(huge.chunks[huge.find("VIEW")].payload, 6, 100000);
+  s.invalid("i05_absurd_dimensions", "header and view claiming 100000x100000", huge.join());
+
+  EditableStream len = EditableStream::split(one);
+  auto oversize = len.join();
+  conformance::put_u32(oversize, len.offset_of(len.find("TXTR")), 0x00FFFFF0u);
+  s.invalid("i06_oversize_length", "texture chunk length far past the unit's end", oversize);
+
+  EditableStream overlap = EditableStream::split(one);
+  auto& auhd = overlap.chunks[overlap.find("AUHD")].payload;
+  overlap.fix_unit_sizes();
+  conformance::put_u64(auhd, 20, 200);  // the unit "ends" inside its texture chunk
+  s.invalid("i07_overlapping_lengths", "unit size ending inside one of its chunks", overlap.join());
+
+  auto sig = one;
+  sig[1] = 'X';
+  s.invalid("i08_bad_signature", "wrong signature", sig);
+
+  EditableStream nohdr = EditableStream::split(one);
+  nohdr.chunks.erase(nohdr.chunks.begin() + nohdr.find("SHDR"));
+  s.invalid("i09_missing_header", "access unit without a stream header", nohdr.join());
+
+  EditableStream cam = EditableStream::split(one);
+  auto& view = cam.chunks[cam.find("VIEW")].payload;
+  // O.z (bytes 2+4+4+9·8 .. ) negated: det P < 0, the image plane behind C.
+  view[10 + 11 * 8] ^= 0x80;
+  s.invalid("i10_invalid_camera", "camera with det P < 0", cam.join());
+
+  EditableStream beyond = EditableStream::split(one);
+  conformance::put_u32(beyond.chunks[beyond.find("SHDR")].payload, 12, 32);
+  s.invalid("i11_view_beyond_header", "view wider than the stream header allows", beyond.join());
+
+  EditableStream plane = EditableStream::split(one);
+  plane.chunks[plane.find("TXTR")].payload.pop_back();
+  plane.fix_unit_sizes();
+  s.invalid("i12_bad_plane_data", "texture zstd frame one byte short", plane.join());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help") {
+    std::cerr << "usage: stereocast-conformance-gen OUTDIR\n"
+                 "Writes the conformance streams, expected logs, reference decodes and\n"
+                 "manifest.json into OUTDIR (which must exist).\n";
+    return argc == 2 ? 0 : 2;
+  }
+  Suite s;
+  s.dir = argv[1];
+  make_valid(s);
+  make_invalid(s);
+  const std::string text = s.manifest.dump(2) + "\n";
+  s.save("manifest.json", std::vector<std::uint8_t>(text.begin(), text.end()));
+  std::cout << "conformance-gen: " << s.manifest.size() << " streams in " << s.dir << "\n";
+  return 0;
+}

@@ -1,0 +1,121 @@
+// The committed conformance suite (tests/conformance, spec/conformance.md): every valid
+// stream decodes to the planes whose MD5s the manifest lists and prints the expected --log;
+// every invalid stream fails with the listed error id at the listed offset. Fuzz crash
+// reproducers (tests/fuzz/regressions) read without crashing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "stereocast/bitstream.h"
+#include "stereocast/plane_digest.h"
+
+namespace stereocast {
+namespace {
+
+const std::string kSuite = STEREOCAST_CONFORMANCE_DIR;
+
+std::vector<std::uint8_t> load(const std::string& name) {
+  Result<std::vector<std::uint8_t>> b = read_file_bytes(kSuite + "/" + name);
+  EXPECT_TRUE(b.ok()) << name;
+  return b.ok() ? *b : std::vector<std::uint8_t>{};
+}
+
+nlohmann::json manifest() {
+  std::ifstream f(kSuite + "/manifest.json");
+  return nlohmann::json::parse(f);
+}
+
+// The lossy conformance bound of spec §9.3 against the reference decode.
+void expect_within_jpeg_bound(const Image& got, const std::vector<std::uint8_t>& ref) {
+  ASSERT_EQ(got.size(), ref.size());
+  double sq = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const int d = std::abs(int(got.data()[i]) - int(ref[i]));
+    worst = std::max(worst, d);
+    sq += double(d) * d;
+  }
+  EXPECT_LE(worst, 8);
+  EXPECT_LE(std::sqrt(sq / double(ref.size())), 1.0);
+}
+
+// A JPEG line's texture CRC is informative (spec §9.2): compared with it masked.
+std::string mask_jpeg_crcs(std::string log) {
+  for (std::size_t at = log.find("texture jpeg "); at != std::string::npos;
+       at = log.find("texture jpeg ", at + 1))
+    log.replace(at + 13, 8, "--------");
+  return log;
+}
+
+TEST(BitstreamConformance, ManifestCoversTheSuite) {
+  const auto m = manifest();
+  int valid = 0, invalid = 0;
+  for (const auto& e : m) (e["valid"].get<bool>() ? valid : invalid)++;
+  EXPECT_GE(valid, 9);
+  EXPECT_GE(invalid, 12);
+}
+
+TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
+  for (const auto& e : manifest()) {
+    if (!e["valid"].get<bool>()) continue;
+    const std::string file = e["file"];
+    Result<DecodedStream> s = read_stream(load(file));
+    ASSERT_TRUE(s.ok()) << file << ": " << s.status().to_string();
+    EXPECT_TRUE(s->errors.empty()) << file;
+    ASSERT_EQ(s->units.size(), e["units"].get<std::size_t>()) << file;
+    std::string log;
+    for (std::size_t u = 0; u < s->units.size(); ++u) log += unit_log_lines(s->units[u], s->unit_info[u]);
+    const auto expected_log = load(e["log"]);
+    EXPECT_EQ(mask_jpeg_crcs(log), mask_jpeg_crcs({expected_log.begin(), expected_log.end()})) << file;
+    for (const auto& p : e["planes"]) {
+      const ReferenceView& rv = s->units.at(p["unit"]).views.at(p["view"]);
+      EXPECT_EQ(md5_hex(delta_plane_bytes(rv.delta)), p["delta_md5"]) << file;
+      if (p["texture_exact"].get<bool>())
+        EXPECT_EQ(md5_hex(texture_plane_bytes(rv.texture)), p["texture_md5"]) << file;
+      else
+        expect_within_jpeg_bound(rv.texture, load(p["texture_reference"]));
+    }
+  }
+}
+
+TEST(BitstreamConformance, InvalidStreamsFailWithTheListedError) {
+  for (const auto& e : manifest()) {
+    if (e["valid"].get<bool>()) continue;
+    const std::string file = e["file"];
+    StreamReader reader;
+    reader.push(load(file));
+    reader.close();
+    std::size_t units = 0;
+    while (reader.next()) ++units;
+    ASSERT_FALSE(reader.errors().empty()) << file;
+    EXPECT_EQ(reader.errors().front().id, e["error"]) << file;
+    EXPECT_EQ(reader.errors().front().offset, e["offset"].get<std::uint64_t>()) << file;
+    EXPECT_EQ(units, e["intact_units"].get<std::size_t>()) << file;
+  }
+}
+
+TEST(BitstreamConformance, FuzzRegressionsReadWithoutCrashing) {
+  const std::filesystem::path dir = STEREOCAST_FUZZ_REGRESSIONS_DIR;
+  ReadLimits limits;
+  limits.max_width = limits.max_height = 4096;
+  int files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    if (f.path().filename() == "README.md") continue;
+    Result<std::vector<std::uint8_t>> b = read_file_bytes(f.path().string());
+    ASSERT_TRUE(b.ok());
+    Result<DecodedStream> s = read_stream(*b, limits);
+    if (s.ok()) {
+      EXPECT_FALSE(s->units.empty());
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 1);
+}
+
+}  // namespace
+}  // namespace stereocast
