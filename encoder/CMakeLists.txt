@@ -26,7 +26,7 @@ target_link_libraries(stereocast_encoder PUBLIC stereocast_common
                       PRIVATE stereocast_warnings opencv_core opencv_imgproc opencv_features2d
                               opencv_flann opencv_calib3d)
 
-if(STEREOCAST_BUILD_TOOLS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/stereocast_enc.cpp)
+if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp)
   target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings)
   target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")

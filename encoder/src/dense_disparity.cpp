@@ -32,7 +32,7 @@ namespace {
 
 // Inconsistent pixels: filled from the background side, then given the weighted median of
 // their trusted neighbours. Returns the number of pixels that were inconsistent.
-long fill_inconsistent(DisparityMap& disparity, const Image& guide, int threads) {
+long fill_inconsistent(DisparityMap& disparity, const Image& guide, int radius, int threads) {
   Mask inconsistent(disparity.width(), disparity.height());
   long count = 0;
   for (std::size_t i = 0; i < disparity.size(); ++i)
@@ -42,15 +42,20 @@ long fill_inconsistent(DisparityMap& disparity, const Image& guide, int threads)
     disparity.fill(0.0f);  // nothing consistent at all: no evidence of any depth
     return count;
   }
-  weighted_median_at(disparity, inconsistent, guide, WeightedMedianParameters{}, threads);
+  WeightedMedianParameters median;
+  median.radius = radius;
+  weighted_median_at(disparity, inconsistent, guide, median, threads);
   return count;
 }
 
-long finish_pair(PairDisparities& pair, const Image& left, const Image& right,
+// `refined`: the maps come from a coarser level, whose holes were filled already, so the
+// remaining ones are small and a small median window suffices (its cost grows with r²).
+long finish_pair(PairDisparities& pair, const Image& left, const Image& right, bool refined,
                  const DenseParameters& parameters) {
   left_right_check(pair, parameters.consistency_tolerance);
-  return fill_inconsistent(pair.left, left, parameters.threads) +
-         fill_inconsistent(pair.right, right, parameters.threads);
+  const int radius = refined ? 3 : WeightedMedianParameters{}.radius;
+  return fill_inconsistent(pair.left, left, radius, parameters.threads) +
+         fill_inconsistent(pair.right, right, radius, parameters.threads);
 }
 
 PairDisparities match_full_resolution(const Image& left, const Image& right,
@@ -99,7 +104,7 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
   } else {
     pair = match_full_resolution(left, right, range, parameters);
   }
-  const long inconsistent = finish_pair(pair, left, right, parameters);
+  const long inconsistent = finish_pair(pair, left, right, coarse_first, parameters);
   if (statistics) {
     if (coarse_first) ++statistics->levels;
     else statistics->levels = 1;

@@ -1,0 +1,280 @@
+// stereocast-enc: a stereo pair (or a single view with its δ) to a .scast stream.
+//
+// Exit codes (stable; scripts may rely on them):
+//   0  success
+//   1  usage error (bad or missing options)
+//   2  unreadable input (a file that is missing or not an image/map/rig we read)
+//   3  inconsistent input (sizes that differ, a rig that does not fit the images, a pair
+//      that is not rectified, a lone view without δ)
+//   4  too few matches (a textureless pair, or two images of different scenes)
+//   5  output failure (the stream or a --dump-* file cannot be written)
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "enc_inputs.h"
+#include "stereocast/image_io.h"
+#include "stereocast/encoder.h"
+#ifdef STEREOCAST_HAVE_BITSTREAM
+#include "stereocast/bitstream.h"
+#endif
+
+namespace {
+
+using namespace stereocast;
+using namespace stereocast::enc_tool;
+
+enum ExitCode { kOk = 0, kUsage = 1, kUnreadable = 2, kInconsistent = 3, kTooFewMatches = 4,
+                kOutputFailure = 5 };
+
+constexpr const char* kExitCodeTable =
+    "Exit codes: 0 success, 1 usage error, 2 unreadable input, 3 inconsistent input, "
+    "4 too few matches, 5 output failure.";
+
+struct ToolOptions {
+  InputSpec input;
+  std::string output, dump_delta, dump_matches, texture = "lossless", features = "sift";
+  double fps = 25;
+  int threads = 0;
+};
+
+int report(int code, const Status& status) {
+  std::fprintf(stderr, "stereocast-enc: %s\n", status.to_string().c_str());
+  return code;
+}
+
+int exit_code_of(EncodeFailure failure) {
+  switch (failure) {
+    case EncodeFailure::kTooFewMatches: return kTooFewMatches;
+    case EncodeFailure::kNone:
+    case EncodeFailure::kInconsistentInput:
+    case EncodeFailure::kUnsupported: break;
+  }
+  return kInconsistent;
+}
+
+int exit_code_of(LoadFailure failure) {
+  return failure == LoadFailure::kUnreadable ? kUnreadable : kInconsistent;
+}
+
+void add_known_map_options(CLI::App& app, const char* side, KnownMapSource& source) {
+  using Kind = KnownMapSource::Kind;
+  const std::string s = side;
+  auto* disparity = app.add_option_function<std::string>(
+      "--disparity-" + s, [&source](const std::string& p) { source = {Kind::kDisparity, p}; },
+      "classic disparity (px) of the " + s + " view for the pair (EXR, PFM, PNG, PGM)");
+  auto* depth = app.add_option_function<std::string>(
+      "--depth-" + s, [&source](const std::string& p) { source = {Kind::kDepth, p}; },
+      "depth along the optical axis of the " + s + " view");
+  auto* delta = app.add_option_function<std::string>(
+      "--delta-" + s, [&source](const std::string& p) { source = {Kind::kDelta, p}; },
+      "generalized disparity of the " + s + " view, relative to its rig camera's P");
+  disparity->excludes(depth)->excludes(delta);
+  depth->excludes(delta);
+}
+
+}  // namespace
+
+namespace {
+
+struct TextureChoice {
+  bool jpeg = false;
+  int quality = 90;
+};
+
+bool parse_texture(const std::string& text, TextureChoice& choice) {
+  if (text == "lossless") return choice = {}, true;
+  if (text.rfind("jpeg:", 0) != 0) return false;
+  try {
+    std::size_t used = 0;
+    const int quality = std::stoi(text.substr(5), &used);
+    if (used != text.size() - 5 || quality < 1 || quality > 100) return false;
+    choice = {true, quality};
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool parse_features(const std::string& text, FeatureKind& kind) {
+  if (text == "sift") kind = FeatureKind::kSift;
+  else if (text == "orb") kind = FeatureKind::kOrb;
+  else if (text == "akaze") kind = FeatureKind::kAkaze;
+  else return false;
+  return true;
+}
+
+struct RunTotals {
+  StageTimes times;
+  double coding = 0;
+  std::size_t bytes = 0;
+  int units = 0;
+};
+
+void add_times(StageTimes& total, const StageTimes& t) {
+  total.features += t.features;
+  total.matching += t.matching;
+  total.densification += t.densification;
+  total.conversion += t.conversion;
+}
+
+void report_slow_stages(int frame, const StageTimes& t) {
+  const std::pair<const char*, double> stages[] = {{"features", t.features},
+                                                   {"matching", t.matching},
+                                                   {"densification", t.densification},
+                                                   {"conversion", t.conversion}};
+  for (const auto& [name, seconds] : stages)
+    if (seconds >= 1.0) std::fprintf(stderr, "frame %d: %s %.2f s\n", frame, name, seconds);
+}
+
+int write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) return report(kOutputFailure, Status(ErrorCode::kIoError, "cannot write " + path));
+  return kOk;
+}
+
+
+// Encodes every frame and writes the outputs; returns the exit code.
+int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> left_frames = frame_paths(o.input.left);
+  if (left_frames.empty())
+    return report(kUnreadable, Status(ErrorCode::kIoError, "no frame matches " + o.input.left));
+  const int first = first_frame_number(o.input.left);
+  const bool sequence = left_frames.size() > 1 || o.input.left.find('%') != std::string::npos;
+  LoadFailure failure = LoadFailure::kNone;
+  Result<Cameras> cameras = Status(ErrorCode::kInvalidArgument, "unreachable");
+  EncoderOptions options;
+  options.features = features;
+  options.threads = o.threads;
+#ifdef STEREOCAST_HAVE_BITSTREAM
+  StreamOptions stream_options;
+  stream_options.texture = texture.jpeg ? TextureCoding::kJpeg : TextureCoding::kLossless;
+  stream_options.jpeg_quality = texture.quality;
+  StreamWriter writer(stream_options);
+#else
+  (void)texture;
+#endif
+  RunTotals totals;
+  std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
+  std::string size_text;
+  for (int index = 0; index < static_cast<int>(left_frames.size()); ++index) {
+    if (index == 0) {
+      // The cameras come from the first frame's size (or the rig).
+      Result<Image> probe = read_image(left_frames[0]);
+      if (!probe.ok()) return report(kUnreadable, probe.status());
+      cameras = load_cameras(o.input, probe->width(), probe->height(), !o.input.right.empty(),
+                             failure);
+      if (!cameras.ok()) return report(exit_code_of(failure), cameras.status());
+      if (!cameras->from_rig)
+        std::fprintf(stderr, "stereocast-enc: no rig: the pair is taken as rectified, f = image "
+                             "width, principal point at the centre, right camera 1 unit to the right\n");
+    }
+    Result<LoadedFrame> frame = load_frame(o.input, *cameras, first, index, failure);
+    if (!frame.ok()) return report(exit_code_of(failure), frame.status());
+    EncodeDiagnostics diagnostics;
+    auto views = encode_frame(frame->left, frame->right, options, &diagnostics);
+    for (const std::string& note : diagnostics.notes) std::fprintf(stderr, "%s\n", note.c_str());
+    if (!views.ok()) return report(exit_code_of(diagnostics.failure), views.status());
+    report_slow_stages(index, diagnostics.times);
+    add_times(totals.times, diagnostics.times);
+    if (diagnostics.matches.matches > 0)
+      std::fprintf(stderr, "frame %d: %d matches, %d inliers, residual %.3f px, disparity %g..%g\n",
+                   index, diagnostics.matches.matches, diagnostics.matches.inliers,
+                   diagnostics.matches.residual_px, diagnostics.matches.disparity_min,
+                   diagnostics.matches.disparity_max);
+    append_matches(matches_csv, index, diagnostics.matches);
+    if (!o.dump_delta.empty()) {
+      const Status dumped = dump_deltas(o.dump_delta, *views, sequence ? std::optional(index) : std::nullopt);
+      if (!dumped.ok()) return report(kOutputFailure, dumped);
+    }
+    size_text = std::to_string(views->front().texture.width()) + "x" +
+                std::to_string(views->front().texture.height());
+#ifdef STEREOCAST_HAVE_BITSTREAM
+    AccessUnit unit;
+    unit.index = static_cast<std::uint64_t>(index);
+    unit.timestamp = std::llround(index / o.fps * stream_options.time_base.denominator /
+                                  stream_options.time_base.numerator);
+    unit.views = std::move(views).value();
+    const auto coding_start = std::chrono::steady_clock::now();
+    const Status added = writer.add(unit);
+    totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
+    if (!added.ok()) return report(kInconsistent, added);
+#endif
+    ++totals.units;
+  }
+  if (!o.dump_matches.empty())
+    if (const int code = write_text_file(o.dump_matches, matches_csv); code != kOk) return code;
+  const int view_count = o.input.right.empty() ? 1 : 2;
+  if (!o.output.empty()) {
+#ifdef STEREOCAST_HAVE_BITSTREAM
+    const auto coding_start = std::chrono::steady_clock::now();
+    const std::vector<std::uint8_t> bytes = writer.finish();
+    totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
+    totals.bytes = bytes.size();
+    if (const Status written = write_stream_file(o.output, bytes); !written.ok())
+      return report(kOutputFailure, written);
+#else
+    return report(kOutputFailure, Status(ErrorCode::kUnsupportedFormat,
+                                         "this build has no bitstream library: use --dump-delta"));
+#endif
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("stereocast-enc: %d unit(s), %d view(s) %s, %zu bytes, %.2f s (features %.2f, "
+              "matching %.2f, densification %.2f, conversion %.2f, coding %.2f)\n",
+              totals.units, view_count, size_text.c_str(), totals.bytes, seconds,
+              totals.times.features, totals.times.matching, totals.times.densification,
+              totals.times.conversion, totals.coding);
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stereocast-enc: a stereo pair (or one view with its δ) to a .scast stream"};
+  app.footer(kExitCodeTable);
+  app.set_version_flag("--version", std::string("stereocast-enc ") + STEREOCAST_VERSION);
+  ToolOptions o;
+  app.add_option("--left", o.input.left, "left image, or a numbered sequence (left_%04d.png)")
+      ->required();
+  app.add_option("--right", o.input.right, "right image or sequence (absent: a single view)");
+  app.add_option("--rig", o.input.rig, "rig file (spec/rig.md): cameras 0 and 1 for left, right");
+  add_known_map_options(app, "left", o.input.known_left);
+  add_known_map_options(app, "right", o.input.known_right);
+  app.add_option("--disparity-scale", o.input.disparity_scale,
+                 "disparity = file value / S (Middlebury 8-bit maps: 4)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--disparity-unknown", o.input.disparity_unknown,
+                 "file value meaning unknown disparity (default 0)");
+  app.add_option("-o,--output", o.output, "output stream (.scast; '-' = standard output)");
+  app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
+  app.add_option("--features", o.features, "sift | orb | akaze");
+  app.add_option("--fps", o.fps, "frame rate of sequences")->check(CLI::PositiveNumber);
+  app.add_option("--dump-delta", o.dump_delta, "write DIR/<camera name>.exr (channel 'delta')");
+  app.add_option("--dump-matches", o.dump_matches,
+                 "write the inlier matches as CSV: frame,left_x,left_y,right_x,right_y");
+  app.add_option("--threads", o.threads, "worker threads (0 = all); output identical for any N")
+      ->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+  TextureChoice texture;
+  FeatureKind features = FeatureKind::kSift;
+  if (!parse_texture(o.texture, texture) || !parse_features(o.features, features))
+    return report(kUsage, Status(ErrorCode::kInvalidArgument,
+                                 "--texture takes lossless or jpeg:1..100, --features "
+                                 "sift, orb or akaze"));
+  if (o.output.empty() && o.dump_delta.empty())
+    return report(kUsage, Status(ErrorCode::kInvalidArgument, "give -o FILE (or --dump-delta DIR)"));
+  return run(o, texture, features);
+}
