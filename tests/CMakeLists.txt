@@ -40,3 +40,9 @@ stereocast_test(test_encoder unit/test_encoder_sgm.cpp unit/test_encoder_pipelin
 target_link_libraries(test_encoder PRIVATE stereocast_encoder stereocast_synth)
 
 add_subdirectory(eval)
+
+# The command-line chain end to end (needs the tools).
+if(STEREOCAST_BUILD_TOOLS)
+  add_test(NAME cli.pipeline
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# The command-line chain as a user runs it: render a pair, encode it, inspect and decode the
+# stream for cameras and for a tracked viewer; then the errors a user meets. Run by ctest.
+# Usage: pipeline.sh BUILD_DIR SOURCE_DIR
+set -u
+build=$1
+source=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+check() {  # check DESCRIPTION EXPECTED_EXIT COMMAND...
+  local what=$1 expected=$2
+  shift 2
+  "$@" > "$work/out.txt" 2> "$work/err.txt"
+  local got=$?
+  if [ "$got" -ne "$expected" ]; then
+    echo "FAIL: $what: exit $got, expected $expected"; cat "$work/err.txt"; failures=$((failures + 1))
+  else
+    echo "ok: $what"; passes=$((passes + 1))
+  fi
+}
+exists() {  # exists DESCRIPTION FILE
+  if [ -s "$2" ]; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAIL: $1: $2 missing"; failures=$((failures + 1)); fi
+}
+
+synth=$build/samples/stereocast-synth
+enc=$build/encoder/stereocast-enc
+inspect=$build/bitstream/tools/stereocast-inspect
+dec=$build/decoder/stereocast-dec
+
+check "render a pair" 0 "$synth" pair --scene slanted --size 160x120 -o "$work/pair"
+check "encode it with its exact δ" 0 "$enc" --left "$work/pair/left.png" --right "$work/pair/right.png" \
+  --rig "$work/pair/rig.json" --delta-left "$work/pair/left_delta.exr" \
+  --delta-right "$work/pair/right_delta.exr" -o "$work/s.scast"
+check "inspect --check accepts the stream" 0 "$inspect" --check "$work/s.scast"
+
+cat > "$work/cams.json" <<'JSON'
+{"cameras": [{"name": "middle", "width": 160, "height": 120,
+  "K": [[160, 0, 79.5], [0, 160, 59.5], [0, 0, 1]], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+  "C": [0.5, 0, 0]}]}
+JSON
+check "decode for a camera file" 0 "$dec" "$work/s.scast" --cameras "$work/cams.json" -o "$work/cams" \
+  --delta "$work/cams/delta" --holes "$work/cams/holes"
+exists "the camera's image" "$work/cams/middle.png"
+exists "the camera's δ'" "$work/cams/delta/middle.exr"
+exists "the camera's holes" "$work/cams/holes/middle.png"
+
+head -4 "$source/samples/tracks/sway.csv" > "$work/track.csv"
+check "decode for a head track, top-bottom" 0 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
+  --layout top-bottom -o "$work/tb"
+exists "a top-bottom frame" "$work/tb/000002.png"
+check "decode for a head track, separate, 2 threads" 0 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
+  --threads 2 -o "$work/sep2"
+check "decode for a head track, separate, 1 thread" 0 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
+  --threads 1 -o "$work/sep1"
+if cmp -s "$work/sep1/000001_left.png" "$work/sep2/000001_left.png"; then
+  echo "ok: output identical for 1 and 2 threads"; passes=$((passes + 1))
+else
+  echo "FAIL: output differs between 1 and 2 threads"; failures=$((failures + 1))
+fi
+
+# What users get wrong.
+check "a missing stream" 2 "$dec" "$work/none.scast" --cameras "$work/cams.json" -o "$work/x"
+head -c 100 "$work/s.scast" > "$work/cut.scast"
+check "a truncated stream" 2 "$dec" "$work/cut.scast" --cameras "$work/cams.json" -o "$work/x"
+check "inspect --check refuses it" 1 "$inspect" --check "$work/cut.scast"
+printf 'X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0.7,0,0,0,0,0\n' > "$work/behind.csv"
+check "an eye behind the screen" 4 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/behind.csv" -o "$work/behind"
+exists "the valid sample is still rendered" "$work/behind/000000_left.png"
+printf '0,0,0,0.6,1,0,0,0\n0.1,0,0,x,1,0,0,0\n' > "$work/bad.csv"
+check "a malformed track line" 2 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/bad.csv" -o "$work/bad"
+grep -q "bad.csv:2" "$work/err.txt" && { echo "ok: the error names the line"; passes=$((passes + 1)); } || { echo "FAIL: no line number"; failures=$((failures + 1)); }
+check "neither --cameras nor --display" 1 "$dec" "$work/s.scast" -o "$work/x"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
