@@ -24,6 +24,8 @@ endif()
 if(STEREOCAST_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
+  # The chunk CRC would stop almost every mutation at the first chunk: fuzz builds skip it.
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -53,7 +53,13 @@ struct RawChunk {
   std::span<const std::uint8_t> payload;
   std::uint32_t stored_crc = 0;
   std::size_t end() const { return offset + kChunkOverhead + payload.size(); }
-  bool crc_ok() const { return chunk_crc(type, payload) == stored_crc; }
+  bool crc_ok() const {
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+    return true;  // fuzz builds only: let mutated payloads reach the parsers behind the CRC
+#else
+    return chunk_crc(type, payload) == stored_crc;
+#endif
+  }
 };
 
 }  // namespace stereocast::bitstream_internal
