@@ -14,7 +14,7 @@ option(STEREOCAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanit
 option(STEREOCAST_BUILD_TESTS "Build the unit tests" ON)
 option(STEREOCAST_BUILD_TOOLS "Build the command-line programs" ON)
 option(STEREOCAST_FUZZ "Build the libFuzzer targets (clang; sanitizes the whole build)" OFF)
-option(STEREOCAST_BUILD_BITSTREAM_BENCH "Build the bitstream benchmark (Google Benchmark)" ON)
+option(STEREOCAST_BUILD_BENCHMARKS "Build the benchmarks in tests/bench (Google Benchmark)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -62,6 +62,43 @@ endif()
 if(STEREOCAST_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(STEREOCAST_BUILD_BITSTREAM_BENCH)
-  add_subdirectory(tests/bench/bitstream)
+
+# ---- Installation: headers, libraries, tools, and the CMake package find_package(stereocast).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+foreach(part common bitstream encoder decoder)
+  set_target_properties(stereocast_${part} PROPERTIES EXPORT_NAME ${part})
+  install(DIRECTORY ${part}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+# stereocast_warnings only carries compile options; static libraries name it as a link-only
+# dependency, so it is exported too (its options do not reach consumers).
+install(TARGETS stereocast_common stereocast_bitstream stereocast_encoder stereocast_decoder
+                stereocast_warnings
+        EXPORT stereocastTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(STEREOCAST_BUILD_TOOLS)
+  install(TARGETS stereocast-enc stereocast-dec stereocast-inspect stereocast-synth
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+install(EXPORT stereocastTargets NAMESPACE stereocast::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stereocast)
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/stereocastConfig.cmake CONTENT [[
+# stereocast's CMake package: targets stereocast::common, ::bitstream, ::encoder, ::decoder.
+include(CMakeFindDependencyMacro)
+find_dependency(Threads)
+find_dependency(OpenImageIO)
+find_dependency(nlohmann_json)
+find_dependency(ZLIB)
+find_dependency(JPEG)
+find_dependency(OpenCV COMPONENTS core imgproc features2d flann calib3d)
+find_dependency(PkgConfig)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+include("${CMAKE_CURRENT_LIST_DIR}/stereocastTargets.cmake")
+]] @ONLY)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/stereocastConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/stereocastConfig.cmake
+              ${PROJECT_BINARY_DIR}/stereocastConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stereocast)

@@ -14,3 +14,9 @@ if(STEREOCAST_BUILD_TOOLS)
                         stereocast_warnings nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-synth PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 endif()
+
+# The README's library example, built with the project (and against the installed package by
+# tests/consumer).
+add_executable(library_example library_example.cpp)
+target_link_libraries(library_example PRIVATE stereocast_encoder stereocast_bitstream
+                      stereocast_decoder stereocast_warnings)

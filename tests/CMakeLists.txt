@@ -46,3 +46,13 @@ if(STEREOCAST_BUILD_TOOLS)
   add_test(NAME cli.pipeline
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
+
+# The rendering conformance point of the bitstream suite (spec/conformance.md).
+stereocast_test(test_bitstream_render unit/test_bitstream_render_conformance.cpp)
+target_link_libraries(test_bitstream_render PRIVATE stereocast_bitstream stereocast_decoder)
+target_include_directories(test_bitstream_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/conformance)
+target_compile_definitions(test_bitstream_render PRIVATE
+  STEREOCAST_CONFORMANCE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance")
+add_executable(stereocast-conformance-render conformance/render_refs.cpp)
+target_link_libraries(stereocast-conformance-render PRIVATE stereocast_bitstream stereocast_decoder
+                      stereocast_warnings)
