@@ -47,17 +47,28 @@ void reconstruct_planes(T* s, std::size_t stride, std::size_t w, std::size_t h, 
       q[x] = static_cast<T>(q[x] + q[x - 1]);
     }
   for (std::size_t y = 1; y < h; ++y) {
+    T* row[N];
+    const T* above[N];
+    // a = the sample just reconstructed (left), c = above-left: kept in registers, so the
+    // dependency chain from one sample to the next is add + predict, not a store and reload.
+    T a[N], c[N];
     for (int k = 0; k < N; ++k) {
-      T* row = s + k * stride + y * w;
-      row[0] = static_cast<T>(row[0] + row[-static_cast<std::ptrdiff_t>(w)]);
+      row[k] = s + k * stride + y * w;
+      above[k] = row[k] - w;
+      a[k] = row[k][0] = static_cast<T>(row[k][0] + above[k][0]);
+      c[k] = above[k][0];
     }
-    for (std::size_t x = 1; x < w; ++x)
-      for (int k = 0; k < N; ++k) {
-        T* row = s + k * stride + y * w;
-        const T* above = row - w;
-        const T pred = p == Predictor::kLeft ? row[x - 1] : med<T>(row[x - 1], above[x], above[x - 1]);
-        row[x] = static_cast<T>(row[x] + pred);
-      }
+    if (p == Predictor::kLeft) {
+      for (std::size_t x = 1; x < w; ++x)
+        for (int k = 0; k < N; ++k) a[k] = row[k][x] = static_cast<T>(row[k][x] + a[k]);
+    } else {
+      for (std::size_t x = 1; x < w; ++x)
+        for (int k = 0; k < N; ++k) {
+          const T b = above[k][x];
+          a[k] = row[k][x] = static_cast<T>(row[k][x] + med<T>(a[k], b, c[k]));
+          c[k] = b;
+        }
+    }
   }
 }
 
