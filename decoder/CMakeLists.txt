@@ -31,4 +31,15 @@ if(STEREOCAST_BUILD_TOOLS)
   target_link_libraries(stereocast-dec PRIVATE stereocast_decoder stereocast_bitstream
                         stereocast_warnings Threads::Threads)
   target_compile_definitions(stereocast-dec PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+
+  # The interactive viewer, where SDL2 is installed.
+  find_package(SDL2 QUIET)
+  if(SDL2_FOUND)
+    add_executable(stereocast-view tools/stereocast_view.cpp tools/overlay_text.cpp)
+    target_link_libraries(stereocast-view PRIVATE stereocast_decoder stereocast_bitstream
+                          stereocast_warnings SDL2::SDL2)
+    target_compile_definitions(stereocast-view PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+  else()
+    message(STATUS "SDL2 not found: stereocast-view is not built")
+  endif()
 endif()

@@ -194,6 +194,24 @@ Result<Pose> pose_from_quaternion(const Vec3& position, double qw, double qx, do
   return Pose{R, position};
 }
 
+Result<Display> centred_display(double width_m, double height_m, int width_px, int height_px,
+                                double nominal_distance_m) {
+  Screen screen;
+  screen.width_m = width_m;
+  screen.height_m = height_m;
+  screen.width_px = width_px;
+  screen.height_px = height_px;
+  screen.right = {1, 0, 0};
+  screen.down = {0, -1, 0};
+  if (width_px > 0 && height_px > 0) {
+    const Vec3 u = screen.right * (width_m / width_px), v = screen.down * (height_m / height_px);
+    screen.origin = -(u * ((width_px - 1) / 2.0) + v * ((height_px - 1) / 2.0));
+  }
+  Viewer viewer;
+  viewer.nominal_distance_m = nominal_distance_m;
+  return Display::create(screen, viewer);
+}
+
 EyePair eyes_for_pose(const Display& display, const Pose& pose) {
   const Viewer& viewer = display.viewer();
   const Vec3 midpoint = pose.p + pose.R * viewer.receiver_to_eyes_m;

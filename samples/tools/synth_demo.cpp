@@ -25,23 +25,8 @@ struct DemoOptions {
   std::string output;
 };
 
-// A 24-inch 16:9 desktop monitor, shown at a preview resolution, viewed from 0.6 m. Tracker
-// frame: y up, the screen's centre at the origin, the viewer on the +z side.
-Result<Display> desktop_display() {
-  Screen screen;
-  screen.width_px = 640;
-  screen.height_px = 360;
-  screen.width_m = 0.531;
-  screen.height_m = 0.299;
-  screen.right = {1, 0, 0};
-  screen.down = {0, -1, 0};
-  const Vec3 u = screen.right * (screen.width_m / screen.width_px);
-  const Vec3 v = screen.down * (screen.height_m / screen.height_px);
-  screen.origin = -(u * ((screen.width_px - 1) / 2.0) + v * ((screen.height_px - 1) / 2.0));
-  Viewer viewer;
-  viewer.nominal_distance_m = 0.6;
-  return Display::create(screen, viewer);
-}
+// A 24-inch 16:9 desktop monitor, shown at a preview resolution, viewed from 0.6 m.
+Result<Display> desktop_display() { return centred_display(0.531, 0.299, 640, 360, 0.6); }
 
 std::string frame_path(const std::string& dir, int frame, const char* suffix) {
   char name[64];

@@ -47,21 +47,8 @@ struct StereoQuality {
   double whole = 99, interior = 99;  // the worse eye's PSNR: whole image, resolved pixels only
 };
 
-Display desktop_display() {
-  Screen screen;
-  screen.width_px = 480;
-  screen.height_px = 270;
-  screen.width_m = 0.531;
-  screen.height_m = 0.299;
-  screen.right = {1, 0, 0};
-  screen.down = {0, -1, 0};
-  const Vec3 u = screen.right * (screen.width_m / screen.width_px);
-  const Vec3 v = screen.down * (screen.height_m / screen.height_px);
-  screen.origin = -(u * ((screen.width_px - 1) / 2.0) + v * ((screen.height_px - 1) / 2.0));
-  Viewer viewer;
-  viewer.nominal_distance_m = 0.6;
-  return Display::create(screen, viewer).value();
-}
+// A 24-inch desktop monitor at a reduced resolution, viewed from 0.6 m.
+Display desktop_display() { return centred_display(0.531, 0.299, 480, 270, 0.6).value(); }
 
 struct Setup {
   synth::Scene scene;

@@ -56,6 +56,11 @@ class Display {
   Viewer viewer_;
 };
 
+// A screen centred on the tracker origin in the frame the sample files use: x right, y up,
+// the viewer on the +z side (n̂ = −z), with a default viewer at `nominal_distance_m`.
+Result<Display> centred_display(double width_m, double height_m, int width_px, int height_px,
+                                double nominal_distance_m);
+
 // A tracker sample: the receiver's pose M = [R | p] (receiver -> tracker).
 struct Pose {
   Mat3 R = Mat3::identity();

@@ -1,0 +1,233 @@
+// stereocast-view: an interactive receiver. A simulated head moves in front of the virtual
+// screen (mouse, arrow keys; W/S toward and away), both eyes are synthesised live from the
+// stream and shown as an anaglyph, side by side or top-bottom, with the frame time on screen.
+//
+// Keys: arrows move the head 1 cm, W/S toward/away 1 cm, L next layout, R reset, Q/Esc quit.
+#include <SDL2/SDL.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "overlay_text.h"
+#include "stereocast/bitstream.h"
+#include "stereocast/composite.h"
+#include "stereocast/display_file.h"
+#include "stereocast/head_track.h"
+#include "stereocast/stereo_layout.h"
+#include "stereocast/unit_references.h"
+
+#ifndef STEREOCAST_VERSION
+#define STEREOCAST_VERSION "unknown"
+#endif
+
+namespace stereocast::view {
+namespace {
+
+struct Options {
+  std::string input, display, track, layout = "anaglyph";
+  double fps = 30;
+  long frames = 0;  // quit after this many frames (0: run until closed)
+};
+
+// The simulated head: an offset from the nominal eye in screen axes (right, up, toward).
+struct HeadOffset {
+  double right = 0, up = 0, toward = 0;
+};
+
+struct Viewer {
+  DisplaySetup setup;
+  Placement placement;
+  UnitReferences references;
+  std::optional<HeadTrack> track;
+  StereoLayout layout = StereoLayout::kAnaglyph;
+  HeadOffset head;
+  WarpedImage eye;
+  SynthesisScratch scratch;
+  Image left;
+};
+
+Result<Viewer> load(const Options& o) {
+  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
+  if (!bytes.ok()) return bytes.status();
+  Result<DecodedStream> stream = read_stream(*bytes);
+  if (!stream.ok()) return Status(stream.status().code(), o.input + ": " + stream.status().message());
+  for (const StreamError& e : stream->errors)
+    std::cerr << "stereocast-view: " << o.input << ": " << e.id << " at byte " << e.offset << " (skipped)\n";
+  Result<UnitReferences> refs = prepare_references(std::move(stream->units.front()));
+  if (!refs.ok()) return refs.status();
+  Result<DisplaySetup> setup = o.display.empty()
+                                   ? Result<DisplaySetup>(DisplaySetup{centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
+                                   : read_display_file(o.display);
+  if (!setup.ok()) return setup.status();
+  Viewer v{*setup, Placement{}, std::move(*refs), std::nullopt, *parse_stereo_layout(o.layout), {}, {}, {}, {}};
+  if (v.setup.placement) v.placement = *v.setup.placement;
+  else if (v.references.placement) v.placement = *v.references.placement;
+  else {
+    const Reference& r0 = v.references.references.front();
+    Result<Placement> p = default_placement(v.setup.display, r0.view(), r0.delta());
+    if (!p.ok()) return p.status();
+    v.placement = *p;
+  }
+  if (!o.track.empty()) {
+    TrackReadOptions t;
+    t.trace_origin = v.setup.display.nominal_eye();
+    t.frame_rate = o.fps;
+    Result<HeadTrack> track = read_head_track(o.track, t);
+    if (!track.ok()) return track.status();
+    v.track = *track;
+  }
+  return v;
+}
+
+Pose head_pose(const Viewer& v, double seconds) {
+  if (v.track) {  // replay, looping
+    const std::vector<TrackSample>& s = v.track->samples;
+    const double span = s.back().t - s.front().t;
+    const double t = span > 0 ? s.front().t + std::fmod(seconds, span) : s.front().t;
+    std::size_t i = 0;
+    while (i + 1 < s.size() && s[i + 1].t <= t) ++i;
+    return s[i].pose;
+  }
+  const Display& d = v.setup.display;
+  Pose pose;
+  pose.p = d.nominal_eye() + d.screen().right * v.head.right - d.screen().down * v.head.up +
+           d.normal() * v.head.toward;
+  return pose;
+}
+
+// Both eyes for the current head, composed in the current layout; "eye behind the screen"
+// leaves the previous frame (and says so on screen).
+Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
+  const EyePair eyes = eyes_for_pose(v.setup.display, head_pose(v, seconds));
+  std::vector<const Reference*> refs;
+  for (const Reference& r : v.references.references) refs.push_back(&r);
+  Image frame;
+  eye_ok = true;
+  for (int e = 0; e < 2; ++e) {
+    const Result<View> tracker_view = v.setup.display.eye_view(e == 0 ? eyes.left : eyes.right);
+    if (!tracker_view.ok()) {
+      eye_ok = false;
+      break;
+    }
+    synthesize_view(refs, v.placement.view_to_scene(*tracker_view), WarpOptions{}, v.eye, v.scratch);
+    if (e == 0) v.left = v.eye.colour;
+  }
+  if (!eye_ok) return {};
+  frame = v.layout == StereoLayout::kSeparate ? v.left : compose_stereo(v.left, v.eye.colour, v.layout);
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1f MS %s", last_ms, std::string(stereo_layout_name(v.layout)).c_str());
+  draw_text(frame, 8, 8, text, 3);
+  return frame;
+}
+
+void handle_key(Viewer& v, SDL_Keycode key, bool& quit) {
+  constexpr double kStep = 0.01;
+  switch (key) {
+    case SDLK_LEFT: v.head.right -= kStep; break;
+    case SDLK_RIGHT: v.head.right += kStep; break;
+    case SDLK_UP: v.head.up += kStep; break;
+    case SDLK_DOWN: v.head.up -= kStep; break;
+    case SDLK_w: v.head.toward += kStep; break;
+    case SDLK_s: v.head.toward -= kStep; break;
+    case SDLK_r: v.head = {}; break;
+    case SDLK_l:
+      v.layout = v.layout == StereoLayout::kAnaglyph    ? StereoLayout::kSideBySide
+                 : v.layout == StereoLayout::kSideBySide ? StereoLayout::kTopBottom
+                                                          : StereoLayout::kAnaglyph;
+      break;
+    case SDLK_q:
+    case SDLK_ESCAPE: quit = true; break;
+    default: break;
+  }
+}
+
+// The head follows the mouse across the window: ±15 cm sideways, ±10 cm up and down.
+void handle_mouse(Viewer& v, int x, int y, int width, int height) {
+  v.head.right = (double(x) / width - 0.5) * 0.3;
+  v.head.up = -(double(y) / height - 0.5) * 0.2;
+}
+
+int run(const Options& o) {
+  Result<Viewer> loaded = load(o);
+  if (!loaded.ok()) {
+    std::cerr << "stereocast-view: " << loaded.status().to_string() << '\n';
+    return 2;
+  }
+  Viewer& v = *loaded;
+  if (SDL_Init(SDL_INIT_VIDEO) != 0) {
+    std::cerr << "stereocast-view: cannot open a window: " << SDL_GetError() << '\n';
+    return 3;
+  }
+  const int W = v.setup.display.screen().width_px, H = v.setup.display.screen().height_px;
+  SDL_Window* window = SDL_CreateWindow("stereocast-view", SDL_WINDOWPOS_CENTERED,
+                                        SDL_WINDOWPOS_CENTERED, W, H, 0);
+  SDL_Renderer* renderer = window ? SDL_CreateRenderer(window, -1, 0) : nullptr;
+  if (window && !renderer) renderer = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
+  if (!renderer) {
+    std::cerr << "stereocast-view: cannot open a window: " << SDL_GetError() << '\n';
+    return 3;
+  }
+  SDL_Texture* texture = nullptr;
+  int texture_w = 0, texture_h = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double last_ms = 0;
+  bool quit = false;
+  for (long frame = 0; !quit && (o.frames == 0 || frame < o.frames); ++frame) {
+    SDL_Event event;
+    while (SDL_PollEvent(&event)) {
+      if (event.type == SDL_QUIT) quit = true;
+      if (event.type == SDL_KEYDOWN) handle_key(v, event.key.keysym.sym, quit);
+      if (event.type == SDL_MOUSEMOTION && !v.track) handle_mouse(v, event.motion.x, event.motion.y, W, H);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    bool eye_ok = true;
+    const Image image = render_frame(v, std::chrono::duration<double>(t0 - start).count(), last_ms, eye_ok);
+    last_ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!eye_ok) continue;  // an eye on or behind the screen: keep the last frame
+    if (!texture || texture_w != image.width() || texture_h != image.height()) {
+      if (texture) SDL_DestroyTexture(texture);
+      texture = SDL_CreateTexture(renderer, SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING,
+                                  image.width(), image.height());
+      texture_w = image.width();
+      texture_h = image.height();
+    }
+    SDL_UpdateTexture(texture, nullptr, image.data(), image.width() * 3);
+    SDL_RenderClear(renderer);
+    SDL_RenderCopy(renderer, texture, nullptr, nullptr);  // side-by-side / top-bottom: scaled to fit
+    SDL_RenderPresent(renderer);
+  }
+  if (texture) SDL_DestroyTexture(texture);
+  SDL_DestroyRenderer(renderer);
+  SDL_DestroyWindow(window);
+  SDL_Quit();
+  return 0;
+}
+
+}  // namespace
+}  // namespace stereocast::view
+
+int main(int argc, char** argv) {
+  stereocast::view::Options o;
+  CLI::App app{"stereocast-view: look at a stream with a simulated, or replayed, head"};
+  app.set_version_flag("--version", std::string("stereocast-view ") + STEREOCAST_VERSION);
+  app.add_option("input", o.input, "Stream (.scast), '-' for standard input")->required();
+  app.add_option("--display", o.display, "Display file (default: a 24\" monitor at 960x540, 0.6 m)");
+  app.add_option("--layout", o.layout, "Start layout (L switches)")
+      ->check(CLI::IsMember({"anaglyph", "side-by-side", "top-bottom"}))
+      ->capture_default_str();
+  app.add_option("--track", o.track, "Replay this head track (looping) instead of the mouse");
+  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->capture_default_str();
+  app.add_option("--frames", o.frames, "Quit after this many frames (0: when closed)");
+  app.footer(
+      "Mouse: the head follows it across the window. Arrows: 1 cm steps; W/S: toward/away;\n"
+      "L: next layout; R: reset; Q or Esc: quit.\n"
+      "Example: stereocast-view out/demo/boxes.scast --layout side-by-side");
+  CLI11_PARSE(app, argc, argv);
+  return stereocast::view::run(o);
+}
