@@ -28,9 +28,11 @@ target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder ste
                       stereocast_warnings)
 
 stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp
-                unit/test_bitstream_conformance.cpp)
+                unit/test_bitstream_conformance.cpp unit/test_bitstream_prediction.cpp)
 target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene
                       nlohmann_json::nlohmann_json)
+# The predictors' plain definition is tested against their fast reconstruction (internal).
+target_include_directories(test_bitstream PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)
 target_compile_definitions(test_bitstream PRIVATE
   STEREOCAST_CONFORMANCE_DIR="${PROJECT_SOURCE_DIR}/tests/conformance"
   STEREOCAST_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/regressions")
