@@ -15,13 +15,23 @@ add_library(stereocast_decoder
   src/warp.cpp
   src/warp_points.cpp
   src/warp_facets.cpp
-  src/warp_reference.cpp)
+  src/warp_reference.cpp
+  src/warp_points_fast.cpp
+  src/warp_facets_fast.cpp
+  src/warp_image_fast.cpp)
 add_library(stereocast::decoder ALIAS stereocast_decoder)
 target_include_directories(stereocast_decoder PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bitstream
                       PRIVATE stereocast_warnings
                       nlohmann_json::nlohmann_json)
+# The fast kernels' row loops vectorise only when the compiler may evaluate both sides of a
+# select (-fno-trapping-math); -ffp-contract=off keeps every value of the plain kernels and
+# their fast twins bit-identical (no multiply-add fused in one and not in the other, whatever
+# the target CPU flags). Neither changes what the code computes.
+set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
+                            src/warp_facets_fast.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 if(STEREOCAST_FAST_PATHS)
   target_compile_definitions(stereocast_decoder PRIVATE STEREOCAST_FAST_PATHS=1)
 endif()

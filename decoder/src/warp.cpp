@@ -2,6 +2,7 @@
 
 #include "stereocast/warp.h"
 #include "warp_kernels.h"
+#include "warp_rows_fast.h"
 
 namespace stereocast {
 
@@ -54,24 +55,55 @@ double WarpedImage::hole_fraction() const {
   return static_cast<double>(count) / static_cast<double>(holes.size());
 }
 
-void warp_into(const Reference& reference, const View& desired, const WarpOptions& options,
-               WarpedImage& out) {
-  out.reset(desired.width(), desired.height());
+namespace detail {
+
+const WarpKernels& plain_warp_kernels() {
+  static const WarpKernels kernels{
+      "plain", [](WarpedImage& out, int width, int height) { out.reset(width, height); },
+      [](WarpedImage&) {}, plain::paint_points, plain::paint_splats, plain::paint_facets};
+  return kernels;
+}
+
+const WarpKernels& fast_warp_kernels() {
+  static const WarpKernels kernels{"fast", fast::prepare_holes_only, fast::clear_uncovered,
+                                   fast::paint_points, fast::paint_splats, fast::paint_facets};
+  return kernels;
+}
+
+const WarpKernels& active_warp_kernels() {
+#if defined(STEREOCAST_FAST_PATHS) && STEREOCAST_FAST_PATHS
+  return fast_warp_kernels();
+#else
+  return plain_warp_kernels();
+#endif
+}
+
+void warp_with(const WarpKernels& kernels, const Reference& reference, const View& desired,
+               const WarpOptions& options, WarpedImage& out) {
+  kernels.prepare(out, desired.width(), desired.height());
   const WarpPlan plan = WarpPlan::create(reference.view(), desired);
   const int w = reference.view().width(), h = reference.view().height();
   switch (options.reconstruction) {
     case Reconstruction::kPoints:
-      detail::paint_points(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), out);
+      kernels.points(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), out);
       break;
     case Reconstruction::kSplats:
-      detail::paint_splats(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h),
-                           options, out);
+      kernels.splats(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), options,
+                     out);
       break;
     case Reconstruction::kFacets:
-      detail::paint_facets(reference, plan, OcclusionOrder::for_facets(plan.epipole, w, h),
-                           options, out);
+      kernels.facets(reference, plan, OcclusionOrder::for_facets(plan.epipole, w, h), options,
+                     out);
       break;
   }
+  kernels.finish(out);
+}
+
+}  // namespace detail
+
+void warp_into(const Reference& reference, const View& desired, const WarpOptions& options,
+               WarpedImage& out) {
+  detail::warp_with(detail::active_warp_kernels(), reference, desired, options, out);
 }
 
 WarpedImage warp(const Reference& reference, const View& desired, const WarpOptions& options) {

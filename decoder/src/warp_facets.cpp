@@ -8,7 +8,7 @@
 
 #include "warp_kernels.h"
 
-namespace stereocast::detail {
+namespace stereocast::detail::plain {
 namespace {
 
 struct MeshVertex {
@@ -184,4 +184,4 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                           left_empty, out);
 }
 
-}  // namespace stereocast::detail
+}  // namespace stereocast::detail::plain

@@ -1,8 +1,14 @@
-// The reconstruction kernels behind warp_into(); internal to the decoder.
+// The reconstruction kernels behind warp_into(); internal to the decoder (tests and
+// benchmarks reach them through the decoder's private include directory).
 //
-// Each paints `out` (already reset to the desired size, all holes) in `order`. The warp of a
-// sample is x̄' = A·x̄ + δ·e; along a row, A·x̄ = (A·(0, y, 1)) + x·A₀, computed from the
-// column index rather than by repeated addition so that every sample is independent (no
+// Every kernel exists twice: a plain version that is the definition (warp_points.cpp,
+// warp_facets.cpp), and a fast twin (warp_*_fast.cpp) that tests/unit/test_warp_fast*.cpp
+// checks against it: point and Jacobian splats bit-identical, facets within the tolerance
+// stated there. A table of the three picks one set, as dav1d picks its DSP functions.
+//
+// Each kernel paints `out`, already reset to the desired size (all holes), in `order`. The
+// warp of a sample is x̄' = A·x̄ + δ·e; along a row, A·x̄ = (A·(0, y, 1)) + x·A₀, computed from
+// the column index rather than by repeated addition so that every sample is independent (no
 // drift, no loop-carried dependency) at the same cost of one multiply-add per component.
 #pragma once
 
@@ -10,6 +16,32 @@
 
 namespace stereocast::detail {
 
+struct WarpKernels {
+  const char* name;
+  // Sizes `out` to width x height with every pixel a hole before the painting, and
+  // completes it after; together the same as WarpedImage::reset() before the painting.
+  void (*prepare)(WarpedImage& out, int width, int height);
+  void (*finish)(WarpedImage& out);
+  void (*points)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                 WarpedImage& out);
+  void (*splats)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                 const WarpOptions& options, WarpedImage& out);
+  // `order` is the facet order; the kernel derives the pixel order for its point pass.
+  void (*facets)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                 const WarpOptions& options, WarpedImage& out);
+};
+
+const WarpKernels& plain_warp_kernels();
+const WarpKernels& fast_warp_kernels();
+// The fast set, or the plain one when the build turned the fast paths off
+// (STEREOCAST_FAST_PATHS=OFF).
+const WarpKernels& active_warp_kernels();
+
+// warp_into() with a chosen kernel set.
+void warp_with(const WarpKernels& kernels, const Reference& reference, const View& desired,
+               const WarpOptions& options, WarpedImage& out);
+
+namespace plain {
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out);
 // paint_points restricted to the desired pixels where `allowed` is 1.
@@ -19,6 +51,16 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   const WarpOptions& options, WarpedImage& out);
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
+}  // namespace plain
+
+namespace fast {
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out);
+void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out);
+void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out);
+}  // namespace fast
 
 // Writes one desired pixel: colour from `rgb`, δ', and marks it covered.
 inline void paint_pixel(WarpedImage& out, int px, int py, const std::uint8_t* rgb,

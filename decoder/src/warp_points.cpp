@@ -4,7 +4,7 @@
 
 #include "warp_kernels.h"
 
-namespace stereocast::detail {
+namespace stereocast::detail::plain {
 namespace {
 
 // The warped position of one reference sample in the desired image.
@@ -115,4 +115,4 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   }
 }
 
-}  // namespace stereocast::detail
+}  // namespace stereocast::detail::plain

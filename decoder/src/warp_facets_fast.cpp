@@ -1,0 +1,345 @@
+// Facet reconstruction, the fast twin of warp_facets.cpp (bit-identical output).
+//
+// What it does differently, none of which changes a painted value:
+//  - each reference row is warped once into structure-of-arrays buffers by a branch-free,
+//    vectorisable loop, which also keeps every vertex's pixel-centre bounds (ceil/floor of
+//    u and v) as integers and its point-sample target for the final point pass;
+//  - a cell whose four corners bound no pixel centre is skipped before any triangle test;
+//  - a drawn triangle's three edges are put in canonical order once, not per pixel;
+//  - the point pass into what the mesh left empty reuses the stored targets instead of
+//    warping every sample again, and looks only at targets that are holes.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "warp_rows_fast.h"
+
+namespace stereocast::detail::fast {
+namespace {
+
+constexpr double kNoLow = 1 << 29, kNoHigh = -(1 << 29);  // bounds of an invalid vertex
+
+struct VertexRow;
+
+// A warped sample as the cells read it: one cache line, so that a cell's four corners are
+// four lines, two of them shared with the previous cell.
+struct Corner {
+  double u, v;                                   // desired pixel coordinates
+  float delta, delta_prime;                      // reference δ and δ / w'
+  std::int32_t u_ceil, u_floor, v_ceil, v_floor; // see VertexRow
+  const std::uint8_t* rgb;
+  const VertexRow* row;  // where x̄' is kept, for the rare one_surface test that needs it
+  int x;
+};
+
+// One warped reference row, structure of arrays (written by the vectorised loops), then
+// gathered into Corners for the cells.
+struct VertexRow {
+  int y = -1;
+  const std::uint8_t* rgb = nullptr;
+  std::vector<double> hx, hy, hw, u, v;
+  const float* delta = nullptr;  // the reference's δ row
+  std::vector<float> delta_prime;
+  // ceil/floor of the clamped u and v (integer-valued); kNoLow/kNoHigh when invalid, so
+  // that an invalid corner never widens a bounding box.
+  std::vector<double> u_ceil, u_floor, v_ceil, v_floor;
+  std::vector<double> valid;         // 1 when δ is known and w' > 0, else 0
+  std::vector<double> point_target;  // plain::paint_points' target index, or −1
+  std::vector<Corner> corners;
+  void resize(int n) {
+    thread_buffer(corners, n);
+    for (auto* b : {&hx, &hy, &hw, &u, &v, &u_ceil, &u_floor, &v_ceil, &v_floor, &valid,
+                    &point_target})
+      thread_buffer(*b, n);
+    thread_buffer(delta_prime, n);
+  }
+};
+
+// Invariant: hx..valid are plain's MeshVertex fields for sample (x, y) (same operations,
+// same order). Outputs are parameters, not members, so that `__restrict` tells the
+// vectoriser they do not overlap.
+STEREOCAST_ROW_LOOP
+void warp_vertex_positions(const WarpPlan& plan, int y, const float* __restrict delta_row,
+                           int n, double* __restrict hx_out, double* __restrict hy_out,
+                           double* __restrict hw_out, double* __restrict u_out,
+                           double* __restrict v_out, float* __restrict delta_prime_out,
+                           double* __restrict valid_out) {
+  const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
+  const double a00 = plan.A(0, 0), a10 = plan.A(1, 0), a20 = plan.A(2, 0);
+  const double ex = plan.e.x, ey = plan.e.y, ez = plan.e.z;
+  for (int x = 0; x < n; ++x) {
+    const double d = delta_row[x], xd = x;
+    const double hx = rt.x + xd * a00 + d * ex;
+    const double hy = rt.y + xd * a10 + d * ey;
+    const double hw = rt.z + xd * a20 + d * ez;
+    const double inv_w = 1.0 / hw;
+    hx_out[x] = hx;
+    hy_out[x] = hy;
+    hw_out[x] = hw;
+    u_out[x] = hx * inv_w;
+    v_out[x] = hy * inv_w;
+    delta_prime_out[x] = static_cast<float>(d * inv_w);
+    valid_out[x] = known_delta(d) & (hw > 0) ? 1.0 : 0.0;
+  }
+}
+
+// Invariant: the bounds are ceil/floor of u and v clamped to [−2, W + 1] (which changes no
+// clipped box, see covered_span), kNoLow/kNoHigh for an invalid vertex; point_target[x] is
+// where plain::paint_points puts sample (x, y), or −1.
+STEREOCAST_ROW_LOOP
+void vertex_bounds(const double* __restrict u, const double* __restrict v,
+                   const double* __restrict valid, int n, double W, double H,
+                   double* __restrict u_ceil, double* __restrict u_floor,
+                   double* __restrict v_ceil, double* __restrict v_floor,
+                   double* __restrict point_target) {
+  for (int x = 0; x < n; ++x) {
+    const bool ok = valid[x] > 0;
+    const double uc = clamp_to(u[x], -2.0, W + 1.0), vc = clamp_to(v[x], -2.0, H + 1.0);
+    const double uf = floor_exact(uc), vf = floor_exact(vc);
+    u_floor[x] = ok ? uf : kNoHigh;
+    v_floor[x] = ok ? vf : kNoHigh;
+    u_ceil[x] = ok ? (uc > uf ? uf + 1.0 : uf) : kNoLow;
+    v_ceil[x] = ok ? (vc > vf ? vf + 1.0 : vf) : kNoLow;
+    double u_lo, u_hi, v_lo, v_hi;
+    covered_span(u[x], 0.5, W, u_lo, u_hi);
+    covered_span(v[x], 0.5, H, v_lo, v_hi);
+    point_target[x] = ok & (u_lo <= u_hi) & (v_lo <= v_hi) ? v_lo * W + u_lo : -1.0;
+  }
+}
+
+void warp_vertex_row(const WarpPlan& plan, const float* delta_row, int n, int y, double W,
+                     double H, VertexRow& r) {
+  warp_vertex_positions(plan, y, delta_row, n, r.hx.data(), r.hy.data(), r.hw.data(),
+                        r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data());
+  vertex_bounds(r.u.data(), r.v.data(), r.valid.data(), n, W, H, r.u_ceil.data(),
+                r.u_floor.data(), r.v_ceil.data(), r.v_floor.data(), r.point_target.data());
+}
+
+// plain's one_surface, for gathered corners.
+bool one_surface(const Corner* const t[3], const WarpPlan& plan, const WarpOptions& options) {
+  const float d_max = std::max({t[0]->delta, t[1]->delta, t[2]->delta});
+  const float d_min = std::min({t[0]->delta, t[1]->delta, t[2]->delta});
+  if (!(d_max - d_min > options.break_relative_delta * d_max)) return true;
+  for (int k = 0; k < 3; ++k) {
+    const Corner& m = *t[k];
+    const double m_hx = m.row->hx[m.x], m_hy = m.row->hy[m.x], m_hw = m.row->hw[m.x];
+    const double shift = d_max - m.delta;
+    const double hw = m_hw + shift * plan.e.z;
+    if (!(hw > 0)) return false;
+    const double du = (m_hx + shift * plan.e.x) / hw - m.u;
+    const double dv = (m_hy + shift * plan.e.y) / hw - m.v;
+    if (std::max(std::abs(du), std::abs(dv)) > options.break_parallax_px) return false;
+  }
+  return true;
+}
+
+bool small_enough(const Corner* const t[3], double max_extent) {
+  const auto [u_lo, u_hi] = std::minmax({t[0]->u, t[1]->u, t[2]->u});
+  const auto [v_lo, v_hi] = std::minmax({t[0]->v, t[1]->v, t[2]->v});
+  return u_hi - u_lo <= max_extent && v_hi - v_lo <= max_extent;
+}
+
+// plain's edge_function of a→b with the endpoints put in canonical order once: value(p) is
+// bit-identical to it for every p, and `owns_ties` is its tie flag.
+struct CanonicalEdge {
+  double au, av, du, dv;
+  bool owns_ties;
+  // Selects, not branches: which endpoint comes first is as good as random from cell to
+  // cell (it follows noise in δ), so a branch here would be mispredicted half the time.
+  CanonicalEdge(const Corner& a0, const Corner& b0) {
+    const bool swapped = (b0.v < a0.v) | ((b0.v == a0.v) & (b0.u < a0.u));
+    au = swapped ? b0.u : a0.u;
+    av = swapped ? b0.v : a0.v;
+    du = (swapped ? a0.u : b0.u) - au;
+    dv = (swapped ? a0.v : b0.v) - av;
+    owns_ties = swapped;
+  }
+  double value(double pu, double pv) const {
+    const double e = du * (pv - av) - dv * (pu - au);
+    return owns_ties ? -e : e;
+  }
+};
+
+// plain's rasterise_triangle: the same pixels, the same interpolated values.
+void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
+  const Corner* vtx[3] = {t[0], t[1], t[2]};
+  double area = CanonicalEdge(*vtx[0], *vtx[1]).value(vtx[2]->u, vtx[2]->v);
+  if (area == 0) return;
+  if (area < 0) {  // a folded or mirrored triangle: same pixels, consistent orientation
+    std::swap(vtx[1], vtx[2]);
+    area = -area;
+  }
+  const int W = out.colour.width(), H = out.colour.height();
+  const auto lowest = [&](std::int32_t Corner::*bound) {
+    return std::min({vtx[0]->*bound, vtx[1]->*bound, vtx[2]->*bound});
+  };
+  const auto highest = [&](std::int32_t Corner::*bound) {
+    return std::max({vtx[0]->*bound, vtx[1]->*bound, vtx[2]->*bound});
+  };
+  const int x0 = std::max(0, lowest(&Corner::u_ceil)), x1 = std::min(W - 1, highest(&Corner::u_floor));
+  const int y0 = std::max(0, lowest(&Corner::v_ceil)), y1 = std::min(H - 1, highest(&Corner::v_floor));
+  const double inv_area = 1.0 / area;
+  // Edge k is opposite vertex k, its value weighs that vertex.
+  const CanonicalEdge edge[3] = {{*vtx[1], *vtx[2]}, {*vtx[2], *vtx[0]}, {*vtx[0], *vtx[1]}};
+  for (int py = y0; py <= y1; ++py) {
+    for (int px = x0; px <= x1; ++px) {
+      double bary[3];
+      bool inside = true;
+      for (int i = 0; i < 3; ++i) {
+        bary[i] = edge[i].value(px, py);
+        inside &= (bary[i] > 0) | ((bary[i] == 0) & edge[i].owns_ties);
+      }
+      if (!inside) continue;
+      double rgb[3] = {0, 0, 0};
+      double delta_prime = 0;
+      for (int i = 0; i < 3; ++i) {
+        const double l = bary[i] * inv_area;
+        for (int c = 0; c < 3; ++c) rgb[c] += l * vtx[i]->rgb[c];
+        delta_prime += l * vtx[i]->delta_prime;
+      }
+      std::uint8_t rgb8[3];
+      for (int c = 0; c < 3; ++c)
+        rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
+      paint_pixel(out, px, py, rgb8, static_cast<float>(delta_prime));
+    }
+  }
+}
+
+// Whether the cell's valid corners bound a pixel centre inside the image: if not, neither
+// triangle can paint one.
+bool bounds_a_pixel(const Corner* top, const Corner* bottom, int W, int H) {
+  const int x0 = std::min({top[0].u_ceil, top[1].u_ceil, bottom[0].u_ceil, bottom[1].u_ceil});
+  const int x1 = std::max({top[0].u_floor, top[1].u_floor, bottom[0].u_floor, bottom[1].u_floor});
+  const int y0 = std::min({top[0].v_ceil, top[1].v_ceil, bottom[0].v_ceil, bottom[1].v_ceil});
+  const int y1 = std::max({top[0].v_floor, top[1].v_floor, bottom[0].v_floor, bottom[1].v_floor});
+  return (std::max(x0, 0) <= std::min(x1, W - 1)) & (std::max(y0, 0) <= std::min(y1, H - 1));
+}
+
+// A corner is valid (δ known, w' > 0) exactly when its bounds are not the invalid ones.
+inline bool valid(const Corner& c) { return c.u_ceil != static_cast<std::int32_t>(kNoLow); }
+
+void paint_cell(const Corner* top, const Corner* bottom, const WarpPlan& plan,
+                const WarpOptions& options, WarpedImage& out) {
+  const Corner *q00 = &top[0], *q10 = &top[1], *q01 = &bottom[0], *q11 = &bottom[1];
+  // The quad split along its (0,0)-(1,1) diagonal; each half is kept or broken alone.
+  const Corner* const halves[2][3] = {{q00, q10, q11}, {q00, q11, q01}};
+  const bool halves_valid[2] = {valid(*q00) && valid(*q10) && valid(*q11),
+                                valid(*q00) && valid(*q11) && valid(*q01)};
+  for (int h = 0; h < 2; ++h) {
+    if (!halves_valid[h]) continue;
+    if (!small_enough(halves[h], options.max_facet_extent_px)) continue;
+    if (!one_surface(halves[h], plan, options)) continue;
+    rasterise_triangle(halves[h], out);
+  }
+}
+
+// Two warped rows: cell row j needs rows j and j + 1, and consecutive cell rows of a run
+// share one, so each reference row is warped about once.
+class VertexRowCache {
+ public:
+  VertexRowCache(const Reference& ref, const WarpPlan& plan, int W, int H,
+                 std::int32_t* point_targets)
+      : ref_(ref), plan_(plan), W_(W), H_(H), point_targets_(point_targets) {
+    for (VertexRow& r : rows_) {
+      r.y = -1;
+      r.resize(ref.view().width());
+    }
+  }
+  const VertexRow& row(int y, int keep) {
+    for (VertexRow& r : rows_)
+      if (r.y == y) return r;
+    VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
+    const int n = ref_.view().width();
+    warp_vertex_row(plan_, ref_.delta().row(y), n, y, W_, H_, slot);
+    slot.y = y;
+    slot.rgb = ref_.colour().row(y);
+    slot.delta = ref_.delta().row(y);
+    std::int32_t* targets = point_targets_ + static_cast<std::size_t>(y) * n;
+    for (int x = 0; x < n; ++x) {
+      targets[x] = static_cast<std::int32_t>(slot.point_target[x]);
+      slot.corners[x] = {slot.u[x], slot.v[x], slot.delta[x], slot.delta_prime[x],
+                         static_cast<std::int32_t>(slot.u_ceil[x]),
+                         static_cast<std::int32_t>(slot.u_floor[x]),
+                         static_cast<std::int32_t>(slot.v_ceil[x]),
+                         static_cast<std::int32_t>(slot.v_floor[x]), slot.rgb + 3 * x, &slot, x};
+    }
+    return slot;
+  }
+
+ private:
+  const Reference& ref_;
+  const WarpPlan& plan_;
+  int W_, H_;
+  std::int32_t* point_targets_;
+  static thread_local VertexRow rows_[2];
+};
+
+thread_local VertexRow VertexRowCache::rows_[2];
+
+// plain's point pass (paint_points_into_holes with the holes the mesh left), from the
+// targets the row warps stored. Only samples whose target was a hole paint, and such a
+// sample's δ' is recomputed exactly as the point warp computes it.
+void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const std::int32_t* targets, WarpedImage& out) {
+  thread_local Mask allowed;
+  if (!allowed.same_size(out.holes)) allowed = Mask(out.holes.width(), out.holes.height());
+  std::memcpy(allowed.data(), out.holes.data(), out.holes.size());
+  const int n = ref.view().width(), m = ref.view().height();
+  const OcclusionOrder order = OcclusionOrder::for_pixels(plan.epipole, n, m);
+  const std::uint8_t* hole = allowed.data();
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      const std::int32_t* target = targets + static_cast<std::size_t>(y) * n;
+      const float* delta_row = ref.delta().row(y);
+      const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
+      for (const IndexRun& cols : order.columns) {
+        for (int x = cols.begin; x != cols.end; x += cols.step) {
+          const std::int32_t t = target[x];
+          if (t < 0 || !hole[t]) continue;
+          const float d = delta_row[x];
+          const double hw = rt.z + static_cast<double>(x) * plan.A(2, 0) + d * plan.e.z;
+          const float dp = static_cast<float>(d * (1.0 / hw));
+          const std::uint8_t* rgb = ref.colour().row(y) + 3 * x;
+          std::uint8_t* c = out.colour.data() + 3 * static_cast<std::size_t>(t);
+          c[0] = rgb[0];
+          c[1] = rgb[1];
+          c[2] = rgb[2];
+          out.delta.data()[t] = dp;
+          out.holes.data()[t] = 0;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  const int n = ref.view().width(), m = ref.view().height();
+  const int W = out.colour.width(), H = out.colour.height();
+  // Every sample's point target: the cell rows cover every reference row, and each row
+  // stores its targets when it is warped.
+  if (n < 2 || m < 2) {  // no cells at all: only the point pass paints
+    plain::paint_facets(ref, plan, order, options, out);
+    return;
+  }
+  thread_local std::vector<std::int32_t> targets;
+  std::int32_t* point_targets = thread_buffer(targets, n * m);
+  VertexRowCache cache(ref, plan, W, H, point_targets);
+  for (const IndexRun& rows : order.rows) {
+    for (int j = rows.begin; j != rows.end; j += rows.step) {
+      const VertexRow& top = cache.row(j, j + 1);
+      const VertexRow& bottom = cache.row(j + 1, j);
+      const Corner* top_corners = top.corners.data();
+      const Corner* bottom_corners = bottom.corners.data();
+      for (const IndexRun& cols : order.columns)
+        for (int i = cols.begin; i != cols.end; i += cols.step)
+          if (bounds_a_pixel(top_corners + i, bottom_corners + i, W, H))
+            paint_cell(top_corners + i, bottom_corners + i, plan, options, out);
+    }
+  }
+  paint_points_into_holes(ref, plan, point_targets, out);
+}
+
+}  // namespace stereocast::detail::fast

@@ -1,0 +1,147 @@
+// Point samples and Jacobian splats, fast twins of warp_points.cpp (bit-identical output).
+//
+// Each reference row is done in two passes. The first warps the whole row in memory order
+// with no branches, so the compiler vectorises it: the same double-precision arithmetic as
+// the plain kernels, one reciprocal per sample, giving each sample's target in the desired
+// image. The second paints the targets in the row's occlusion-compatible column order, which
+// is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
+#include <algorithm>
+#include <cmath>
+
+#include "warp_rows_fast.h"
+
+namespace stereocast::detail::fast {
+namespace {
+
+// The warp constants of one reference row y: x̄' = row + x·A₀ + δ·e.
+struct RowWarp {
+  Vec3 row, a0, e;
+  RowWarp(const WarpPlan& plan, int y)
+      : row(plan.A.col(1) * y + plan.A.col(2)), a0(plan.A.col(0)), e(plan.e) {}
+};
+
+struct PointTargets {
+  std::vector<double> pixel;  // desired pixel index y'·W + x' (integer-valued), or −1
+  std::vector<float> delta_prime;
+};
+
+// Invariant: for every x, pixel[x] and delta_prime[x] are what plain::paint_points computes
+// for sample (x, y): the same operations in the same order.
+STEREOCAST_ROW_LOOP
+void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, double W,
+                    double H, double* __restrict pixel, float* __restrict delta_prime) {
+  const Vec3 row = k.row, a0 = k.a0, e = k.e;
+  for (int x = 0; x < n; ++x) {
+    const double d = delta_row[x];
+    const double xd = x;
+    const double hx = row.x + xd * a0.x + d * e.x;
+    const double hy = row.y + xd * a0.y + d * e.y;
+    const double hw = row.z + xd * a0.z + d * e.z;
+    const double inv_w = 1.0 / hw;
+    const double u = hx * inv_w, v = hy * inv_w;
+    double u_lo, u_hi, v_lo, v_hi;
+    covered_span(u, 0.5, W, u_lo, u_hi);
+    covered_span(v, 0.5, H, v_lo, v_hi);
+    const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
+    pixel[x] = paints ? v_lo * W + u_lo : -1.0;
+    delta_prime[x] = static_cast<float>(d * inv_w);
+  }
+}
+
+inline void paint_at(WarpedImage& out, std::size_t pixel, const std::uint8_t* rgb, float dp) {
+  std::uint8_t* c = out.colour.data() + 3 * pixel;
+  c[0] = rgb[0];
+  c[1] = rgb[1];
+  c[2] = rgb[2];
+  out.delta.data()[pixel] = dp;
+  out.holes.data()[pixel] = 0;
+}
+
+struct SplatBoxes {
+  std::vector<double> x0, x1, y0, y1;  // inclusive desired pixel box; x0 > x1: none
+  std::vector<float> delta_prime;
+};
+
+// Invariant: the box and δ' of every sample are plain::paint_splats' for the same sample.
+STEREOCAST_ROW_LOOP
+void warp_splat_row(const RowWarp& k, const Vec3& a1, double max_half,
+                    const float* __restrict delta_row, int n, double W, double H, SplatBoxes& b) {
+  double* __restrict x0 = b.x0.data();
+  double* __restrict x1 = b.x1.data();
+  double* __restrict y0 = b.y0.data();
+  double* __restrict y1 = b.y1.data();
+  float* __restrict delta_prime = b.delta_prime.data();
+  const Vec3 row = k.row, a0 = k.a0, e = k.e, col1 = a1;
+  for (int x = 0; x < n; ++x) {
+    const double d = delta_row[x];
+    const double xd = x;
+    const double hx = row.x + xd * a0.x + d * e.x;
+    const double hy = row.y + xd * a0.y + d * e.y;
+    const double hw = row.z + xd * a0.z + d * e.z;
+    const double inv_w = 1.0 / hw;
+    const double u = hx * inv_w, v = hy * inv_w;
+    // The local Jacobian at constant δ, as in the plain kernel; std::min/std::max spelled
+    // out with their exact semantics.
+    const double du_dx = (a0.x - u * a0.z) * inv_w, du_dy = (col1.x - u * col1.z) * inv_w;
+    const double dv_dx = (a0.y - v * a0.z) * inv_w, dv_dy = (col1.y - v * col1.z) * inv_w;
+    const double su = std::abs(du_dx) + std::abs(du_dy), sv = std::abs(dv_dx) + std::abs(dv_dy);
+    const double hu = 0.5 * (1.0 < su ? su : 1.0), hv = 0.5 * (1.0 < sv ? sv : 1.0);
+    const double half_u = hu < max_half ? hu : max_half, half_v = hv < max_half ? hv : max_half;
+    double u_lo, u_hi, v_lo, v_hi;
+    covered_span(u, half_u, W, u_lo, u_hi);
+    covered_span(v, half_v, H, v_lo, v_hi);
+    const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
+    x0[x] = paints ? u_lo : 1.0;
+    x1[x] = paints ? u_hi : 0.0;
+    y0[x] = paints ? v_lo : 1.0;
+    y1[x] = paints ? v_hi : 0.0;
+    delta_prime[x] = static_cast<float>(d * inv_w);
+  }
+}
+
+}  // namespace
+
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out) {
+  thread_local PointTargets targets;
+  const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
+  double* pixel = thread_buffer(targets.pixel, n);
+  float* delta_prime = thread_buffer(targets.delta_prime, n);
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+      const std::uint8_t* colour_row = ref.colour().row(y);
+      for (const IndexRun& cols : order.columns)
+        for (int x = cols.begin; x != cols.end; x += cols.step)
+          if (pixel[x] >= 0)
+            paint_at(out, static_cast<std::size_t>(pixel[x]), colour_row + 3 * x, delta_prime[x]);
+    }
+  }
+}
+
+void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  thread_local SplatBoxes boxes;
+  const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
+  for (auto* v : {&boxes.x0, &boxes.x1, &boxes.y0, &boxes.y1}) thread_buffer(*v, n);
+  thread_buffer(boxes.delta_prime, n);
+  const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      warp_splat_row(RowWarp(plan, y), plan.A.col(1), max_half, ref.delta().row(y), n, W, H,
+                     boxes);
+      const std::uint8_t* colour_row = ref.colour().row(y);
+      for (const IndexRun& cols : order.columns)
+        for (int x = cols.begin; x != cols.end; x += cols.step) {
+          const int x0 = static_cast<int>(boxes.x0[x]), x1 = static_cast<int>(boxes.x1[x]);
+          const int y0 = static_cast<int>(boxes.y0[x]), y1 = static_cast<int>(boxes.y1[x]);
+          for (int py = y0; py <= y1; ++py)
+            for (int px = x0; px <= x1; ++px)
+              paint_at(out, static_cast<std::size_t>(py) * W + px, colour_row + 3 * x,
+                       boxes.delta_prime[x]);
+        }
+    }
+  }
+}
+
+}  // namespace stereocast::detail::fast
