@@ -20,3 +20,10 @@ endif()
 add_executable(library_example library_example.cpp)
 target_link_libraries(library_example PRIVATE stereocast_encoder stereocast_bitstream
                       stereocast_decoder stereocast_warnings)
+
+if(STEREOCAST_BUILD_TOOLS)
+  add_executable(stereocast-report tools/stereocast_report.cpp)
+  target_link_libraries(stereocast-report PRIVATE stereocast_synth stereocast_encoder
+                        stereocast_bitstream stereocast_decoder stereocast_warnings)
+  target_compile_definitions(stereocast-report PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+endif()
