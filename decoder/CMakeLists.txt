@@ -18,7 +18,9 @@ add_library(stereocast_decoder
   src/warp_reference.cpp
   src/warp_points_fast.cpp
   src/warp_facets_fast.cpp
-  src/warp_image_fast.cpp)
+  src/warp_image_fast.cpp
+  src/task_pool.cpp
+  src/receiver.cpp)
 add_library(stereocast::decoder ALIAS stereocast_decoder)
 target_include_directories(stereocast_decoder PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -32,6 +34,8 @@ target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bit
 set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
                             src/warp_facets_fast.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+# The receiver's task pool.
+target_link_libraries(stereocast_decoder PRIVATE Threads::Threads)
 if(STEREOCAST_FAST_PATHS)
   target_compile_definitions(stereocast_decoder PRIVATE STEREOCAST_FAST_PATHS=1)
 endif()
