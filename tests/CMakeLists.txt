@@ -43,6 +43,11 @@ target_link_libraries(test_encoder PRIVATE stereocast_encoder stereocast_synth)
 
 add_subdirectory(eval)
 
+# The fast warp kernels against their plain twins; they are internal to the decoder.
+stereocast_test(test_warp_fast unit/test_warp_fast.cpp)
+target_link_libraries(test_warp_fast PRIVATE stereocast_decoder stereocast_synth)
+target_include_directories(test_warp_fast PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)
+
 # The command-line chain end to end (needs the tools).
 if(STEREOCAST_BUILD_TOOLS)
   add_test(NAME cli.pipeline

@@ -1,0 +1,150 @@
+// The fast warp kernels against their plain twins (the definition), in the manner of
+// dav1d's checkasm: random references and desired views biased to the edges — unknown,
+// negative, infinite, zero and huge δ, depth discontinuities, epipoles inside, on and
+// outside the image and at infinity, points behind the desired view, magnifying and
+// shrinking views, 1- and 2-pixel images. Points, Jacobian splats and facets must all be
+// bit-identical: colour, δ' (NaN where nothing landed) and holes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "stereocast/receiver.h"
+#include "stereocast/synth.h"
+#include "warp_kernels.h"
+
+namespace stereocast {
+namespace {
+
+using detail::fast_warp_kernels;
+using detail::plain_warp_kernels;
+
+// A δ map of a few planes at different distances, with a sprinkling of the edge values.
+DeltaMap random_delta(std::mt19937& rng, int w, int h) {
+  std::uniform_real_distribution<float> unit(0, 1);
+  const float edge_values[] = {kUnknownDelta, -1.0f, 0.0f, INFINITY, 1e30f, 1e-30f};
+  const float levels[] = {0.05f, 0.1f, 0.3f, 1.0f};
+  const int split_x = int(unit(rng) * float(w)), split_y = int(unit(rng) * float(h));
+  const float slope = 0.02f * (unit(rng) - 0.5f);
+  DeltaMap d(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int region = (x < split_x) + 2 * (y < split_y);
+      float value = levels[region] * (1 + slope * float(x - y));
+      if (unit(rng) < 0.03f) value = edge_values[rng() % 6];
+      d.at(x, y) = value;
+    }
+  return d;
+}
+
+Image random_colour(std::mt19937& rng, int w, int h) {
+  Image c(w, h, 3);
+  for (std::size_t i = 0; i < c.size(); ++i) c.data()[i] = std::uint8_t(rng());
+  return c;
+}
+
+// A desired view near, far from, behind or turned away from the reference.
+View random_desired(std::mt19937& rng, const View& ref) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double scales[] = {0.01, 0.3, 3.0, 30.0};
+  const double s = scales[rng() % 4];
+  Vec3 C = ref.C() + Vec3{unit(rng), unit(rng), unit(rng)} * s;
+  if (rng() % 8 == 0) C = ref.C();  // rotation or zoom only: epipole (0, 0, 0)
+  const double yaw = rng() % 6 == 0 ? 2.0 * unit(rng) : 0.1 * unit(rng);
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  const Mat3 R = Mat3::from_rows({c, 0, -sn}, {0, 1, 0}, {sn, 0, c});
+  const int w = std::max(1, ref.width() + int(rng() % 7) - 3);
+  const int h = std::max(1, ref.height() + int(rng() % 7) - 3);
+  const double zooms[] = {1.0, 0.4, 2.5};
+  const double f = ref.width() * zooms[rng() % 3];
+  const Mat3 K = Mat3::from_rows({f, 0, (w - 1) / 2.0}, {0, f, (h - 1) / 2.0}, {0, 0, 1});
+  return View::from_krc(K, R, C, w, h).value();
+}
+
+bool same_floats(const DeltaMap& a, const DeltaMap& b) {
+  return a.same_size(b) && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+void expect_identical(const Reference& ref, const View& desired, const WarpOptions& options,
+                      const std::string& where) {
+  WarpedImage plain, fast;
+  detail::warp_with(plain_warp_kernels(), ref, desired, options, plain);
+  detail::warp_with(fast_warp_kernels(), ref, desired, options, fast);
+  EXPECT_EQ(fast.colour, plain.colour) << where;
+  EXPECT_TRUE(same_floats(fast.delta, plain.delta)) << where;
+  EXPECT_EQ(fast.holes, plain.holes) << where;
+}
+
+constexpr Reconstruction kMethods[] = {Reconstruction::kPoints, Reconstruction::kSplats,
+                                       Reconstruction::kFacets};
+
+TEST(WarpFast, RandomReferencesAndViewsBitIdentical) {
+  std::mt19937 rng(6);
+  const std::array<int, 2> sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {17, 9}, {64, 48}};
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto [w, h] = sizes[trial % 7];
+    const View view = View::pinhole(w, h, std::max(w, 4), {0, 0, 0}).value();
+    const Reference ref =
+        Reference::create(view, random_colour(rng, w, h), random_delta(rng, w, h)).value();
+    const View desired = random_desired(rng, view);
+    WarpOptions options;
+    options.max_splat_px = trial % 5 == 0 ? 1e9 : 8;
+    options.max_facet_extent_px = trial % 7 == 0 ? 1e9 : 64;
+    for (Reconstruction method : kMethods) {
+      options.reconstruction = method;
+      expect_identical(ref, desired, options,
+                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)));
+    }
+  }
+}
+
+TEST(WarpFast, SyntheticScenesBitIdentical) {
+  for (const std::string& name : synth::scene_names()) {
+    const synth::Scene scene = synth::make_scene(name).value();
+    const synth::Rig rig = synth::default_rig(scene, 240, 180);
+    synth::Rendering r = synth::render(scene, rig.left);
+    const Reference ref = Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
+    for (const Vec3& C : {Vec3{0.3, 0.05, 0.1}, Vec3{-0.2, 0.1, -0.5}, Vec3{0.1, -0.1, 0.8}}) {
+      const View desired = View::pinhole(240, 180, 240, C).value();
+      for (Reconstruction method : kMethods) {
+        WarpOptions options;
+        options.reconstruction = method;
+        expect_identical(ref, desired, options, name + " method " + std::to_string(int(method)));
+      }
+    }
+  }
+}
+
+TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
+  const synth::Scene scene = synth::make_scene("occluders").value();
+  const synth::Rig rig = synth::default_rig(scene, 160, 120);
+  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
+  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+  const std::array<const Reference*, 2> refs{&left, &right};
+  std::vector<View> eyes;
+  for (int viewer = 0; viewer < 3; ++viewer)
+    for (double x : {0.1, 0.9}) eyes.push_back(View::pinhole(160, 120, 160, {x, 0.05 * viewer, 0.1}).value());
+  std::vector<WarpedImage> expected(eyes.size());
+  Receiver one(1);
+  one.set_references(refs);
+  one.render(eyes, expected);
+  for (int threads : {2, 3}) {
+    Receiver many(threads);
+    many.set_references(refs);
+    std::vector<WarpedImage> out(eyes.size());
+    for (int frame = 0; frame < 2; ++frame) {
+      many.render(eyes, out);
+      for (std::size_t i = 0; i < eyes.size(); ++i) {
+        EXPECT_EQ(out[i].colour, expected[i].colour) << threads << " threads, view " << i;
+        EXPECT_TRUE(same_floats(out[i].delta, expected[i].delta)) << threads << " threads";
+        EXPECT_EQ(out[i].holes, expected[i].holes) << threads << " threads, view " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stereocast
