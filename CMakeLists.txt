@@ -62,6 +62,9 @@ endif()
 if(STEREOCAST_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+if(STEREOCAST_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
 
 # ---- Installation: headers, libraries, tools, and the CMake package find_package(stereocast).
 include(GNUInstallDirs)
