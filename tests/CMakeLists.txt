@@ -54,6 +54,12 @@ if(STEREOCAST_BUILD_TOOLS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 
+# find_package(stereocast) from another project, against the installed package.
+if(STEREOCAST_BUILD_TOOLS)
+  add_test(NAME install.consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
+
 # The rendering conformance point of the bitstream suite (spec/conformance.md).
 stereocast_test(test_bitstream_render unit/test_bitstream_render_conformance.cpp)
 target_link_libraries(test_bitstream_render PRIVATE stereocast_bitstream stereocast_decoder)
