@@ -3,6 +3,7 @@ add_library(stereocast_common
   src/camera.cpp
   src/geometry.cpp
   src/image_io.cpp
+  src/image_metrics.cpp
   src/placement.cpp
   src/rig_file.cpp
   src/status.cpp)

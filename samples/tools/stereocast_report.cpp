@@ -18,6 +18,7 @@
 #include "stereocast/display.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
+#include "stereocast/image_metrics.h"
 #include "stereocast/stereo_layout.h"
 #include "stereocast/synth.h"
 #include "stereocast/unit_references.h"
@@ -55,12 +56,6 @@ Image hole_picture(const WarpedImage& w) {
   for (std::size_t p = 0; p < w.holes.size(); ++p)
     if (w.holes.data()[p]) out.data()[3 * p] = 255, out.data()[3 * p + 1] = 0, out.data()[3 * p + 2] = 255;
   return out;
-}
-
-double psnr(const Image& a, const Image& b) {
-  double sse = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sse += std::pow(double(a.data()[i]) - b.data()[i], 2);
-  return sse == 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 * double(a.size()) / sse);
 }
 
 struct Curve {

@@ -11,6 +11,7 @@
 #include "stereocast/composite.h"
 #include "stereocast/display.h"
 #include "stereocast/image_io.h"
+#include "stereocast/image_metrics.h"
 #include "stereocast/synth.h"
 
 namespace stereocast::synth_tool {
@@ -32,15 +33,6 @@ std::string frame_path(const std::string& dir, int frame, const char* suffix) {
   char name[64];
   std::snprintf(name, sizeof name, "%06d_%s.png", frame, suffix);
   return (std::filesystem::path(dir) / name).string();
-}
-
-double psnr(const Image& a, const Image& b) {
-  double sse = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const double d = double(a.data()[i]) - double(b.data()[i]);
-    sse += d * d;
-  }
-  return sse == 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 * double(a.size()) / sse);
 }
 
 Result<Reference> render_reference(const synth::Scene& scene, const View& view) {

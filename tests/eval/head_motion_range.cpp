@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "stereocast/composite.h"
+#include "stereocast/image_metrics.h"
 #include "stereocast/display.h"
 #include "stereocast/synth.h"
 
@@ -29,19 +30,6 @@ namespace {
 constexpr double kPsnrFloor = 30.0;
 constexpr double kStepIpd = 0.25;
 constexpr double kMaxIpd = 16.0;
-
-// PSNR over the pixels where `mask` is set (every pixel when it is empty).
-double psnr(const Image& a, const Image& b, const Mask& mask = {}) {
-  double sse = 0;
-  long n = 0;
-  for (std::size_t p = 0; p < a.size() / 3; ++p) {
-    if (!mask.empty() && !mask.data()[p]) continue;
-    ++n;
-    for (int c = 0; c < 3; ++c)
-      sse += std::pow(double(a.data()[3 * p + c]) - b.data()[3 * p + c], 2);
-  }
-  return sse == 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 * 3.0 * double(n) / sse);
-}
 
 struct StereoQuality {
   double whole = 99, interior = 99;  // the worse eye's PSNR: whole image, resolved pixels only

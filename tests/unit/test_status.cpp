@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "stereocast/status.h"
 
 namespace stereocast {
@@ -32,6 +34,27 @@ TEST(Status, ResultAndReturnIfError) {
   const Status bad = twice(-1, out);
   EXPECT_EQ(bad.code(), ErrorCode::kInvalidArgument);
   EXPECT_EQ(out, 6);
+}
+
+}  // namespace
+}  // namespace stereocast
+
+#include "stereocast/image_metrics.h"
+
+namespace stereocast {
+namespace {
+
+TEST(ImageMetrics, PsnrOfAKnownErrorAndUnderAMask) {
+  Image a(4, 2, 3, 100), b(4, 2, 3, 100);
+  EXPECT_EQ(psnr(a, b), 99.0);
+  for (int c = 0; c < 3; ++c) b.at(1, 1, c) = 110;  // one pixel off by 10: MSE = 100 / 8
+  EXPECT_NEAR(psnr(a, b), 10 * std::log10(255.0 * 255.0 * 8 / 100), 1e-9);
+  Mask only_that(4, 2, 1, 0);
+  only_that.at(1, 1) = 1;
+  EXPECT_NEAR(psnr(a, b, only_that), 10 * std::log10(255.0 * 255.0 / 100), 1e-9);
+  Mask elsewhere(4, 2, 1, 1);
+  elsewhere.at(1, 1) = 0;
+  EXPECT_EQ(psnr(a, b, elsewhere), 99.0);
 }
 
 }  // namespace
