@@ -5,6 +5,10 @@ option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar 
 
 add_library(stereocast_decoder
   src/composite.cpp
+  src/view_synthesis.cpp
+  src/resample.cpp
+  src/back_projection.cpp
+  src/delta_refinement.cpp
   src/display.cpp
   src/display_file.cpp
   src/exposure.cpp

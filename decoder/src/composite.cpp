@@ -87,26 +87,4 @@ void fill_holes_from_background(WarpedImage& image) {
   }
 }
 
-void synthesize_view(std::span<const Reference* const> references, const View& desired,
-                     const WarpOptions& options, WarpedImage& out, SynthesisScratch& scratch) {
-  std::vector<const Reference*> by_distance(references.begin(), references.end());
-  const auto distance = [&](const Reference* r) { return norm(r->view().C() - desired.C()); };
-  std::stable_sort(by_distance.begin(), by_distance.end(),
-                   [&](const Reference* a, const Reference* b) { return distance(a) < distance(b); });
-  // 1 / distance, bounded where a reference sits at the eye.
-  const auto blend_weight = [&](const Reference* r) { return float(1.0 / std::max(distance(r), 1e-9)); };
-  if (by_distance.empty()) {
-    out.reset(desired.width(), desired.height());
-    return;
-  }
-  warp_into(*by_distance.front(), desired, options, out);
-  if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
-  scratch.weight.fill(blend_weight(by_distance.front()));
-  for (std::size_t i = 1; i < by_distance.size(); ++i) {
-    warp_into(*by_distance[i], desired, options, scratch.warped);
-    composite(out, scratch.weight, scratch.warped, blend_weight(by_distance[i]));
-  }
-  fill_holes_from_background(out);
-}
-
 }  // namespace stereocast

@@ -89,4 +89,24 @@ Reference apply_exposure(const Reference& reference, const ExposureCorrection& c
   return Reference::create(reference.view(), std::move(texture), reference.delta()).value();
 }
 
+ExposureCorrection exposure_at_view(std::span<const ExposureCorrection> applied,
+                                    std::span<const double> weights) {
+  ExposureCorrection view;  // identity
+  double total = 0;
+  for (std::size_t i = 0; i < applied.size() && i < weights.size(); ++i) total += weights[i];
+  if (!(total > 0)) return view;
+  for (int c = 0; c < 3; ++c) {
+    // applied[i]⁻¹(u) = (u − offset) / gain, a line; their weighted mean is a line too.
+    double gain = 0, offset = 0;
+    for (std::size_t i = 0; i < applied.size() && i < weights.size(); ++i) {
+      const double g = applied[i].gain[c] != 0 ? applied[i].gain[c] : 1.0;
+      gain += weights[i] / g;
+      offset -= weights[i] * applied[i].offset[c] / g;
+    }
+    view.gain[c] = gain / total;
+    view.offset[c] = offset / total;
+  }
+  return view;
+}
+
 }  // namespace stereocast

@@ -14,8 +14,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <tuple>
 #include <filesystem>
@@ -95,13 +97,78 @@ Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostic
   return prepare_references(std::move(stream->units.front()));
 }
 
-Image stereocast_view(const UnitReferences& refs, const View& desired) {
+WarpedImage synthesized(const UnitReferences& refs, const View& desired, SynthesisOptions options) {
   std::vector<const Reference*> ptrs;
   for (const Reference& r : refs.references) ptrs.push_back(&r);
   WarpedImage out;
   SynthesisScratch scratch;
-  synthesize_view(ptrs, desired, WarpOptions{}, out, scratch);
-  return out.colour;
+  synthesize_view(ptrs, desired, options, out, scratch);
+  return out;
+}
+
+Image stereocast_view(const UnitReferences& refs, const View& desired) {
+  SynthesisOptions options;
+  options.exposure = refs.exposure;
+  return synthesized(refs, desired, options).colour;
+}
+
+// The share of the interior's squared error in the pixels no forward warp covered.
+void report_holes(const WarpedImage& out, const Image& truth) {
+  double sse_holes = 0, sse = 0;
+  long n_holes = 0, n = 0;
+  for (int y = kBorder; y < truth.height() - kBorder; ++y)
+    for (int x = kBorder; x < truth.width() - kBorder; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double e = std::pow(double(out.colour.at(x, y, c)) - truth.at(x, y, c), 2);
+        sse += e, ++n;
+        if (out.holes.at(x, y)) sse_holes += e, ++n_holes;
+      }
+  std::fprintf(stderr, "  holes %.2f%% of the interior, %.1f%% of its squared error\n",
+               100.0 * double(n_holes) / double(n), 100.0 * sse_holes / sse);
+}
+
+// The synthesised view, each reference's texture and its δ (scaled to the map's maximum).
+void dump(const std::string& stem, const WarpedImage& out, const UnitReferences& refs) {
+  (void)write_image(stem + "_synth.png", out.colour);
+  for (std::size_t i = 0; i < refs.references.size(); ++i) {
+    const Reference& r = refs.references[i];
+    const std::string name = stem + "_ref" + std::to_string(i);
+    (void)write_image(name + ".png", r.colour());
+    float top = 0;
+    for (std::size_t k = 0; k < r.delta().size(); ++k) top = std::max(top, r.delta().data()[k]);
+    Image picture(r.delta().width(), r.delta().height(), 3);
+    for (std::size_t k = 0; k < r.delta().size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c)
+        picture.data()[3 * k + c] = std::uint8_t(std::clamp(255.0f * r.delta().data()[k] / top, 0.0f, 255.0f));
+    (void)write_image(name + "_delta.png", picture);
+  }
+}
+
+// With STEREOCAST_EVAL_DIAGNOSTICS set: on stderr, the interior PSNR with the synthesis
+// stages turned off one at a time, the exposure fits and the share of the error in holes;
+// with STEREOCAST_EVAL_DUMP=DIR also the images (dump) in DIR.
+void diagnose(const char* scene, const std::string& file, const UnitReferences& refs,
+              const View& desired, const Image& truth) {
+  if (!std::getenv("STEREOCAST_EVAL_DIAGNOSTICS")) return;
+  const auto interior = [&](const SynthesisOptions& o) {
+    return measure(synthesized(refs, desired, o).colour, truth).psnr_interior;
+  };
+  SynthesisOptions full;
+  full.exposure = refs.exposure;
+  SynthesisOptions forward = full, no_exposure = full, no_refinement = full, no_trust = full;
+  forward.fetch = ColourFetch::kForwardWarp;
+  no_exposure.exposure.clear();
+  no_refinement.refinement.range_px = 0;
+  no_trust.trust_nearest = false;
+  std::fprintf(stderr, "%s %s: all stages %.2f; forward colours %.2f; without exposure %.2f, refinement %.2f, "
+               "trusting the nearest %.2f\n", scene, file.c_str(), interior(full), interior(forward),
+               interior(no_exposure), interior(no_refinement), interior(no_trust));
+  for (const ExposureCorrection& e : refs.exposure)
+    std::fprintf(stderr, "  exposure (%ld samples): gain %.3f %.3f %.3f, offset %.2f %.2f %.2f\n", e.samples,
+                 e.gain[0], e.gain[1], e.gain[2], e.offset[0], e.offset[1], e.offset[2]);
+  const WarpedImage out = synthesized(refs, desired, full);
+  report_holes(out, truth);
+  if (const char* dir = std::getenv("STEREOCAST_EVAL_DUMP")) dump(std::string(dir) + "/" + scene + "_" + file, out, refs);
 }
 
 // Nearest-pixel splats with a Z-buffer from every reference, then inpainting.
@@ -148,6 +215,7 @@ Status evaluate(const char* scene, const char* label, const Pair& pair,
     if (!truth.ok()) return truth.status();
     const View desired = View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
     print_row(scene, file.c_str(), label, measure(stereocast_view(*refs, desired), *truth));
+    diagnose(scene, file, *refs, desired, *truth);
     if (with_naive) print_row(scene, file.c_str(), "naive decoder, same stream", measure(naive_view(*refs, desired), *truth));
   }
   return Status::Ok();

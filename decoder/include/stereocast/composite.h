@@ -2,7 +2,9 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
+#include "stereocast/exposure.h"
 #include "stereocast/warp.h"
 
 namespace stereocast {
@@ -24,17 +26,75 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
 // pixels were synthesised rather than warped.
 void fill_holes_from_background(WarpedImage& image);
 
+// How a synthesised pixel gets its colour.
+enum class ColourFetch {
+  // The forward warps' own colours, composited (facets interpolate linearly between samples).
+  kForwardWarp,
+  // The forward warps give only the surface (δ') of each desired pixel; its colour is read
+  // back from every reference that sees that surface, at the surface's exact position there,
+  // with a bicubic interpolator, and blended.
+  kBackwardBicubic,
+};
+
+// The search of a desired view's δ' for the value at which the two nearest references agree
+// in colour (see decoder/src/delta_refinement.h for the reasoning).
+struct DeltaRefinementOptions {
+  // Hypotheses cover ±range_px of relative parallax between the two references, in steps of
+  // step_px; a range of 0 turns the refinement off.
+  double range_px = 2.0;
+  double step_px = 0.5;
+  // Colour disagreement is averaged over a (2·window + 1)² square of desired pixels.
+  int window = 2;
+  // Added per step away from the transmitted δ', in the units of that average (squared
+  // grey-level difference per channel): the transmitted δ' wins near-ties.
+  double penalty_per_step = 2.0;
+};
+
+struct SynthesisOptions {
+  WarpOptions warp;
+  ColourFetch fetch = ColourFetch::kBackwardBicubic;
+  // A reference sees a desired pixel's surface when its own δ at the back-projected
+  // position, warped to the desired view, lands within this many pixels of the pixel.
+  double visibility_px = 2.0;
+  // Where a farther reference puts a nearer surface over what the nearest reference shows,
+  // but the nearest reference sees through that surface (its own δ there is farther), the
+  // farther reference's surface is dropped as its disparity error.
+  bool trust_nearest = true;
+  // The backward fetch weighs each reference by 1 / distance^distance_exponent (distance of
+  // its centre to the desired centre): 1 interpolates linearly between two references. (An
+  // error in δ displaces a sample in proportion to that distance, which argues for more; on
+  // the real held-out cameras 1 measured best, as averaging the two also averages noise.)
+  double distance_exponent = 1.0;
+  // Applied before the backward fetch, with the two references nearest the desired view.
+  DeltaRefinementOptions refinement;
+  // The exposure correction each reference's texture carries (UnitReferences::exposure), in
+  // the order of the references; empty: none. The output is returned to the exposure
+  // interpolated at the desired view (exposure_at_view, by the blending weights).
+  std::vector<ExposureCorrection> exposure;
+};
+
 // Storage a synthesis reuses from call to call (no per-frame allocation once sized).
 struct SynthesisScratch {
   WarpedImage warped;
   Plane<float> weight;
+  // The δ' refinement's per-pixel step and cost, its window sums, and the windowed cost of
+  // each hypothesis.
+  Plane<float> refinement_step, refinement_cost, refinement_column_sum, refinement_column_count;
+  std::vector<Plane<float>> refinement_window_costs;
 };
 
 // A whole view from several references: the one whose centre is nearest the desired centre
 // is warped first, the others add what it could not see and blend where they see the same
 // surface, each weighted by 1 / (distance of its centre to the desired centre); then the
-// residual holes are filled from the background side. `out.holes` marks what no reference
-// covered.
+// residual holes are filled from the background side. With ColourFetch::kBackwardBicubic
+// the δ' of the pixels the two nearest references both see is refined by their colour
+// agreement, and the colour of every covered pixel is read back from the references that see
+// its surface (SynthesisOptions). `out.holes` marks what no reference's forward warp covered;
+// `out.delta` is the δ' the colours were fetched with. The exposure, when given, is returned
+// to the one interpolated at the desired view.
+void synthesize_view(std::span<const Reference* const> references, const View& desired,
+                     const SynthesisOptions& options, WarpedImage& out, SynthesisScratch& scratch);
+// The same with default synthesis options around `options`.
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
                      const WarpOptions& options, WarpedImage& out, SynthesisScratch& scratch);
 

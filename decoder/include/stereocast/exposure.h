@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 
 #include "stereocast/warp.h"
 
@@ -26,5 +27,19 @@ ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
 
 // `reference` with the correction applied to its texture (rounded, clamped to 0..255).
 Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction);
+
+// The mapping back from the common exposure (the one every corrected texture shares) to the
+// exposure interpolated at a desired view: `applied[i]` is the correction reference i's
+// texture carries, `weights[i]` (>= 0, not all 0) how much reference i counts at the desired
+// view. A camera between two references is taken to expose between them, as a rig whose
+// exposure drifts along the baseline does; the result is Σ wᵢ·applied[i]⁻¹ / Σ wᵢ, again a
+// gain and offset per channel. Uses the references' fit only, never the desired view.
+ExposureCorrection exposure_at_view(std::span<const ExposureCorrection> applied,
+                                    std::span<const double> weights);
+
+// Applies `correction` to one colour value of channel `c` (not rounded or clamped).
+inline double corrected(const ExposureCorrection& correction, int c, double value) {
+  return correction.gain[c] * value + correction.offset[c];
+}
 
 }  // namespace stereocast

@@ -1,0 +1,154 @@
+// synthesize_view(): forward warps decide what surface each desired pixel shows (paper §3:
+// nearest reference first, the others composited by δ'), then colour is read back from every
+// reference that sees that surface.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "back_projection.h"
+#include "delta_refinement.h"
+#include "resample.h"
+#include "stereocast/composite.h"
+
+namespace stereocast {
+namespace {
+
+// Relative δ' difference within which two references see one surface (composite()'s default).
+constexpr double kSameSurface = 0.02;
+
+double centre_distance(const Reference& r, const View& desired) {
+  return norm(r.view().C() - desired.C());
+}
+
+// 1 / distance^exponent, bounded where a reference sits at the eye.
+double blend_weight(const Reference& r, const View& desired, double exponent = 1.0) {
+  return std::pow(std::max(centre_distance(r, desired), 1e-9), -exponent);
+}
+
+// Drops from `next` (a farther reference's warp) the samples that would cover what
+// `accumulated` (the nearest reference's warp, and what was composited onto it) shows with a
+// nearer surface that the nearest reference
+// itself sees through: its own δ where that surface would lie in it is smaller (farther).
+// The nearer surface is then a disparity error of the farther reference (which an error
+// displaces more), not an occluder the nearest reference missed.
+void drop_contradicted(const WarpedImage& accumulated, const detail::BackProjection& nearest,
+                       double tolerance_px, WarpedImage& next) {
+  for (int y = 0; y < next.colour.height(); ++y) {
+    for (int x = 0; x < next.colour.width(); ++x) {
+      if (next.holes.at(x, y) || accumulated.holes.at(x, y)) continue;
+      const float d = next.delta.at(x, y);
+      if (!(d > float(1 + kSameSurface) * accumulated.delta.at(x, y))) continue;
+      double u, v;
+      if (!nearest.locate(x, y, d, u, v) || nearest.sees(x, y, u, v, tolerance_px)) continue;
+      if (nearest.own_delta(u, v) < nearest.reference_delta(x, y, d)) next.holes.at(x, y) = 1;
+    }
+  }
+}
+
+// The forward part: the nearest reference warped, the others composited by δ', residual holes
+// filled from the background side (their δ' too).
+void composite_forward(const std::vector<const Reference*>& by_distance, const View& desired,
+                       const SynthesisOptions& synthesis, WarpedImage& out, SynthesisScratch& scratch) {
+  const WarpOptions& options = synthesis.warp;
+  warp_into(*by_distance.front(), desired, options, out);
+  const detail::BackProjection nearest(*by_distance.front(), desired);
+  if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
+  scratch.weight.fill(float(blend_weight(*by_distance.front(), desired)));
+  for (std::size_t i = 1; i < by_distance.size(); ++i) {
+    warp_into(*by_distance[i], desired, options, scratch.warped);
+    if (synthesis.trust_nearest) drop_contradicted(out, nearest, synthesis.visibility_px, scratch.warped);
+    composite(out, scratch.weight, scratch.warped, float(blend_weight(*by_distance[i], desired)), kSameSurface);
+  }
+  fill_holes_from_background(out);
+}
+
+// A reference's part in the backward fetch.
+struct FetchSource {
+  detail::BackProjection projection;
+  double weight;
+};
+
+// The colour `source` sees at desired pixel (px, py) whose surface has δ' `delta_prime`;
+// false where it does not see that surface (BackProjection::sees).
+bool fetch(const FetchSource& source, int px, int py, float delta_prime, const SynthesisOptions& options,
+           std::array<float, 3>& rgb) {
+  double u, v;
+  if (!source.projection.locate(px, py, delta_prime, u, v)) return false;
+  if (!source.projection.sees(px, py, u, v, options.visibility_px)) return false;
+  rgb = detail::sample_bicubic(source.projection.reference().colour(), u, v);
+  return true;
+}
+
+// Replaces the colour of every pixel of `out` that a reference covered by the weighted blend
+// of what the references that see its surface show there. Holes keep their background fill:
+// their δ' is a guess, and texture fetched with it measured worse than the fill.
+void fetch_backward(const std::vector<FetchSource>& sources, const View& desired,
+                    const SynthesisOptions& options, WarpedImage& out) {
+  for (int y = 0; y < desired.height(); ++y) {
+    for (int x = 0; x < desired.width(); ++x) {
+      const float delta_prime = out.delta.at(x, y);
+      if (!is_known_delta(delta_prime) || out.holes.at(x, y)) continue;
+      std::array<double, 3> sum{0, 0, 0};
+      double total = 0;
+      for (const FetchSource& source : sources) {
+        std::array<float, 3> rgb;
+        if (!fetch(source, x, y, delta_prime, options, rgb)) continue;
+        for (int c = 0; c < 3; ++c) sum[c] += source.weight * rgb[c];
+        total += source.weight;
+      }
+      if (!(total > 0)) continue;
+      for (int c = 0; c < 3; ++c)
+        out.colour.at(x, y, c) = std::uint8_t(std::clamp(std::lround(sum[c] / total), 0L, 255L));
+    }
+  }
+}
+
+// Returns `out`'s colours from the common exposure to the one interpolated at `desired`.
+void restore_view_exposure(std::span<const Reference* const> references, const View& desired,
+                           const std::vector<ExposureCorrection>& applied, WarpedImage& out) {
+  if (applied.size() != references.size()) return;
+  std::vector<double> weights;
+  for (const Reference* r : references) weights.push_back(blend_weight(*r, desired));
+  const ExposureCorrection at_view = exposure_at_view(applied, weights);
+  std::array<std::array<std::uint8_t, 256>, 3> table;
+  for (int c = 0; c < 3; ++c)
+    for (int v = 0; v < 256; ++v)
+      table[c][v] = std::uint8_t(std::clamp(std::lround(corrected(at_view, c, v)), 0L, 255L));
+  std::uint8_t* p = out.colour.data();
+  for (std::size_t i = 0; i < out.colour.size(); ++i) p[i] = table[i % 3][p[i]];
+}
+
+}  // namespace
+
+void synthesize_view(std::span<const Reference* const> references, const View& desired,
+                     const SynthesisOptions& options, WarpedImage& out, SynthesisScratch& scratch) {
+  if (references.empty()) {
+    out.reset(desired.width(), desired.height());
+    return;
+  }
+  std::vector<const Reference*> by_distance(references.begin(), references.end());
+  std::stable_sort(by_distance.begin(), by_distance.end(), [&](const Reference* a, const Reference* b) {
+    return centre_distance(*a, desired) < centre_distance(*b, desired);
+  });
+  composite_forward(by_distance, desired, options, out, scratch);
+  if (options.fetch == ColourFetch::kBackwardBicubic && by_distance.size() >= 2)
+    detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired, options.refinement,
+                                              out.delta, scratch);
+  if (options.fetch == ColourFetch::kBackwardBicubic) {
+    std::vector<FetchSource> sources;
+    for (const Reference* r : by_distance)
+      sources.push_back({detail::BackProjection(*r, desired), blend_weight(*r, desired, options.distance_exponent)});
+    fetch_backward(sources, desired, options, out);
+  }
+  if (!options.exposure.empty()) restore_view_exposure(references, desired, options.exposure, out);
+}
+
+void synthesize_view(std::span<const Reference* const> references, const View& desired,
+                     const WarpOptions& options, WarpedImage& out, SynthesisScratch& scratch) {
+  SynthesisOptions synthesis;
+  synthesis.warp = options;
+  synthesize_view(references, desired, synthesis, out, scratch);
+}
+
+}  // namespace stereocast
