@@ -23,6 +23,7 @@ add_library(stereocast_decoder
   src/warp_points_fast.cpp
   src/warp_facets_fast.cpp
   src/warp_image_fast.cpp
+  src/warp_facet_cells_fast.cpp
   src/task_pool.cpp
   src/receiver.cpp)
 add_library(stereocast::decoder ALIAS stereocast_decoder)
@@ -36,7 +37,7 @@ target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bit
 # their fast twins bit-identical (no multiply-add fused in one and not in the other, whatever
 # the target CPU flags). Neither changes what the code computes.
 set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
-                            src/warp_facets_fast.cpp
+                            src/warp_facets_fast.cpp src/warp_facet_cells_fast.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 # The receiver's task pool.
 target_link_libraries(stereocast_decoder PRIVATE Threads::Threads)

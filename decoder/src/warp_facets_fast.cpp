@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "warp_facet_cells_fast.h"
 #include "warp_rows_fast.h"
 
 namespace stereocast::detail::fast {
@@ -21,8 +22,7 @@ constexpr double kNoLow = 1 << 29, kNoHigh = -(1 << 29);  // bounds of an invali
 
 struct VertexRow;
 
-// A warped sample as the cells read it: one cache line, so that a cell's four corners are
-// four lines, two of them shared with the previous cell.
+// A warped sample gathered for the scalar cell painter.
 struct Corner {
   double u, v;                                   // desired pixel coordinates
   float delta, delta_prime;                      // reference δ and δ / w'
@@ -45,9 +45,15 @@ struct VertexRow {
   std::vector<double> u_ceil, u_floor, v_ceil, v_floor;
   std::vector<double> valid;         // 1 when δ is known and w' > 0, else 0
   std::vector<double> point_target;  // plain::paint_points' target index, or −1
-  std::vector<Corner> corners;
+  // Widened copies for the vectorised cell stage (settle_simple_cells).
+  std::vector<double> delta_wide, delta_prime_wide, red, green, blue;
+  VertexArrays arrays() const {
+    return {u.data(),       v.data(),       delta_wide.data(), delta_prime_wide.data(),
+            valid.data(),   u_ceil.data(),  u_floor.data(),    v_ceil.data(),
+            v_floor.data(), red.data(),     green.data(),      blue.data()};
+  }
   void resize(int n) {
-    thread_buffer(corners, n);
+    for (auto* b : {&delta_wide, &delta_prime_wide, &red, &green, &blue}) thread_buffer(*b, n);
     for (auto* b : {&hx, &hy, &hw, &u, &v, &u_ceil, &u_floor, &v_ceil, &v_floor, &valid,
                     &point_target})
       thread_buffer(*b, n);
@@ -63,7 +69,8 @@ void warp_vertex_positions(const WarpPlan& plan, int y, const float* __restrict 
                            int n, double* __restrict hx_out, double* __restrict hy_out,
                            double* __restrict hw_out, double* __restrict u_out,
                            double* __restrict v_out, float* __restrict delta_prime_out,
-                           double* __restrict valid_out) {
+                           double* __restrict valid_out, double* __restrict delta_wide_out,
+                           double* __restrict delta_prime_wide_out) {
   const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
   const double a00 = plan.A(0, 0), a10 = plan.A(1, 0), a20 = plan.A(2, 0);
   const double ex = plan.e.x, ey = plan.e.y, ez = plan.e.z;
@@ -78,7 +85,10 @@ void warp_vertex_positions(const WarpPlan& plan, int y, const float* __restrict 
     hw_out[x] = hw;
     u_out[x] = hx * inv_w;
     v_out[x] = hy * inv_w;
-    delta_prime_out[x] = static_cast<float>(d * inv_w);
+    const float delta_prime = static_cast<float>(d * inv_w);
+    delta_prime_out[x] = delta_prime;
+    delta_prime_wide_out[x] = delta_prime;
+    delta_wide_out[x] = d;
     valid_out[x] = known_delta(d) & (hw > 0) ? 1.0 : 0.0;
   }
 }
@@ -110,7 +120,8 @@ void vertex_bounds(const double* __restrict u, const double* __restrict v,
 void warp_vertex_row(const WarpPlan& plan, const float* delta_row, int n, int y, double W,
                      double H, VertexRow& r) {
   warp_vertex_positions(plan, y, delta_row, n, r.hx.data(), r.hy.data(), r.hw.data(),
-                        r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data());
+                        r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data(),
+                        r.delta_wide.data(), r.delta_prime_wide.data());
   vertex_bounds(r.u.data(), r.v.data(), r.valid.data(), n, W, H, r.u_ceil.data(),
                 r.u_floor.data(), r.v_ceil.data(), r.v_floor.data(), r.point_target.data());
 }
@@ -205,6 +216,20 @@ void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
   }
 }
 
+Corner corner(const VertexRow& r, int x) {
+  return {r.u[x],
+          r.v[x],
+          r.delta[x],
+          r.delta_prime[x],
+          static_cast<std::int32_t>(r.u_ceil[x]),
+          static_cast<std::int32_t>(r.u_floor[x]),
+          static_cast<std::int32_t>(r.v_ceil[x]),
+          static_cast<std::int32_t>(r.v_floor[x]),
+          r.rgb + 3 * x,
+          &r,
+          x};
+}
+
 // Whether the cell's valid corners bound a pixel centre inside the image: if not, neither
 // triangle can paint one.
 bool bounds_a_pixel(const Corner* top, const Corner* bottom, int W, int H) {
@@ -233,6 +258,33 @@ void paint_cell(const Corner* top, const Corner* bottom, const WarpPlan& plan,
   }
 }
 
+// A cell the cell stage left to the scalar painter: gathered, then painted as plain does.
+void paint_complex_cell(const VertexRow& top, const VertexRow& bottom, int i,
+                        const WarpPlan& plan, const WarpOptions& options, int W, int H,
+                        WarpedImage& out) {
+  const Corner t[2] = {corner(top, i), corner(top, i + 1)};
+  const Corner b[2] = {corner(bottom, i), corner(bottom, i + 1)};
+  if (bounds_a_pixel(t, b, W, H)) paint_cell(t, b, plan, options, out);
+}
+
+// The cell stage's results for one row of cells.
+struct CellRow {
+  std::vector<double> pixel, red, green, blue, delta_prime;
+  CellResults resize(int cells) {
+    return {thread_buffer(pixel, cells), thread_buffer(red, cells), thread_buffer(green, cells),
+            thread_buffer(blue, cells), thread_buffer(delta_prime, cells)};
+  }
+};
+
+inline void paint_settled(const CellResults& r, int cell, std::size_t pixel, WarpedImage& out) {
+  std::uint8_t* c = out.colour.data() + 3 * pixel;
+  c[0] = static_cast<std::uint8_t>(r.red[cell]);
+  c[1] = static_cast<std::uint8_t>(r.green[cell]);
+  c[2] = static_cast<std::uint8_t>(r.blue[cell]);
+  out.delta.data()[pixel] = static_cast<float>(r.delta_prime[cell]);
+  out.holes.data()[pixel] = 0;
+}
+
 // Two warped rows: cell row j needs rows j and j + 1, and consecutive cell rows of a run
 // share one, so each reference row is warped about once.
 class VertexRowCache {
@@ -255,13 +307,11 @@ class VertexRowCache {
     slot.rgb = ref_.colour().row(y);
     slot.delta = ref_.delta().row(y);
     std::int32_t* targets = point_targets_ + static_cast<std::size_t>(y) * n;
+    for (int x = 0; x < n; ++x) targets[x] = static_cast<std::int32_t>(slot.point_target[x]);
     for (int x = 0; x < n; ++x) {
-      targets[x] = static_cast<std::int32_t>(slot.point_target[x]);
-      slot.corners[x] = {slot.u[x], slot.v[x], slot.delta[x], slot.delta_prime[x],
-                         static_cast<std::int32_t>(slot.u_ceil[x]),
-                         static_cast<std::int32_t>(slot.u_floor[x]),
-                         static_cast<std::int32_t>(slot.v_ceil[x]),
-                         static_cast<std::int32_t>(slot.v_floor[x]), slot.rgb + 3 * x, &slot, x};
+      slot.red[x] = slot.rgb[3 * x];
+      slot.green[x] = slot.rgb[3 * x + 1];
+      slot.blue[x] = slot.rgb[3 * x + 2];
     }
     return slot;
   }
@@ -327,16 +377,24 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   thread_local std::vector<std::int32_t> targets;
   std::int32_t* point_targets = thread_buffer(targets, n * m);
   VertexRowCache cache(ref, plan, W, H, point_targets);
+  thread_local CellRow settled;
+  const CellResults results = settled.resize(n - 1);
+  const CellLimits limits{double(W), double(H), options.max_facet_extent_px,
+                          options.break_relative_delta};
   for (const IndexRun& rows : order.rows) {
     for (int j = rows.begin; j != rows.end; j += rows.step) {
       const VertexRow& top = cache.row(j, j + 1);
       const VertexRow& bottom = cache.row(j + 1, j);
-      const Corner* top_corners = top.corners.data();
-      const Corner* bottom_corners = bottom.corners.data();
+      settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
+      // Invariant: cells are painted in the facet order, each exactly as plain paints it.
       for (const IndexRun& cols : order.columns)
-        for (int i = cols.begin; i != cols.end; i += cols.step)
-          if (bounds_a_pixel(top_corners + i, bottom_corners + i, W, H))
-            paint_cell(top_corners + i, bottom_corners + i, plan, options, out);
+        for (int i = cols.begin; i != cols.end; i += cols.step) {
+          const double pixel = results.pixel[i];
+          if (pixel >= 0)
+            paint_settled(results, i, static_cast<std::size_t>(pixel), out);
+          else if (pixel == kCellIsComplex)
+            paint_complex_cell(top, bottom, i, plan, options, W, H, out);
+        }
     }
   }
   paint_points_into_holes(ref, plan, point_targets, out);

@@ -1,0 +1,148 @@
+// See warp_facet_cells_fast.h. Every quantity here is a double and every decision a select,
+// so that the loop vectorises; the arithmetic of an accepted cell is plain's, operation for
+// operation, so its pixel is bit-identical.
+#include "warp_facet_cells_fast.h"
+
+// The arrays come from distinct buffers; telling GCC so spares it run-time overlap checks
+// for two dozen streams, which it would otherwise refuse to vectorise.
+#if defined(__GNUC__) && !defined(__clang__)
+#define STEREOCAST_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define STEREOCAST_INDEPENDENT_ITERATIONS
+#endif
+// The loop body must be one straight block for the vectoriser: a call stops it.
+#if defined(__GNUC__)
+#define STEREOCAST_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define STEREOCAST_ALWAYS_INLINE inline
+#endif
+
+namespace stereocast::detail::fast {
+namespace {
+
+struct Vertex {
+  double u, v, delta_prime, red, green, blue;
+};
+
+inline Vertex vertex(const VertexArrays& r, int x) {
+  return {r.u[x], r.v[x], r.delta_prime[x], r.red[x], r.green[x], r.blue[x]};
+}
+
+
+// plain's edge_function(a, b, p) with the edge in canonical order. Its tie flag is not
+// needed here: a pixel centre exactly on an edge sends its cell to the scalar painter.
+inline double edge_value(const Vertex& a, const Vertex& b, double pu, double pv) {
+  const bool swapped = (b.v < a.v) | ((b.v == a.v) & (b.u < a.u));
+  const double au = swapped ? b.u : a.u, av = swapped ? b.v : a.v;
+  const double du = (swapped ? a.u : b.u) - au, dv = (swapped ? a.v : b.v) - av;
+  const double e = du * (pv - av) - dv * (pu - au);
+  return swapped ? -e : e;
+}
+
+// plain::rasterise_triangle at the one pixel centre q, for corners t0, t1, t2: whether q is
+// painted, and with what (colour rounded and clamped, δ' before its cast to float). `tie`
+// is set when q lies exactly on an edge or the triangle is degenerate: then plain's tie
+// rule decides, and the cell goes to the scalar painter.
+// plain reorients a folded triangle (area < 0) to (t0, t2, t1). Its canonical edges are then
+// the same three edges reversed, whose values are exactly negated; and its weights, a
+// negated edge value times 1 / (−area), are bit-identical to the unflipped ones. So the
+// flip changes only the signs and the order of the sums.
+STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, const Vertex& t2,
+                                          double qu, double qv, Vertex& paint, bool& tie) {
+  const double area = edge_value(t0, t1, t2.u, t2.v);
+  const double b0 = edge_value(t1, t2, qu, qv);  // weighs t0
+  const double b1 = edge_value(t2, t0, qu, qv);  // weighs t1
+  const double b2 = edge_value(t0, t1, qu, qv);  // weighs t2
+  // Inside: every edge value has the sign of the area (a product, not a select on the flip,
+  // which GCC cannot vectorise). A product of 0 is a tie, or an underflow: both go to the
+  // scalar painter.
+  const double s0 = b0 * area, s1 = b1 * area, s2 = b2 * area;
+  tie = (s0 == 0) | (s1 == 0) | (s2 == 0);
+  const bool inside = (s0 > 0) & (s1 > 0) & (s2 > 0);
+  const double inv_area = 1.0 / area;
+  const double l0 = b0 * inv_area, l1 = b1 * inv_area, l2 = b2 * inv_area;
+  // ((0 + w0) + w1) + w2 in plain's vertex order: t0, t1, t2, or t0, t2, t1 when flipped.
+  const auto sum = [area](double w0, double w1, double w2) {
+    return ((0.0 + w0) + (area < 0 ? w2 : w1)) + (area < 0 ? w1 : w2);
+  };
+  const auto channel = [](double total) {  // std::clamp(total + 0.5, 0.0, 255.0)
+    const double s = total + 0.5;
+    const double at_most_255 = 255.0 < s ? 255.0 : s;
+    return s < 0.0 ? 0.0 : at_most_255;
+  };
+  paint.red = channel(sum(l0 * t0.red, l1 * t1.red, l2 * t2.red));
+  paint.green = channel(sum(l0 * t0.green, l1 * t1.green, l2 * t2.green));
+  paint.blue = channel(sum(l0 * t0.blue, l1 * t1.blue, l2 * t2.blue));
+  paint.delta_prime = sum(l0 * t0.delta_prime, l1 * t1.delta_prime, l2 * t2.delta_prime);
+  return inside;
+}
+
+inline double min2(double a, double b) { return b < a ? b : a; }
+inline double max2(double a, double b) { return a < b ? b : a; }
+
+// A sufficient condition for plain's one_surface to accept through its relative-δ test
+// (computed there in float): the margin covers float rounding of the difference.
+inline bool clearly_one_surface(double d0, double d1, double d2, double relative) {
+  const double d_max = max2(max2(d0, d1), d2), d_min = min2(min2(d0, d1), d2);
+  return (d_max - d_min) * (1 + 0x1p-20) <= relative * d_max;
+}
+
+inline bool small(const Vertex& a, const Vertex& b, const Vertex& c, double max_extent) {
+  const double u_extent = max2(max2(a.u, b.u), c.u) - min2(min2(a.u, b.u), c.u);
+  const double v_extent = max2(max2(a.v, b.v), c.v) - min2(min2(a.v, b.v), c.v);
+  return (u_extent <= max_extent) & (v_extent <= max_extent);
+}
+
+}  // namespace
+
+// Invariant: out.pixel[i] >= 0 only for a cell that plain paints in exactly that one pixel,
+// with exactly out's values; kCellPaintsNothing only for a cell plain paints nowhere.
+STEREOCAST_ROW_LOOP
+void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& bottom_rows,
+                         int cells, const CellLimits& limits, const CellResults& results) {
+  // Local copies: the array pointers then live in registers, not behind a reference that a
+  // store might alias.
+  const VertexArrays top = top_rows, bottom = bottom_rows;
+  const CellResults out = results;
+  const double W = limits.width, H = limits.height;
+  STEREOCAST_INDEPENDENT_ITERATIONS
+  for (int i = 0; i < cells; ++i) {
+    // The pixel-centre box of the four corners (invalid ones do not widen it).
+    const double x0 = max2(0.0, min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
+                                     min2(bottom.u_ceil[i], bottom.u_ceil[i + 1])));
+    const double x1 = min2(W - 1, max2(max2(top.u_floor[i], top.u_floor[i + 1]),
+                                       max2(bottom.u_floor[i], bottom.u_floor[i + 1])));
+    const double y0 = max2(0.0, min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
+                                     min2(bottom.v_ceil[i], bottom.v_ceil[i + 1])));
+    const double y1 = min2(H - 1, max2(max2(top.v_floor[i], top.v_floor[i + 1]),
+                                       max2(bottom.v_floor[i], bottom.v_floor[i + 1])));
+    const bool empty = (x0 > x1) | (y0 > y1);
+    const Vertex q00 = vertex(top, i), q10 = vertex(top, i + 1);
+    const Vertex q01 = vertex(bottom, i), q11 = vertex(bottom, i + 1);
+    const bool simple =
+        (top.valid[i] > 0) & (top.valid[i + 1] > 0) & (bottom.valid[i] > 0) &
+        (bottom.valid[i + 1] > 0) & (x0 == x1) & (y0 == y1) &
+        clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1], limits.relative_delta) &
+        clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta) &
+        small(q00, q10, q11, limits.max_extent) & small(q00, q11, q01, limits.max_extent);
+    // The quad's halves as plain splits it; the second, painted later, wins a shared pixel.
+    Vertex first, second;
+    bool first_tie, second_tie;
+    const bool in_first = triangle_at(q00, q10, q11, x0, y0, first, first_tie);
+    const bool in_second = triangle_at(q00, q11, q01, x0, y0, second, second_tie);
+    Vertex paint;
+    paint.red = in_second ? second.red : first.red;
+    paint.green = in_second ? second.green : first.green;
+    paint.blue = in_second ? second.blue : first.blue;
+    paint.delta_prime = in_second ? second.delta_prime : first.delta_prime;
+    const double pixel = (in_first | in_second) ? y0 * W + x0 : kCellPaintsNothing;
+    const bool settled = simple & !first_tie & !second_tie;
+    out.pixel[i] = empty ? kCellPaintsNothing : (settled ? pixel : kCellIsComplex);
+    out.red[i] = paint.red;
+    out.green[i] = paint.green;
+    out.blue[i] = paint.blue;
+    out.delta_prime[i] = paint.delta_prime;
+  }
+}
+
+}  // namespace stereocast::detail::fast
