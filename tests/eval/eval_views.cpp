@@ -155,14 +155,14 @@ void diagnose(const char* scene, const std::string& file, const UnitReferences& 
   };
   SynthesisOptions full;
   full.exposure = refs.exposure;
-  SynthesisOptions forward = full, no_exposure = full, no_refinement = full, no_trust = full;
+  SynthesisOptions forward = full, no_exposure = full, refined = full, no_trust = full;
   forward.fetch = ColourFetch::kForwardWarp;
   no_exposure.exposure.clear();
-  no_refinement.refinement.range_px = 0;
+  refined.refinement.range_px = 2;
   no_trust.trust_nearest = false;
-  std::fprintf(stderr, "%s %s: all stages %.2f; forward colours %.2f; without exposure %.2f, refinement %.2f, "
-               "trusting the nearest %.2f\n", scene, file.c_str(), interior(full), interior(forward),
-               interior(no_exposure), interior(no_refinement), interior(no_trust));
+  std::fprintf(stderr, "%s %s: default %.2f; forward colours %.2f; without exposure %.2f; without trusting the "
+               "nearest %.2f; with δ' refinement %.2f\n", scene, file.c_str(), interior(full), interior(forward),
+               interior(no_exposure), interior(no_trust), interior(refined));
   for (const ExposureCorrection& e : refs.exposure)
     std::fprintf(stderr, "  exposure (%ld samples): gain %.3f %.3f %.3f, offset %.2f %.2f %.2f\n", e.samples,
                  e.gain[0], e.gain[1], e.gain[2], e.offset[0], e.offset[1], e.offset[2]);

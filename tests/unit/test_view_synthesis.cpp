@@ -72,7 +72,7 @@ TEST(ViewSynthesis, RefinementRecoversAPlaneWhoseDisparityIsOffByAPixel) {
   const Reference left = plane_seen_from(0, 0, 1.05), right = plane_seen_from(1, 0, 1.05);
   const Image truth = plane_seen_from(0.5).colour();
   SynthesisOptions refined, unrefined;
-  unrefined.refinement.range_px = 0;
+  refined.refinement.range_px = 2;
   const double p_unrefined = psnr_inside(synthesize({&left, &right}, 0.5, unrefined).colour, truth);
   const double p_refined = psnr_inside(synthesize({&left, &right}, 0.5, refined).colour, truth);
   std::printf("plane, δ 5%% off: %.2f dB unrefined, %.2f dB refined\n", p_unrefined, p_refined);

@@ -40,8 +40,11 @@ enum class ColourFetch {
 // in colour (see decoder/src/delta_refinement.h for the reasoning).
 struct DeltaRefinementOptions {
   // Hypotheses cover ±range_px of relative parallax between the two references, in steps of
-  // step_px; a range of 0 turns the refinement off.
-  double range_px = 2.0;
+  // step_px; a range of 0 (the default) turns the refinement off. With 2 px it measured
+  // +0.44 dB on Cones im4 from ground-truth disparity, nothing on the encoder's own streams
+  // (whose errors are larger than a search of a few pixels), at about 2.5 times the cost of
+  // a view (1248x482, two references: 0.32 s -> 0.79 s on one core).
+  double range_px = 0.0;
   double step_px = 0.5;
   // Colour disagreement is averaged over a (2·window + 1)² square of desired pixels.
   int window = 2;
@@ -65,7 +68,7 @@ struct SynthesisOptions {
   // error in δ displaces a sample in proportion to that distance, which argues for more; on
   // the real held-out cameras 1 measured best, as averaging the two also averages noise.)
   double distance_exponent = 1.0;
-  // Applied before the backward fetch, with the two references nearest the desired view.
+  // When on, applied before the backward fetch, with the two references nearest the view.
   DeltaRefinementOptions refinement;
   // The exposure correction each reference's texture carries (UnitReferences::exposure), in
   // the order of the references; empty: none. The output is returned to the exposure
