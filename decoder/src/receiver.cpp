@@ -8,15 +8,15 @@
 namespace stereocast {
 
 struct Receiver::State {
-  State(int threads, const WarpOptions& o) : pool(std::max(1, threads)), options(o),
+  State(int threads, const SynthesisOptions& o) : pool(std::max(1, threads)), options(o),
                                              scratch(static_cast<std::size_t>(pool.threads())) {}
   detail::TaskPool pool;
-  WarpOptions options;
+  SynthesisOptions options;
   std::vector<const Reference*> references;
   std::vector<SynthesisScratch> scratch;  // one per thread: a task borrows its thread's
 };
 
-Receiver::Receiver(int threads, const WarpOptions& options)
+Receiver::Receiver(int threads, const SynthesisOptions& options)
     : state_(std::make_unique<State>(threads, options)) {}
 
 Receiver::~Receiver() = default;

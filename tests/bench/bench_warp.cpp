@@ -60,21 +60,31 @@ void one_reference(benchmark::State& state, const BenchScene& s, Reconstruction 
   }
 }
 
-// One eye from both references: warp, composite, fill the residual holes.
-void two_references(benchmark::State& state, const BenchScene& s) {
+// The warp engine's synthesis: facets from both references, composited by δ', residual
+// holes filled. (synthesize_view's default also reads colour back from the references with
+// a bicubic filter: `backward` measures that too.)
+SynthesisOptions synthesis(bool backward) {
+  SynthesisOptions options;
+  options.fetch = backward ? ColourFetch::kBackwardBicubic : ColourFetch::kForwardWarp;
+  return options;
+}
+
+// One eye from both references.
+void two_references(benchmark::State& state, const BenchScene& s, bool backward) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
+  const SynthesisOptions options = synthesis(backward);
   WarpedImage out;
   SynthesisScratch scratch;
   for (auto _ : state) {
-    synthesize_view(refs, s.left_eye, WarpOptions{}, out, scratch);
+    synthesize_view(refs, s.left_eye, options, out, scratch);
     benchmark::DoNotOptimize(out.colour.data());
   }
 }
 
 // Both eyes of one viewer from both references, on `threads` threads.
-void stereo_frame(benchmark::State& state, const BenchScene& s, int threads) {
+void stereo_frame(benchmark::State& state, const BenchScene& s, int threads, bool backward) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  Receiver receiver(threads);
+  Receiver receiver(threads, synthesis(backward));
   receiver.set_references(refs);
   const std::array<View, 2> eyes{s.left_eye, s.right_eye};
   std::array<WarpedImage, 2> out;
@@ -113,10 +123,17 @@ void register_all() {
         one_reference(st, s, m, detail::plain_warp_kernels());
       });
     }
-    add("two_references", two_references);
-    for (int threads : {1, 2})
-      add("stereo_frame_threads_" + std::to_string(threads),
-          [threads](benchmark::State& st, const BenchScene& s) { stereo_frame(st, s, threads); });
+    for (bool backward : {false, true}) {
+      const std::string fetch = backward ? "_backward_fetch" : "";
+      add("two_references" + fetch, [backward](benchmark::State& st, const BenchScene& s) {
+        two_references(st, s, backward);
+      });
+      for (int threads : {1, 2})
+        add("stereo_frame" + fetch + "_threads_" + std::to_string(threads),
+            [threads, backward](benchmark::State& st, const BenchScene& s) {
+              stereo_frame(st, s, threads, backward);
+            });
+    }
   }
 }
 

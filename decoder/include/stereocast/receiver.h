@@ -18,8 +18,9 @@ namespace stereocast {
 
 class Receiver {
  public:
-  // `threads` >= 1 (the calling thread counts as one; clamped to at least 1).
-  explicit Receiver(int threads = 1, const WarpOptions& options = {});
+  // `threads` >= 1 (the calling thread counts as one; clamped to at least 1). `options`
+  // say how each view is synthesised (synthesize_view).
+  explicit Receiver(int threads = 1, const SynthesisOptions& options = {});
   ~Receiver();
   Receiver(const Receiver&) = delete;
   Receiver& operator=(const Receiver&) = delete;
