@@ -78,8 +78,10 @@ struct WorkerScratch {
 };
 
 // Synthesises `desired` from the unit's references into `scratch.image`; returns seconds.
-double synthesize(const UnitReferences& unit, const View& desired, const WarpOptions& options,
+// The unit's exposure corrections return the output to the exposure at the desired view.
+double synthesize(const UnitReferences& unit, const View& desired, SynthesisOptions options,
                   WorkerScratch& scratch) {
+  options.exposure = unit.exposure;
   std::vector<const Reference*> refs;
   for (const Reference& r : unit.references) refs.push_back(&r);
   const auto start = std::chrono::steady_clock::now();
@@ -118,7 +120,7 @@ RenderSummary render_cameras(const std::vector<UnitReferences>& units,
     const UnitReferences& unit = units[std::size_t(job) / cameras.size()];
     const RigCamera& camera = cameras[std::size_t(job) % cameras.size()];
     WorkerScratch& w = scratch[worker];
-    const double seconds = synthesize(unit, camera.view, settings.warp, w);
+    const double seconds = synthesize(unit, camera.view, settings.synthesis, w);
     summary.add_image(seconds, w.image.hole_fraction());
     const std::string stem = units.size() == 1 ? camera.name : camera.name + "_" + six_digits(unit.index);
     const Status written = write_outputs(settings, stem, w.image);
@@ -152,7 +154,7 @@ RenderSummary render_track(const std::vector<UnitReferences>& units, const std::
                                        eye_view.status().message() + "; frame skipped"));
         return;
       }
-      const double seconds = synthesize(units[u], placement.view_to_scene(*eye_view), settings.warp, w);
+      const double seconds = synthesize(units[u], placement.view_to_scene(*eye_view), settings.synthesis, w);
       summary.add_image(seconds, w.image.hole_fraction());
       const bool separate = settings.layout == StereoLayout::kSeparate;
       Status written = write_outputs(settings, frame + "_" + side, w.image, separate);

@@ -7,6 +7,7 @@
 #include "stereocast/display_file.h"
 #include "stereocast/head_track.h"
 #include "stereocast/rig_file.h"
+#include "stereocast/composite.h"
 #include "stereocast/stereo_layout.h"
 #include "stereocast/unit_references.h"
 
@@ -16,7 +17,7 @@ struct RenderSettings {
   std::string output_dir;
   std::string delta_dir;  // empty: no δ' files
   std::string holes_dir;  // empty: no hole masks
-  WarpOptions warp;
+  SynthesisOptions synthesis;  // its `exposure` is taken from each unit
   StereoLayout layout = StereoLayout::kSeparate;
   int threads = 1;
   bool verbose = false;

@@ -27,7 +27,7 @@ enum ExitCode { kSuccess = 0, kUsage = 1, kUnreadable = 2, kDamaged = 3, kBadPos
 
 struct Options {
   std::string input, output_dir, cameras, display, track, delta_dir, holes_dir;
-  std::string layout = "separate", reconstruction = "facets";
+  std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
   int threads = 1;
   double fps = 30;
   bool no_exposure = false, verbose = false;
@@ -87,9 +87,10 @@ Result<RenderSettings> settings_from(const Options& o) {
   s.threads = o.threads;
   s.verbose = o.verbose;
   s.layout = *parse_stereo_layout(o.layout);
-  s.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
-                          : o.reconstruction == "splats" ? Reconstruction::kSplats
-                                                         : Reconstruction::kFacets;
+  s.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
+                                    : o.reconstruction == "splats" ? Reconstruction::kSplats
+                                                                   : Reconstruction::kFacets;
+  s.synthesis.fetch = o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
   for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
     STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
   return s;
@@ -160,6 +161,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
       ->check(CLI::IsMember({"facets", "splats", "points"}))
+      ->capture_default_str();
+  app.add_option("--colour", o.colour,
+                 "bicubic: read colour back from the references (best quality); forward: the "
+                 "forward warp's own colours (about twice as fast)")
+      ->check(CLI::IsMember({"bicubic", "forward"}))
       ->capture_default_str();
   app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--delta", o.delta_dir, "Also write each output's δ' (float EXR) here");

@@ -47,6 +47,7 @@ struct Viewer {
   std::optional<HeadTrack> track;
   StereoLayout layout = StereoLayout::kAnaglyph;
   HeadOffset head;
+  SynthesisOptions synthesis;
   WarpedImage eye;
   SynthesisScratch scratch;
   Image left;
@@ -65,7 +66,11 @@ Result<Viewer> load(const Options& o) {
                                    ? Result<DisplaySetup>(DisplaySetup{centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
                                    : read_display_file(o.display);
   if (!setup.ok()) return setup.status();
-  Viewer v{*setup, Placement{}, std::move(*refs), std::nullopt, *parse_stereo_layout(o.layout), {}, {}, {}, {}};
+  Viewer v{*setup, Placement{}, std::move(*refs), std::nullopt, *parse_stereo_layout(o.layout), {}, {}, {}, {}, {}};
+  // Live rendering favours speed: the forward warp's colours (stereocast-dec reads them back
+  // bicubically for the best stills).
+  v.synthesis.fetch = ColourFetch::kForwardWarp;
+  v.synthesis.exposure = v.references.exposure;
   if (v.setup.placement) v.placement = *v.setup.placement;
   else if (v.references.placement) v.placement = *v.references.placement;
   else {
@@ -115,7 +120,7 @@ Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
       eye_ok = false;
       break;
     }
-    synthesize_view(refs, v.placement.view_to_scene(*tracker_view), WarpOptions{}, v.eye, v.scratch);
+    synthesize_view(refs, v.placement.view_to_scene(*tracker_view), v.synthesis, v.eye, v.scratch);
     if (e == 0) v.left = v.eye.colour;
   }
   if (!eye_ok) return {};
