@@ -117,6 +117,22 @@ void vertex_bounds(const double* __restrict u, const double* __restrict v,
   }
 }
 
+// The row's colours as doubles, and its point targets as the int32 the point pass reads.
+STEREOCAST_ROW_LOOP
+void widen_colours(const std::uint8_t* __restrict rgb, int n, double* __restrict red,
+                   double* __restrict green, double* __restrict blue) {
+  for (int x = 0; x < n; ++x) {
+    red[x] = rgb[3 * x];
+    green[x] = rgb[3 * x + 1];
+    blue[x] = rgb[3 * x + 2];
+  }
+}
+
+STEREOCAST_ROW_LOOP
+void store_targets(const double* __restrict point_target, int n, std::int32_t* __restrict out) {
+  for (int x = 0; x < n; ++x) out[x] = static_cast<std::int32_t>(point_target[x]);
+}
+
 void warp_vertex_row(const WarpPlan& plan, const float* delta_row, int n, int y, double W,
                      double H, VertexRow& r) {
   warp_vertex_positions(plan, y, delta_row, n, r.hx.data(), r.hy.data(), r.hw.data(),
@@ -276,13 +292,31 @@ struct CellRow {
   }
 };
 
-inline void paint_settled(const CellResults& r, int cell, std::size_t pixel, WarpedImage& out) {
-  std::uint8_t* c = out.colour.data() + 3 * pixel;
-  c[0] = static_cast<std::uint8_t>(r.red[cell]);
-  c[1] = static_cast<std::uint8_t>(r.green[cell]);
-  c[2] = static_cast<std::uint8_t>(r.blue[cell]);
-  out.delta.data()[pixel] = static_cast<float>(r.delta_prime[cell]);
-  out.holes.data()[pixel] = 0;
+// Paints the settled cells of one cell row in occlusion order. Everything is held in local
+// pointers: a byte store may alias anything, so pointers read through structures would be
+// reloaded after every pixel.
+template <typename PaintComplex>
+void paint_cell_row(const CellResults& results, const OcclusionOrder& order, WarpedImage& out,
+                    PaintComplex&& paint_complex) {
+  const double *const pixel = results.pixel, *const red = results.red;
+  const double *const green = results.green, *const blue = results.blue;
+  const double* const delta_prime = results.delta_prime;
+  std::uint8_t* const colour = out.colour.data();
+  float* const delta = out.delta.data();
+  std::uint8_t* const holes = out.holes.data();
+  for (const IndexRun& cols : order.columns)
+    for (int i = cols.begin; i != cols.end; i += cols.step) {
+      if (pixel[i] >= 0) {
+        const std::size_t p = static_cast<std::size_t>(pixel[i]);
+        colour[3 * p] = static_cast<std::uint8_t>(red[i]);
+        colour[3 * p + 1] = static_cast<std::uint8_t>(green[i]);
+        colour[3 * p + 2] = static_cast<std::uint8_t>(blue[i]);
+        delta[p] = static_cast<float>(delta_prime[i]);
+        holes[p] = 0;
+      } else if (pixel[i] == kCellIsComplex) {
+        paint_complex(i);
+      }
+    }
 }
 
 // Two warped rows: cell row j needs rows j and j + 1, and consecutive cell rows of a run
@@ -307,12 +341,8 @@ class VertexRowCache {
     slot.rgb = ref_.colour().row(y);
     slot.delta = ref_.delta().row(y);
     std::int32_t* targets = point_targets_ + static_cast<std::size_t>(y) * n;
-    for (int x = 0; x < n; ++x) targets[x] = static_cast<std::int32_t>(slot.point_target[x]);
-    for (int x = 0; x < n; ++x) {
-      slot.red[x] = slot.rgb[3 * x];
-      slot.green[x] = slot.rgb[3 * x + 1];
-      slot.blue[x] = slot.rgb[3 * x + 2];
-    }
+    store_targets(slot.point_target.data(), n, targets);
+    widen_colours(slot.rgb, n, slot.red.data(), slot.green.data(), slot.blue.data());
     return slot;
   }
 
@@ -387,14 +417,9 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       const VertexRow& bottom = cache.row(j + 1, j);
       settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
       // Invariant: cells are painted in the facet order, each exactly as plain paints it.
-      for (const IndexRun& cols : order.columns)
-        for (int i = cols.begin; i != cols.end; i += cols.step) {
-          const double pixel = results.pixel[i];
-          if (pixel >= 0)
-            paint_settled(results, i, static_cast<std::size_t>(pixel), out);
-          else if (pixel == kCellIsComplex)
-            paint_complex_cell(top, bottom, i, plan, options, W, H, out);
-        }
+      paint_cell_row(results, order, out, [&](int i) {
+        paint_complex_cell(top, bottom, i, plan, options, W, H, out);
+      });
     }
   }
   paint_points_into_holes(ref, plan, point_targets, out);

@@ -48,14 +48,24 @@ void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, 
   }
 }
 
-inline void paint_at(WarpedImage& out, std::size_t pixel, const std::uint8_t* rgb, float dp) {
-  std::uint8_t* c = out.colour.data() + 3 * pixel;
-  c[0] = rgb[0];
-  c[1] = rgb[1];
-  c[2] = rgb[2];
-  out.delta.data()[pixel] = dp;
-  out.holes.data()[pixel] = 0;
-}
+// The desired image's planes as raw pointers, held in registers by the painting loops: a
+// byte store may alias anything, so pointers read through WarpedImage would be reloaded
+// after every pixel.
+struct PaintPlanes {
+  std::uint8_t* colour;
+  float* delta;
+  std::uint8_t* holes;
+  explicit PaintPlanes(WarpedImage& out)
+      : colour(out.colour.data()), delta(out.delta.data()), holes(out.holes.data()) {}
+  void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
+    std::uint8_t* c = colour + 3 * pixel;
+    c[0] = rgb[0];
+    c[1] = rgb[1];
+    c[2] = rgb[2];
+    delta[pixel] = dp;
+    holes[pixel] = 0;
+  }
+};
 
 struct SplatBoxes {
   std::vector<double> x0, x1, y0, y1;  // inclusive desired pixel box; x0 > x1: none
@@ -105,8 +115,9 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   WarpedImage& out) {
   thread_local PointTargets targets;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
-  double* pixel = thread_buffer(targets.pixel, n);
-  float* delta_prime = thread_buffer(targets.delta_prime, n);
+  double* const pixel = thread_buffer(targets.pixel, n);
+  float* const delta_prime = thread_buffer(targets.delta_prime, n);
+  const PaintPlanes planes(out);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
@@ -114,7 +125,7 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       for (const IndexRun& cols : order.columns)
         for (int x = cols.begin; x != cols.end; x += cols.step)
           if (pixel[x] >= 0)
-            paint_at(out, static_cast<std::size_t>(pixel[x]), colour_row + 3 * x, delta_prime[x]);
+            planes.paint(static_cast<std::size_t>(pixel[x]), colour_row + 3 * x, delta_prime[x]);
     }
   }
 }
@@ -123,8 +134,12 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   const WarpOptions& options, WarpedImage& out) {
   thread_local SplatBoxes boxes;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
-  for (auto* v : {&boxes.x0, &boxes.x1, &boxes.y0, &boxes.y1}) thread_buffer(*v, n);
-  thread_buffer(boxes.delta_prime, n);
+  const double* const x0s = thread_buffer(boxes.x0, n);
+  const double* const x1s = thread_buffer(boxes.x1, n);
+  const double* const y0s = thread_buffer(boxes.y0, n);
+  const double* const y1s = thread_buffer(boxes.y1, n);
+  const float* const delta_prime = thread_buffer(boxes.delta_prime, n);
+  const PaintPlanes planes(out);
   const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
@@ -133,12 +148,12 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns)
         for (int x = cols.begin; x != cols.end; x += cols.step) {
-          const int x0 = static_cast<int>(boxes.x0[x]), x1 = static_cast<int>(boxes.x1[x]);
-          const int y0 = static_cast<int>(boxes.y0[x]), y1 = static_cast<int>(boxes.y1[x]);
+          const int x0 = static_cast<int>(x0s[x]), x1 = static_cast<int>(x1s[x]);
+          const int y0 = static_cast<int>(y0s[x]), y1 = static_cast<int>(y1s[x]);
           for (int py = y0; py <= y1; ++py)
             for (int px = x0; px <= x1; ++px)
-              paint_at(out, static_cast<std::size_t>(py) * W + px, colour_row + 3 * x,
-                       boxes.delta_prime[x]);
+              planes.paint(static_cast<std::size_t>(py) * W + px, colour_row + 3 * x,
+                           delta_prime[x]);
         }
     }
   }

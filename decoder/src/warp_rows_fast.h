@@ -20,7 +20,8 @@ namespace stereocast::detail::fast {
 
 // On x86-64 Linux the row loops are also built for AVX2 and picked when the CPU has it.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define STEREOCAST_ROW_LOOP __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define STEREOCAST_ROW_LOOP \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define STEREOCAST_ROW_LOOP
 #endif
