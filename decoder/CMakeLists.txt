@@ -25,7 +25,8 @@ add_library(stereocast_decoder
   src/warp_image_fast.cpp
   src/warp_facet_cells_fast.cpp
   src/task_pool.cpp
-  src/receiver.cpp)
+  src/receiver.cpp
+  src/pose_prediction.cpp)
 add_library(stereocast::decoder ALIAS stereocast_decoder)
 target_include_directories(stereocast_decoder PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -69,3 +69,8 @@ target_compile_definitions(test_bitstream_render PRIVATE
 add_executable(stereocast-conformance-render conformance/render_refs.cpp)
 target_link_libraries(stereocast-conformance-render PRIVATE stereocast_bitstream stereocast_decoder
                       stereocast_warnings)
+
+# Head-pose prediction (latency compensation) on synthetic and sample head tracks.
+stereocast_test(test_pose_prediction unit/test_pose_prediction.cpp)
+target_link_libraries(test_pose_prediction PRIVATE stereocast_decoder)
+target_compile_definitions(test_pose_prediction PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
