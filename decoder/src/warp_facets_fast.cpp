@@ -1,11 +1,15 @@
 // Facet reconstruction, the fast twin of warp_facets.cpp (bit-identical output).
 //
 // What it does differently, none of which changes a painted value:
-//  - each reference row is warped once into structure-of-arrays buffers by a branch-free,
-//    vectorisable loop, which also keeps every vertex's pixel-centre bounds (ceil/floor of
-//    u and v) as integers and its point-sample target for the final point pass;
-//  - a cell whose four corners bound no pixel centre is skipped before any triangle test;
-//  - a drawn triangle's three edges are put in canonical order once, not per pixel;
+//  - each reference row is warped once into structure-of-arrays buffers by branch-free,
+//    vectorised loops, which also keep every vertex's pixel-centre bounds (ceil/floor of
+//    u and v) and its point-sample target for the final point pass;
+//  - a whole row of cells is first settled by a vectorised stage (warp_facet_cells_fast.cpp):
+//    a cell that bounds one pixel centre, is one surface and has no tie gets that pixel's
+//    value there; the ordered pass then only stores it. The others (about 5% of the cells
+//    in the benchmark scene) are painted here by the scalar twin of plain's rasteriser, with
+//    a cell that bounds no pixel centre skipped before any triangle test and each drawn
+//    triangle's edges put in canonical order once, not per pixel;
 //  - the point pass into what the mesh left empty reuses the stored targets instead of
 //    warping every sample again, and looks only at targets that are holes.
 #include <algorithm>
