@@ -384,10 +384,11 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
           const double hw = rt.z + static_cast<double>(x) * plan.A(2, 0) + d * plan.e.z;
           const float dp = static_cast<float>(d * (1.0 / hw));
           const std::uint8_t* rgb = ref.colour().row(y) + 3 * x;
+          const std::uint8_t r = rgb[0], g = rgb[1], b = rgb[2];
           std::uint8_t* c = out.colour.data() + 3 * static_cast<std::size_t>(t);
-          c[0] = rgb[0];
-          c[1] = rgb[1];
-          c[2] = rgb[2];
+          c[0] = r;
+          c[1] = g;
+          c[2] = b;
           out.delta.data()[t] = dp;
           out.holes.data()[t] = 0;
         }

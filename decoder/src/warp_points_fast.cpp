@@ -57,11 +57,14 @@ struct PaintPlanes {
   std::uint8_t* holes;
   explicit PaintPlanes(WarpedImage& out)
       : colour(out.colour.data()), delta(out.delta.data()), holes(out.holes.data()) {}
+  // All three source bytes are loaded before the first store: a store to the image could
+  // alias the source, which would otherwise order each load after the previous store.
   void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
+    const std::uint8_t r = rgb[0], g = rgb[1], b = rgb[2];
     std::uint8_t* c = colour + 3 * pixel;
-    c[0] = rgb[0];
-    c[1] = rgb[1];
-    c[2] = rgb[2];
+    c[0] = r;
+    c[1] = g;
+    c[2] = b;
     delta[pixel] = dp;
     holes[pixel] = 0;
   }
