@@ -12,6 +12,7 @@
 
 #include "stereocast/composite.h"
 #include "stereocast/image_io.h"
+#include "stereocast/pose_prediction.h"
 
 namespace stereocast::dec {
 namespace {
@@ -142,7 +143,11 @@ RenderSummary render_track(const std::vector<UnitReferences>& units, const std::
     // The latest unit not after the sample (unit times are non-decreasing in the stream).
     const auto later = std::upper_bound(unit_seconds.begin(), unit_seconds.end(), sample.t);
     const std::size_t u = later == unit_seconds.begin() ? 0 : std::size_t(later - unit_seconds.begin()) - 1;
-    const EyePair eyes = eyes_for_pose(display, sample.pose);
+    const Pose pose = settings.predict_s > 0
+                          ? predict_pose({track.samples.data(), std::size_t(job) + 1},
+                                         sample.t + settings.predict_s)
+                          : sample.pose;
+    const EyePair eyes = eyes_for_pose(display, pose);
     WorkerScratch& w = scratch[worker];
     const std::string frame = six_digits(std::uint64_t(job));
     for (const auto& [eye, side] : {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {

@@ -20,6 +20,9 @@ struct RenderSettings {
   SynthesisOptions synthesis;  // its `exposure` is taken from each unit
   StereoLayout layout = StereoLayout::kSeparate;
   int threads = 1;
+  // Each track sample's pose is predicted this far ahead (seconds) from the samples up to it:
+  // the latency from tracker to display (0: the samples as they are).
+  double predict_s = 0;
   bool verbose = false;
 };
 

@@ -30,6 +30,7 @@ struct Options {
   std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
   int threads = 1;
   double fps = 30;
+  double predict_ms = 0;
   bool no_exposure = false, verbose = false;
 };
 
@@ -85,6 +86,7 @@ Result<RenderSettings> settings_from(const Options& o) {
   s.delta_dir = o.delta_dir;
   s.holes_dir = o.holes_dir;
   s.threads = o.threads;
+  s.predict_s = o.predict_ms / 1000;
   s.verbose = o.verbose;
   s.layout = *parse_stereo_layout(o.layout);
   s.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
@@ -168,6 +170,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"bicubic", "forward"}))
       ->capture_default_str();
   app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--predict-ms", o.predict_ms,
+                 "Predict each head pose this far ahead (the tracker-to-display latency), constant velocity")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--delta", o.delta_dir, "Also write each output's δ' (float EXR) here");
   app.add_option("--holes", o.holes_dir, "Also write each output's hole mask (PNG) here");
   app.add_option("--threads", o.threads, "Worker threads (output identical for any N)")

@@ -63,6 +63,15 @@ else
   echo "FAIL: output differs between 1 and 2 threads"; failures=$((failures + 1))
 fi
 
+check "decode with 40 ms of pose prediction" 0 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
+  --predict-ms 40 -o "$work/predicted"
+if cmp -s "$work/predicted/000002_left.png" "$work/sep1/000002_left.png"; then
+  echo "FAIL: prediction did not move the moving head"; failures=$((failures + 1))
+else
+  echo "ok: prediction moves the moving head"; passes=$((passes + 1))
+fi
+
 # What users get wrong.
 check "a missing stream" 2 "$dec" "$work/none.scast" --cameras "$work/cams.json" -o "$work/x"
 head -c 100 "$work/s.scast" > "$work/cut.scast"
