@@ -68,7 +68,8 @@ std::string svg_plot(const std::vector<Curve>& curves) {
   const double x0 = -4, x1 = 4, y0 = 15, y1 = 45, W = 560, H = 300, L = 50, B = 40;
   const auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - 10); };
   const auto py = [&](double y) { return H - B - (std::clamp(y, y0, y1) - y0) / (y1 - y0) * (H - B - 10); };
-  std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='560' height='300' font-size='12'>";
+  std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='560' height='300' font-size='12' "
+                  "font-family='sans-serif'><rect width='560' height='300' fill='white'/>";
   for (double y = y0; y <= y1; y += 5)
     s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" + std::to_string(py(y)) +
          "' y2='" + std::to_string(py(y)) + "' stroke='#ddd'/><text x='8' y='" + std::to_string(py(y) + 4) + "'>" +
@@ -77,6 +78,8 @@ std::string svg_plot(const std::vector<Curve>& curves) {
     s += "<text x='" + std::to_string(px(x) - 6) + "' y='" + std::to_string(H - B + 16) + "'>" + std::to_string(int(x)) + "</text>";
   s += "<text x='" + std::to_string(W / 2 - 90) + "' y='" + std::to_string(H - 6) +
        "'>head displacement sideways (IPDs)</text>";
+  s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" + std::to_string(py(30)) +
+       "' y2='" + std::to_string(py(30)) + "' stroke='#888' stroke-dasharray='4 3'/>";
   int legend = 0;
   for (const Curve& c : curves) {
     std::string pts;
@@ -160,6 +163,7 @@ Status run(const std::string& scene_name, const std::string& dir) {
     }
     if (k == 0) STEREOCAST_RETURN_IF_ERROR(write_image(in_dir("anaglyph.png"), dubois_anaglyph(eye_images[0], eye_images[1])));
   }
+  std::ofstream(in_dir("psnr_vs_head.svg")) << svg_plot(curves) << '\n';
   std::ofstream html(in_dir("index.html"));
   const StageTimes& st = estimated.times;
   html << "<!doctype html><meta charset='utf-8'><title>stereocast report: " << scene_name << "</title>"
@@ -173,7 +177,7 @@ Status run(const std::string& scene_name, const std::string& dir) {
        << "<p>Head two IPDs to the right, with what no reference saw (holes, filled from the background side) in magenta:</p>"
        << "<img src='eye_2_left.png'><img src='eye_2_left_holes.png'>"
        << "<h2>Quality against head displacement</h2><p>PSNR of the worse eye against the rendered truth.</p>"
-       << svg_plot(curves) << "<h2>Time per stage</h2><table><tr><th>stage</th><th>ms</th></tr>";
+       << "<img src='psnr_vs_head.svg'><h2>Time per stage</h2><table><tr><th>stage</th><th>ms</th></tr>";
   const auto row = [&](const char* name, double s) { html << "<tr><td>" << name << "</td><td>" << 1000 * s << "</td></tr>"; };
   html << "<tr><td colspan=2><i>encoder with δ estimated from the images</i></td></tr>";
   row("encode: features", st.features);
