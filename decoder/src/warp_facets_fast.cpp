@@ -221,17 +221,7 @@ void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
         inside &= (bary[i] > 0) | ((bary[i] == 0) & edge[i].owns_ties);
       }
       if (!inside) continue;
-      double rgb[3] = {0, 0, 0};
-      double delta_prime = 0;
-      for (int i = 0; i < 3; ++i) {
-        const double l = bary[i] * inv_area;
-        for (int c = 0; c < 3; ++c) rgb[c] += l * vtx[i]->rgb[c];
-        delta_prime += l * vtx[i]->delta_prime;
-      }
-      std::uint8_t rgb8[3];
-      for (int c = 0; c < 3; ++c)
-        rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
-      paint_pixel(out, px, py, rgb8, static_cast<float>(delta_prime));
+      paint_interpolated(out, px, py, vtx, bary, inv_area);
     }
   }
 }

@@ -12,6 +12,8 @@
 // drift, no loop-carried dependency) at the same cost of one multiply-add per component.
 #pragma once
 
+#include <algorithm>
+
 #include "stereocast/warp.h"
 
 namespace stereocast::detail {
@@ -71,6 +73,24 @@ inline void paint_pixel(WarpedImage& out, int px, int py, const std::uint8_t* rg
   c[2] = rgb[2];
   out.delta.at(px, py) = delta_prime;
   out.holes.at(px, py) = 0;
+}
+
+// Paints (px, py) with the colour and δ' of a triangle's corners interpolated at barycentric
+// weights bary[i]·inv_area. One definition for the plain and the fast facet kernels, so that
+// they agree bit for bit. Corners have `rgb` (3 bytes) and `delta_prime`.
+template <typename Corners, typename Weights>
+inline void paint_interpolated(WarpedImage& out, int px, int py, const Corners& vtx,
+                               const Weights& bary, double inv_area) {
+  double rgb[3] = {0, 0, 0};
+  double delta_prime = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double l = bary[i] * inv_area;
+    for (int c = 0; c < 3; ++c) rgb[c] += l * vtx[i]->rgb[c];
+    delta_prime += l * vtx[i]->delta_prime;
+  }
+  std::uint8_t rgb8[3];
+  for (int c = 0; c < 3; ++c) rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
+  paint_pixel(out, px, py, rgb8, static_cast<float>(delta_prime));
 }
 
 }  // namespace stereocast::detail

@@ -47,10 +47,11 @@ inline bool covered_range(double c, double half, int n, int& lo, int& hi) {
 namespace {
 
 // Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
-template <typename Accept>
-void paint_point_samples(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                         Accept&& accept, WarpedImage& out) {
-  const int W = out.colour.width(), H = out.colour.height();
+// Visits every sample in paint order that lands in front of the desired view:
+// visit(colour of the sample, its WarpedSample).
+template <typename Visit>
+void for_each_warped_sample(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                            Visit&& visit) {
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       const float* delta_row = ref.delta().row(y);
@@ -59,15 +60,23 @@ void paint_point_samples(const Reference& ref, const WarpPlan& plan, const Occlu
       for (const IndexRun& cols : order.columns) {
         for (int x = cols.begin; x != cols.end; x += cols.step) {
           WarpedSample s;
-          if (!warp_sample(plan, rt, x, delta_row[x], s)) continue;
-          int px, px_hi, py, py_hi;
-          if (!covered_range(s.u, 0.5, W, px, px_hi) || !covered_range(s.v, 0.5, H, py, py_hi))
-            continue;
-          if (accept(px, py)) paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
+          if (warp_sample(plan, rt, x, delta_row[x], s)) visit(colour_row + 3 * x, s);
         }
       }
     }
   }
+}
+
+// Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
+template <typename Accept>
+void paint_point_samples(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                         Accept&& accept, WarpedImage& out) {
+  const int W = out.colour.width(), H = out.colour.height();
+  for_each_warped_sample(ref, plan, order, [&](const std::uint8_t* rgb, const WarpedSample& s) {
+    int px, px_hi, py, py_hi;
+    if (!covered_range(s.u, 0.5, W, px, px_hi) || !covered_range(s.v, 0.5, H, py, py_hi)) return;
+    if (accept(px, py)) paint_pixel(out, px, py, rgb, s.delta_prime);
+  });
 }
 
 }  // namespace
@@ -88,31 +97,18 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   const int W = out.colour.width(), H = out.colour.height();
   const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
   const Vec3 a0 = plan.A.col(0), a1 = plan.A.col(1);
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      const float* delta_row = ref.delta().row(y);
-      const std::uint8_t* colour_row = ref.colour().row(y);
-      const Vec3 rt = row_term(plan, y);
-      for (const IndexRun& cols : order.columns) {
-        for (int x = cols.begin; x != cols.end; x += cols.step) {
-          WarpedSample s;
-          if (!warp_sample(plan, rt, x, delta_row[x], s)) continue;
-          // The local Jacobian ∂(u, v)/∂(x, y) at constant δ; the box bounds the image of the
-          // sample's unit footprint, so neighbouring splats meet without cracks.
-          const double du_dx = (a0.x - s.u * a0.z) * s.inv_w, du_dy = (a1.x - s.u * a1.z) * s.inv_w;
-          const double dv_dx = (a0.y - s.v * a0.z) * s.inv_w, dv_dy = (a1.y - s.v * a1.z) * s.inv_w;
-          const double half_u = std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
-          const double half_v = std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
-          int x0, x1, y0, y1;
-          if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1))
-            continue;
-          for (int py = y0; py <= y1; ++py)
-            for (int px = x0; px <= x1; ++px)
-              paint_pixel(out, px, py, colour_row + 3 * x, s.delta_prime);
-        }
-      }
-    }
-  }
+  for_each_warped_sample(ref, plan, order, [&](const std::uint8_t* rgb, const WarpedSample& s) {
+    // The local Jacobian ∂(u, v)/∂(x, y) at constant δ; the box bounds the image of the
+    // sample's unit footprint, so neighbouring splats meet without cracks.
+    const double du_dx = (a0.x - s.u * a0.z) * s.inv_w, du_dy = (a1.x - s.u * a1.z) * s.inv_w;
+    const double dv_dx = (a0.y - s.v * a0.z) * s.inv_w, dv_dy = (a1.y - s.v * a1.z) * s.inv_w;
+    const double half_u = std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
+    const double half_v = std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
+    int x0, x1, y0, y1;
+    if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1)) return;
+    for (int py = y0; py <= y1; ++py)
+      for (int px = x0; px <= x1; ++px) paint_pixel(out, px, py, rgb, s.delta_prime);
+  });
 }
 
 }  // namespace stereocast::detail::plain
