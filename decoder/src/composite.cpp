@@ -8,6 +8,13 @@
 #include "warp_kernels.h"
 
 namespace stereocast {
+namespace {
+
+// std::lround(x) for 0 <= x < 256, without the libm call: x + 0.5 is exact in double for a
+// float x, and truncation of a non-negative value is its floor, so halves round up as lround does.
+inline std::uint8_t round_to_byte(float x) { return std::uint8_t(int(double(x) + 0.5)); }
+
+}  // namespace
 
 void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance) {
@@ -25,7 +32,7 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
           const float f = next_weight / (w + next_weight);
           std::uint8_t* c = &accumulated.colour.at(x, y);
           const std::uint8_t* n = &next.colour.at(x, y);
-          for (int k = 0; k < 3; ++k) c[k] = std::uint8_t(std::lround(c[k] + f * (n[k] - c[k])));
+          for (int k = 0; k < 3; ++k) c[k] = round_to_byte(c[k] + f * (n[k] - c[k]));
           accumulated.delta.at(x, y) = d_acc + f * (d_next - d_acc);
           w += next_weight;
           continue;
@@ -39,12 +46,22 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
 
 void fill_holes_from_background(WarpedImage& image) {
   const int W = image.colour.width(), H = image.colour.height();
-  // below[y·W + x]: the nearest covered row at or below y in column x, or -1.
-  std::vector<int> below(std::size_t(W) * H);
-  std::vector<int> above(W, -1), left(W), right(W);
-  for (int x = 0; x < W; ++x)
-    for (int y = H - 1, last = -1; y >= 0; --y)
-      below[std::size_t(y) * W + x] = last = image.holes.at(x, y) ? last : y;
+  // below[x]: the nearest covered row at or after the last one searched in column x (H: none
+  // left). It only moves down, and is searched again only for a hole below it, so each
+  // column is scanned once in all: no W x H table. Per-thread storage: no per-frame allocation.
+  thread_local std::vector<int> above, left, right, below;
+  above.assign(W, -1);
+  below.assign(W, -1);
+  left.resize(W);
+  right.resize(W);
+  const auto covered_below = [&](int x, int y) {  // at or below y (y a hole: below it), or -1
+    int& b = below[x];
+    if (b < y && b != H) {
+      b = y;
+      while (b < H && image.holes.at(x, b)) ++b;
+    }
+    return b == H ? -1 : b;
+  };
   struct Candidate {
     int x, y;
     float distance, delta;
@@ -67,7 +84,7 @@ void fill_holes_from_background(WarpedImage& image) {
       if (left[x] >= 0) add(left[x], y);
       if (right[x] >= 0) add(right[x], y);
       if (above[x] >= 0) add(x, above[x]);
-      if (below[std::size_t(y) * W + x] >= 0) add(x, below[std::size_t(y) * W + x]);
+      if (const int b = covered_below(x, y); b >= 0) add(x, b);
       if (n == 0) continue;  // nothing covered in any direction
       // The background side: the candidates within 10% of the farthest (smallest δ'), blended
       // by inverse distance, so the fill is smooth but never takes the occluder's colour.
@@ -81,7 +98,7 @@ void fill_holes_from_background(WarpedImage& image) {
         for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
         total += w;
       }
-      for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = std::uint8_t(std::lround(rgb[k] / total));
+      for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = round_to_byte(rgb[k] / total);
       image.delta.at(x, y) = farthest;
     }
   }

@@ -7,8 +7,15 @@
 // Z-buffer reference measured in the same run, so the ratios hold on a noisy machine.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,6 +23,7 @@
 #include "bench_report.h"
 #include "bench_scene.h"
 #include "stereocast/composite.h"
+#include "stereocast/pose_prediction.h"
 #include "stereocast/receiver.h"
 #include "warp_kernels.h"
 
@@ -137,6 +145,106 @@ void register_all() {
   }
 }
 
+// ---- Receiver figures (issue 6): peak memory, memory per viewer, pose-to-frame time.
+
+// The process's peak resident set (getrusage ru_maxrss), in KiB.
+long peak_rss_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// Resets the peak to the current resident set (Linux >= 4.0: "5" to /proc/self/clear_refs),
+// so that a ru_maxrss delta measures what was allocated since, not an earlier peak (the
+// synthetic scene's rendering). False where the kernel refuses; the deltas are then bounds.
+bool reset_peak_rss() {
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return bool(clear);
+}
+
+struct ReceiverFigures {
+  bool peak_reset = false;
+  double receiver_mib = 0;    // one Receiver (1 thread), one viewer's stereo frames, forward fetch
+  double per_viewer_mib = 0;  // each further viewer (its two eye images)
+  double pose_to_frame_ms = 0;
+  double pose_to_frame_max_ms = 0;
+};
+
+double mib(long kib) { return double(kib) / 1024.0; }
+
+// Run first, before any benchmark touches the warp kernels' per-thread buffers: the decoded
+// references exist (the scene), nothing else of the decoder does.
+ReceiverFigures measure_receiver(const BenchScene& s) {
+  ReceiverFigures f;
+  const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
+  SynthesisOptions options;
+  options.fetch = ColourFetch::kForwardWarp;
+  f.peak_reset = reset_peak_rss();
+  const long before = peak_rss_kib();
+  Receiver receiver(1, options);
+  receiver.set_references(refs);
+  const std::array<View, 2> eyes{s.left_eye, s.right_eye};
+  std::vector<WarpedImage> out(2);
+  for (int frame = 0; frame < 3; ++frame) receiver.render(eyes, out);
+  const long one_viewer = peak_rss_kib();
+  f.receiver_mib = mib(one_viewer - before);
+  // Three more viewers (their own eye images; the scratch is the thread's, shared).
+  constexpr int kViewers = 4;
+  std::vector<View> many;
+  for (int v = 0; v < kViewers; ++v) many.insert(many.end(), eyes.begin(), eyes.end());
+  out.resize(many.size());
+  for (int frame = 0; frame < 2; ++frame) receiver.render(many, out);
+  f.per_viewer_mib = mib(peak_rss_kib() - one_viewer) / (kViewers - 1);
+
+  // The receiver loop: a tracked head pose arrives (120 Hz samples of a head swaying
+  // sideways and nodding), is predicted 30 ms ahead (constant velocity), its two eyes are
+  // placed 0.84 scene units apart (bench_scene.h), and both eye images are rendered.
+  std::vector<TrackSample> track;
+  for (int i = 0; i < 64; ++i) {
+    const double t = i / 120.0;
+    TrackSample sample;
+    sample.t = t;
+    sample.pose.p = {0.5 + 0.05 * std::sin(2 * t), 0.04 + 0.02 * std::sin(3 * t), 0.1};
+    track.push_back(sample);
+  }
+  out.resize(2);
+  std::vector<double> times;
+  for (int k = 8; k < static_cast<int>(track.size()); k += 3) {
+    const auto start = std::chrono::steady_clock::now();
+    const Pose pose = predict_pose({track.data(), std::size_t(k) + 1}, track[k].t + 0.030);
+    const Vec3 half_ipd = pose.R * Vec3{0.42, 0, 0};
+    const std::array<View, 2> tracked{
+        View::pinhole(s.width, s.height, s.width, pose.p - half_ipd).value(),
+        View::pinhole(s.width, s.height, s.width, pose.p + half_ipd).value()};
+    receiver.render(tracked, out);
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(times.begin(), times.end());
+  f.pose_to_frame_ms = times[times.size() / 2];
+  f.pose_to_frame_max_ms = times.back();
+  return f;
+}
+
+void print_receiver_figures(const ReceiverFigures& f, const RatioReporter& reporter) {
+  const double frame_1 = reporter.median_of("1920x1080/stereo_frame_threads_1");
+  const double frame_2 = reporter.median_of("1920x1080/stereo_frame_threads_2");
+  std::printf("\n| receiver, 1920x1080 per eye, two references, forward colours | value |\n"
+              "|---|---:|\n");
+  std::printf("| peak memory of one receiver beyond the decoded references (ru_maxrss delta%s) "
+              "| %.1f MiB |\n", f.peak_reset ? "" : ", peak not reset: lower bound", f.receiver_mib);
+  std::printf("| memory per further viewer | %.1f MiB |\n", f.per_viewer_mib);
+  std::printf("| pose-to-frame (pose in -> both eye images), 1 thread, median / max | %.1f / %.1f ms |\n",
+              f.pose_to_frame_ms, f.pose_to_frame_max_ms);
+  if (frame_1 > 0)
+    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_threads_1) | %.2f |\n",
+                (1000.0 / 60.0) / frame_1);
+  if (frame_2 > 0)
+    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_threads_2) | %.2f |\n",
+                (1000.0 / 60.0) / frame_2);
+}
+
 }  // namespace
 }  // namespace stereocast::bench
 
@@ -147,14 +255,23 @@ int main(int argc, char** argv) {
   std::string aggregates = "--benchmark_report_aggregates_only=true";
   args.push_back(repetitions.data());
   args.push_back(aggregates.data());
-  for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+  // --receiver_figures=false skips the receiver figures (about two seconds, the 1080p scene).
+  bool figures = true;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--receiver_figures=false") figures = false;
+    else args.push_back(argv[i]);
+  }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
+  stereocast::bench::ReceiverFigures receiver_figures;
+  if (figures)
+    receiver_figures = stereocast::bench::measure_receiver(stereocast::bench::scene_of_size(1920, 1080));
   stereocast::bench::register_all();
   stereocast::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_table();
+  if (figures) stereocast::bench::print_receiver_figures(receiver_figures, reporter);
   benchmark::Shutdown();
   return 0;
 }
