@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "warp_kernels.h"
 
 namespace stereocast {
 namespace {
@@ -20,26 +19,39 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
                float next_weight, double same_surface_tolerance) {
   assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
   const float nearer = float(1.0 + same_surface_tolerance);
+  const int W = accumulated.colour.width();
   for (int y = 0; y < accumulated.colour.height(); ++y) {
-    for (int x = 0; x < accumulated.colour.width(); ++x) {
-      if (next.holes.at(x, y)) continue;
-      const float d_next = next.delta.at(x, y);
-      float& w = weight.at(x, y);
-      if (!accumulated.holes.at(x, y)) {
-        const float d_acc = accumulated.delta.at(x, y);
+    // Row pointers: a byte store may alias anything, so values read through the planes
+    // would be reloaded after every store.
+    const std::uint8_t* const next_holes = next.holes.row(y);
+    const float* const next_delta = next.delta.row(y);
+    const std::uint8_t* const next_colour = next.colour.row(y);
+    std::uint8_t* const holes = accumulated.holes.row(y);
+    float* const delta = accumulated.delta.row(y);
+    std::uint8_t* const colour = accumulated.colour.row(y);
+    float* const w_row = weight.row(y);
+    for (int x = 0; x < W; ++x) {
+      if (next_holes[x]) continue;
+      const float d_next = next_delta[x];
+      std::uint8_t* c = colour + 3 * x;
+      const std::uint8_t* n = next_colour + 3 * x;
+      if (!holes[x]) {
+        const float d_acc = delta[x];
         if (d_acc > nearer * d_next) continue;  // what is there is nearer
         if (!(d_next > nearer * d_acc)) {       // one surface: blend
-          const float f = next_weight / (w + next_weight);
-          std::uint8_t* c = &accumulated.colour.at(x, y);
-          const std::uint8_t* n = &next.colour.at(x, y);
+          const float f = next_weight / (w_row[x] + next_weight);
           for (int k = 0; k < 3; ++k) c[k] = round_to_byte(c[k] + f * (n[k] - c[k]));
-          accumulated.delta.at(x, y) = d_acc + f * (d_next - d_acc);
-          w += next_weight;
+          delta[x] = d_acc + f * (d_next - d_acc);
+          w_row[x] += next_weight;
           continue;
         }
       }
-      detail::paint_pixel(accumulated, x, y, &next.colour.at(x, y), d_next);
-      w = next_weight;
+      c[0] = n[0];
+      c[1] = n[1];
+      c[2] = n[2];
+      delta[x] = d_next;
+      holes[x] = 0;
+      w_row[x] = next_weight;
     }
   }
 }
