@@ -14,7 +14,6 @@
 //    warping every sample again, and looks only at targets that are holes.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "warp_facet_cells_fast.h"
 #include "warp_rows_fast.h"
@@ -355,12 +354,12 @@ thread_local VertexRow VertexRowCache::rows_[2];
 // sample's δ' is recomputed exactly as the point warp computes it.
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
                              const std::int32_t* targets, WarpedImage& out) {
-  thread_local Mask allowed;
-  if (!allowed.same_size(out.holes)) allowed = Mask(out.holes.width(), out.holes.height());
-  std::memcpy(allowed.data(), out.holes.data(), out.holes.size());
+  // The holes the mesh left are where points may paint, even over an earlier point: a
+  // pixel a point paints is marked 2 (still allowed, no longer a hole) and turned to 0 at
+  // the end, so no copy of the mask is needed.
   const int n = ref.view().width(), m = ref.view().height();
   const OcclusionOrder order = OcclusionOrder::for_pixels(plan.epipole, n, m);
-  const std::uint8_t* hole = allowed.data();
+  std::uint8_t* const hole = out.holes.data();
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       const std::int32_t* target = targets + static_cast<std::size_t>(y) * n;
@@ -380,11 +379,12 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
           c[1] = g;
           c[2] = b;
           out.delta.data()[t] = dp;
-          out.holes.data()[t] = 0;
+          hole[t] = 2;
         }
       }
     }
   }
+  for (std::size_t i = 0; i < out.holes.size(); ++i) hole[i] &= 1;  // 2 (painted) -> 0
 }
 
 }  // namespace
