@@ -9,6 +9,7 @@ add_library(stereocast_encoder
   src/dense_disparity.cpp
   src/disparity_selection.cpp
   src/edge_aware_smoothing.cpp
+  src/rectification.cpp
   src/encoder.cpp
   src/epipolar.cpp
   src/features.cpp

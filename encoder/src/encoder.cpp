@@ -9,6 +9,7 @@
 #include "delta_conversion.h"
 #include "dense_disparity.h"
 #include "parallel_rows.h"
+#include "rectification.h"
 #include "sparse_matching.h"
 
 namespace stereocast {
@@ -83,7 +84,7 @@ Result<RectifiedPair> rectified_pair(const View& first, const View& second) {
       first.height() != second.height())
     return Status(ErrorCode::kInvalidArgument,
                   "the rig's cameras are not a rectified pair (equal K and R, centres apart "
-                  "along the image x-axis); rectify the images and the rig first");
+                  "along the image x-axis)");
   return RectifiedPair{baseline, dot(offset, first.U()) > 0};
 }
 
@@ -96,10 +97,10 @@ Status fail(EncodeDiagnostics& diagnostics, EncodeFailure failure, Status status
   return status;
 }
 
-// The sparse stage: matches, inliers, the row alignment check, the disparity range.
-Result<DisparityRange> sparse_stage(const Image& left, const Image& right,
-                                    const EncoderOptions& options, int threads,
-                                    EncodeDiagnostics& diagnostics) {
+// The sparse stage: features, matches, RANSAC inliers (reported in `diagnostics`).
+Result<EpipolarFit> sparse_matches(const Image& left, const Image& right,
+                                   const EncoderOptions& options, int threads,
+                                   EncodeDiagnostics& diagnostics) {
   StageClock clock;
   Result<FeatureMatches> matches =
       match_features(left, right, options.features, kFeatureMaxSide, threads);
@@ -109,56 +110,145 @@ Result<DisparityRange> sparse_stage(const Image& left, const Image& right,
   report.keypoints_left = matches->keypoints_left;
   report.keypoints_right = matches->keypoints_right;
   report.matches = static_cast<int>(matches->pairs.size());
-  const EpipolarFit fit = fit_epipolar_geometry(matches->pairs);
+  EpipolarFit fit = fit_epipolar_geometry(matches->pairs);
   diagnostics.times.matching = clock.lap();
   report.inliers = static_cast<int>(fit.inliers.size());
   report.residual_px = fit.residual_px;
   report.median_row_offset_px = fit.median_row_offset_px;
-  const std::vector<PointPair> support = row_aligned(fit.inliers);
-  for (const PointPair& p : support)
+  return fit;
+}
+
+// The support points (`support`, rectified coordinates) that are row-aligned, and the
+// disparity range they give; `original` holds the same pairs in the input images' pixels,
+// which the report keeps.
+Result<DisparityRange> support_range(const std::vector<PointPair>& original,
+                                     const std::vector<PointPair>& support, int width,
+                                     const EncoderOptions& options,
+                                     EncodeDiagnostics& diagnostics) {
+  MatchReport& report = diagnostics.matches;
+  std::vector<PointPair> aligned;
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    if (row_aligned({support[i]}).empty()) continue;
+    aligned.push_back(support[i]);
+    const PointPair& p = original[i];
     report.inlier_pairs.push_back({p.left_x, p.left_y, 1, p.right_x, p.right_y});
-  if (static_cast<int>(support.size()) < options.min_inliers)
+  }
+  if (static_cast<int>(aligned.size()) < options.min_inliers)
     return fail(diagnostics, EncodeFailure::kTooFewMatches,
                 Status(ErrorCode::kInvalidArgument,
                        "too few matches: " + std::to_string(report.keypoints_left) + " and " +
                            std::to_string(report.keypoints_right) + " keypoints, " +
                            std::to_string(report.matches) + " matches, " +
-                           std::to_string(support.size()) + " row-aligned inliers (need " +
+                           std::to_string(aligned.size()) + " row-aligned inliers (need " +
                            std::to_string(options.min_inliers) +
                            "): a textureless pair, or two images of different scenes"));
-  if (!rows_are_aligned(fit))
-    return fail(diagnostics, EncodeFailure::kUnsupported,
-                Status(ErrorCode::kInvalidArgument,
-                       "the pair is not rectified: the inliers' rows differ by a median of " +
-                           std::to_string(fit.median_row_offset_px) +
-                           " px; rectify the images first"));
-  const DisparityRange range = disparity_range_from(support, left.width());
+  const DisparityRange range = disparity_range_from(aligned, width);
   report.disparity_min = static_cast<float>(range.min);
   report.disparity_max = static_cast<float>(range.max);
   return range;
 }
 
-// Estimated δ for both views of a rectified pair (`first` is the camera on the left).
-Result<std::pair<DeltaMap, DeltaMap>> estimate_pair(const ViewInput& first,
-                                                    const ViewInput& second,
-                                                    const RectifiedPair& geometry,
-                                                    const EncoderOptions& options, int threads,
-                                                    EncodeDiagnostics& diagnostics) {
-  Result<DisparityRange> range =
-      sparse_stage(first.texture, second.texture, options, threads, diagnostics);
-  if (!range.ok()) return range.status();
+Result<PairDisparities> dense_stage(const Image& first, const Image& second,
+                                    DisparityRange range, const EncoderOptions& options,
+                                    int threads, EncodeDiagnostics& diagnostics) {
   StageClock clock;
   DenseParameters parameters;
   parameters.max_volume = options.max_full_resolution_volume;
   parameters.threads = threads;
-  const PairDisparities disparities =
-      dense_disparities(first.texture, second.texture, *range, parameters);
-  diagnostics.times.densification = clock.lap();
-  std::pair<DeltaMap, DeltaMap> deltas{
-      delta_from_pair_disparity(first.camera.view, disparities.left, geometry.baseline),
-      delta_from_pair_disparity(second.camera.view, disparities.right, geometry.baseline)};
+  PairDisparities disparities = dense_disparities(first, second, range, parameters);
+  diagnostics.times.densification += clock.lap();
+  return disparities;
+}
+
+using DeltaPair = std::pair<DeltaMap, DeltaMap>;
+
+// δ for both original views of a pair that `rectification` turns into a rectified one:
+// the dense stage runs on the resampled images, its δ goes back to the original pixels.
+Result<DeltaPair> estimate_rectified(const ViewInput& first, const ViewInput& second,
+                                     const PairRectification& rectification,
+                                     const EpipolarFit& fit, const EncoderOptions& options,
+                                     int threads, EncodeDiagnostics& diagnostics) {
+  StageClock clock;
+  const int w = rectification.width, h = rectification.height;
+  const Image a = resample_rectified(first.texture, rectification.to_rectified_first, w, h);
+  const Image b = resample_rectified(second.texture, rectification.to_rectified_second, w, h);
+  diagnostics.times.densification += clock.lap();
+  Result<DisparityRange> range = support_range(fit.inliers, to_rectified(fit.inliers, rectification),
+                                               a.width(), options, diagnostics);
+  if (!range.ok()) return range.status();
+  Result<PairDisparities> d = dense_stage(a, b, *range, options, threads, diagnostics);
+  if (!d.ok()) return d.status();
+  clock.lap();
+  const View& ra = rectification.first;
+  const View& rb = rectification.second;
+  DeltaPair deltas{
+      delta_for_original(first.camera.view, rectification.to_rectified_first, ra,
+                         delta_from_pair_disparity(ra, d->left, rectification.baseline),
+                         rectification.calibrated),
+      delta_for_original(second.camera.view, rectification.to_rectified_second, rb,
+                         delta_from_pair_disparity(rb, d->right, rectification.baseline),
+                         rectification.calibrated)};
   diagnostics.times.conversion += clock.lap();
   return deltas;
+}
+
+// Estimated δ for both views of a rectified rig (`first` is the camera on the left). Images
+// whose matches do not line up are rectified from the matches (homographies).
+Result<DeltaPair> estimate_pair(const ViewInput& first, const ViewInput& second,
+                                const RectifiedPair& geometry, const EncoderOptions& options,
+                                int threads, EncodeDiagnostics& diagnostics) {
+  Result<EpipolarFit> fit =
+      sparse_matches(first.texture, second.texture, options, threads, diagnostics);
+  if (!fit.ok()) return fit.status();
+  const bool enough = static_cast<int>(fit->inliers.size()) >= options.min_inliers;
+  if (enough && !rows_are_aligned(*fit)) {
+    Result<PairRectification> rectification =
+        rectify_uncalibrated(fit->inliers, first.camera.view, second.camera.view);
+    if (!rectification.ok())
+      return fail(diagnostics, EncodeFailure::kUnsupported,
+                  Status(ErrorCode::kInvalidArgument,
+                         "the pair is not rectified (the inliers' rows differ by a median of " +
+                             std::to_string(fit->median_row_offset_px) + " px) and " +
+                             rectification.status().message()));
+    diagnostics.notes.push_back(
+        "the images are not rectified (the inliers' rows differ by a median of " +
+        std::to_string(fit->median_row_offset_px) +
+        " px): they were rectified with homographies from the matches "
+        "(uncalibrated), and δ is the rectified disparity expressed for the cameras given, "
+        "so it is only as metric as those cameras' model");
+    return estimate_rectified(first, second, *rectification, *fit, options, threads,
+                              diagnostics);
+  }
+  Result<DisparityRange> range =
+      support_range(fit->inliers, fit->inliers, first.texture.width(), options, diagnostics);
+  if (!range.ok()) return range.status();
+  Result<PairDisparities> disparities =
+      dense_stage(first.texture, second.texture, *range, options, threads, diagnostics);
+  if (!disparities.ok()) return disparities.status();
+  StageClock clock;
+  DeltaPair deltas{
+      delta_from_pair_disparity(first.camera.view, disparities->left, geometry.baseline),
+      delta_from_pair_disparity(second.camera.view, disparities->right, geometry.baseline)};
+  diagnostics.times.conversion += clock.lap();
+  return deltas;
+}
+
+// δ for both views of a calibrated rig that is not a rectified pair (`first` on the left).
+Result<DeltaPair> estimate_calibrated(const ViewInput& first, const ViewInput& second,
+                                      const EncoderOptions& options, int threads,
+                                      EncodeDiagnostics& diagnostics) {
+  Result<PairRectification> rectification =
+      rectify_calibrated(first.camera.view, second.camera.view);
+  if (!rectification.ok())
+    return fail(diagnostics, EncodeFailure::kUnsupported, rectification.status());
+  diagnostics.notes.push_back("the rig's cameras '" + first.camera.name + "' and '" +
+                              second.camera.name +
+                              "' are not a rectified pair: both images were resampled to a "
+                              "common orientation (x along the baseline) for matching");
+  Result<EpipolarFit> fit =
+      sparse_matches(first.texture, second.texture, options, threads, diagnostics);
+  if (!fit.ok()) return fit.status();
+  return estimate_rectified(first, second, *rectification, *fit, options, threads, diagnostics);
 }
 
 // A given map, with its unknown samples filled from the background side.
@@ -222,11 +312,13 @@ Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
   bool swapped = false;  // the sparse stage saw the right image first
   if (right && !(deltas[0] && deltas[1])) {
     Result<RectifiedPair> geometry = rectified_pair(left.camera.view, right->camera.view);
-    if (!geometry.ok()) return fail(diagnostics, EncodeFailure::kUnsupported, geometry.status());
-    swapped = !geometry->second_is_right;
+    swapped = geometry.ok() ? !geometry->second_is_right
+                            : !second_is_right_of(left.camera.view, right->camera.view);
     const ViewInput& first = swapped ? *right : left;
     const ViewInput& second = swapped ? left : *right;
-    auto estimated = estimate_pair(first, second, *geometry, options, threads, diagnostics);
+    auto estimated = geometry.ok()
+                         ? estimate_pair(first, second, *geometry, options, threads, diagnostics)
+                         : estimate_calibrated(first, second, options, threads, diagnostics);
     if (!estimated.ok()) return estimated.status();
     auto& [first_delta, second_delta] = estimated.value();
     if (swapped) std::swap(first_delta, second_delta);

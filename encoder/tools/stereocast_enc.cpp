@@ -5,7 +5,7 @@
 //   1  usage error (bad or missing options)
 //   2  unreadable input (a file that is missing or not an image/map/rig we read)
 //   3  inconsistent input (sizes that differ, a rig that does not fit the images, a pair
-//      that is not rectified, a lone view without δ)
+//      that cannot be rectified, a lone view without δ)
 //   4  too few matches (a textureless pair, or two images of different scenes)
 //   5  output failure (the stream or a --dump-* file cannot be written)
 #include <CLI/CLI.hpp>
@@ -174,7 +174,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       if (!cameras.ok()) return report(exit_code_of(failure), cameras.status());
       if (!cameras->from_rig)
         std::fprintf(stderr, "stereocast-enc: no rig: the pair is taken as rectified, f = image "
-                             "width, principal point at the centre, right camera 1 unit to the right\n");
+                             "width, principal point at the centre, right camera 1 unit to the "
+                             "right (rectified from its matches if their rows do not line up)\n");
     }
     Result<LoadedFrame> frame = load_frame(o.input, *cameras, first, index, failure);
     if (!frame.ok()) return report(exit_code_of(failure), frame.status());

@@ -1,5 +1,6 @@
 // The encoder end to end on synthetic pairs whose δ is exact (the renderer's), and its
-// refusals of inputs it cannot encode.
+// refusals of inputs it cannot encode (pairs that are not rectified:
+// test_encoder_rectification.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -179,18 +180,6 @@ TEST(Encoder, GivenDeltaForBothViewsIsNotReestimated) {
   EXPECT_EQ((*views)[0].delta, p.left.delta);
   EXPECT_EQ((*views)[1].delta, p.right.delta);
   EXPECT_EQ(diagnostics.matches.keypoints_left, 0) << "no sparse stage was needed";
-}
-
-TEST(Encoder, RefusesARigThatIsNotRectified) {
-  const SyntheticPair p = render_pair("boxes");
-  const View turned =
-      View::from_p(p.rig.right.C(), synth::rotation({0, 1, 0}, 0.1) * p.rig.right.P(), kWidth,
-                   kHeight).value();
-  EncodeDiagnostics diagnostics;
-  auto views = encode_frame(input_of("left", p.rig.left, p.left.colour),
-                            input_of("right", turned, p.right.colour), {}, &diagnostics);
-  ASSERT_FALSE(views.ok());
-  EXPECT_EQ(diagnostics.failure, EncodeFailure::kUnsupported);
 }
 
 TEST(Encoder, SwappedRigGivesTheSameMaps) {

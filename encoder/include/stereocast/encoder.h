@@ -4,9 +4,13 @@
 // Pipeline for a pair whose δ is not given:
 //   1. sparse correspondences: features (SIFT, ORB or AKAZE), FLANN matching with Lowe's
 //      ratio test and a symmetric check, RANSAC on the epipolar geometry;
-//   2. rectification check: the cameras must form a rectified pair (equal P up to scale,
-//      centres apart along U); without a rig the pair is assumed rectified with the default
-//      cameras, and the matches must agree (rows aligned), else the pair is refused;
+//   2. rectification: cameras that form a rectified pair (equal P up to scale, centres apart
+//      along U) are used as they are, if the matches agree (rows aligned); cameras that do
+//      not are rotated to a common orientation (Fusiello) and both images resampled; images
+//      whose matches do not line up (no rig, or a rig that does not fit them) are rectified
+//      with homographies from the matches (cv::stereoRectifyUncalibrated). Resampled pairs
+//      are matched in the rectified images and their δ brought back to the original pixels
+//      (the diagnostics' notes say what was done);
 //   3. densification: census matching cost over the disparity range the support points
 //      span, semi-global aggregation (8 paths), left-right consistency, occlusions filled
 //      from the background side, sub-pixel refinement, edge-aware smoothing; large inputs are
@@ -77,7 +81,8 @@ enum class EncodeFailure {
   kNone,
   kInconsistentInput,  // sizes that differ, a rig that does not fit, no δ for a lone view
   kTooFewMatches,      // a textureless or mismatched pair
-  kUnsupported,        // a valid input this version cannot encode (a non-rectified rig)
+  kUnsupported,        // a valid input this version cannot encode (a rig whose baseline runs
+                       // near an optical axis, a pair no homographies rectify)
 };
 
 // Filled as far as the encode got, also when it fails.
