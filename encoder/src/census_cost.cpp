@@ -19,23 +19,55 @@ GreyImage to_grey(const Image& rgb) {
   return grey;
 }
 
-CensusImage census_transform(const GreyImage& grey, int threads) {
+namespace {
+
+std::uint64_t census_at(const GreyImage& grey, int x, int y) {
+  const int w = grey.width(), h = grey.height();
+  const std::uint8_t centre = grey.at(x, y);
+  std::uint64_t code = 0;
+  for (int dy = -kHalfHeight; dy <= kHalfHeight; ++dy) {
+    const std::uint8_t* row = grey.row(std::clamp(y + dy, 0, h - 1));
+    for (int dx = -kHalfWidth; dx <= kHalfWidth; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      code = (code << 1) | (row[std::clamp(x + dx, 0, w - 1)] < centre ? 1u : 0u);
+    }
+  }
+  return code;
+}
+
+}  // namespace
+
+CensusImage census_transform_reference(const GreyImage& grey, int threads) {
   const int w = grey.width(), h = grey.height();
   CensusImage census(w, h);
   parallel_rows(threads, h, [&](int y) {
+    for (int x = 0; x < w; ++x) census.row(y)[x] = census_at(grey, x, y);
+  });
+  return census;
+}
+
+CensusImage census_transform(const GreyImage& grey, int threads) {
+  const int w = grey.width(), h = grey.height();
+  if (w <= 2 * kHalfWidth) return census_transform_reference(grey, threads);
+  CensusImage census(w, h);
+  // Columns [kHalfWidth, w − kHalfWidth) never clamp in x; rows clamp the same way for
+  // every pixel of a row, so the row pointers take care of y.
+  const int begin = kHalfWidth, end = w - kHalfWidth;
+  parallel_rows(threads, h, [&](int y) {
     std::uint64_t* out = census.row(y);
-    for (int x = 0; x < w; ++x) {
-      const std::uint8_t centre = grey.at(x, y);
-      std::uint64_t code = 0;
-      for (int dy = -kHalfHeight; dy <= kHalfHeight; ++dy) {
-        const std::uint8_t* row = grey.row(std::clamp(y + dy, 0, h - 1));
-        for (int dx = -kHalfWidth; dx <= kHalfWidth; ++dx) {
-          if (dx == 0 && dy == 0) continue;
-          code = (code << 1) | (row[std::clamp(x + dx, 0, w - 1)] < centre ? 1u : 0u);
-        }
+    const std::uint8_t* centre = grey.row(y);
+    for (int x = begin; x < end; ++x) out[x] = 0;
+    for (int dy = -kHalfHeight; dy <= kHalfHeight; ++dy) {
+      const std::uint8_t* row = grey.row(std::clamp(y + dy, 0, h - 1));
+      for (int dx = -kHalfWidth; dx <= kHalfWidth; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const std::uint8_t* neighbour = row + dx;
+        for (int x = begin; x < end; ++x)
+          out[x] = (out[x] << 1) | static_cast<std::uint64_t>(neighbour[x] < centre[x]);
       }
-      out[x] = code;
     }
+    for (int x = 0; x < begin; ++x) out[x] = census_at(grey, x, y);
+    for (int x = end; x < w; ++x) out[x] = census_at(grey, x, y);
   });
   return census;
 }

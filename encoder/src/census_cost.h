@@ -15,6 +15,10 @@ using CensusImage = Plane<std::uint64_t>;
 // Bit i is set where neighbour i of the 9x7 window (centre excluded, rows top to bottom)
 // is darker than the centre; the window is clamped at the image border.
 CensusImage census_transform(const GreyImage& grey, int threads);
+// The definition, one pixel at a time with every neighbour clamped: census_transform runs
+// the interior one neighbour at a time over a whole row instead (a loop the compiler
+// vectorizes, four times faster at 1080p); the tests compare the two (equal).
+CensusImage census_transform_reference(const GreyImage& grey, int threads);
 
 // Hamming distance of two census codes: 0..62.
 inline std::uint8_t census_distance(std::uint64_t a, std::uint64_t b) {

@@ -41,8 +41,9 @@ float weighted_median(std::vector<std::pair<float, float>>& samples, float total
 
 }  // namespace
 
-void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Image& guide,
-                        const WeightedMedianParameters& parameters, int threads) {
+void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets,
+                                  const Image& guide, const WeightedMedianParameters& parameters,
+                                  int threads) {
   const DisparityMap source = disparity;
   const WeightTables tables = make_tables(parameters);
   const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
@@ -66,6 +67,53 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
         }
       }
       if (total > 0) disparity.at(x, y) = weighted_median(samples, total);
+    }
+  });
+}
+
+void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                        const WeightedMedianParameters& parameters, int threads) {
+  const DisparityMap source = disparity;
+  const WeightTables tables = make_tables(parameters);
+  const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
+  const int side = 2 * r + 1;
+  parallel_rows(threads, h, [&](int y) {
+    std::vector<std::pair<float, float>> sorted(static_cast<std::size_t>(side) * side);
+    const std::uint8_t* target_row = targets.row(y);
+    for (int x = 0; x < w; ++x) {
+      if (!target_row[x]) continue;
+      const std::uint8_t* centre = guide.row(y) + 3 * x;
+      int count = 0;
+      float total = 0;
+      const int x0 = std::max(0, x - r), x1 = std::min(w - 1, x + r);
+      for (int qy = std::max(0, y - r); qy <= std::min(h - 1, y + r); ++qy) {
+        const std::uint8_t* mask = targets.row(qy);
+        const std::uint8_t* colours = guide.row(qy);
+        const float* values = source.row(qy);
+        const int dy2 = (qy - y) * (qy - y);
+        for (int qx = x0; qx <= x1; ++qx) {
+          if (mask[qx]) continue;
+          const std::uint8_t* q = colours + 3 * qx;
+          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
+                             std::abs(q[2] - centre[2]);
+          const float weight = tables.colour[colour] * tables.spatial[(qx - x) * (qx - x) + dy2];
+          const std::pair<float, float> sample{values[qx], weight};
+          int i = count++;
+          for (; i > 0 && sample < sorted[i - 1]; --i) sorted[i] = sorted[i - 1];
+          sorted[i] = sample;
+          total += weight;
+        }
+      }
+      if (total <= 0) continue;
+      float running = 0, median = sorted[count - 1].first;
+      for (int i = 0; i < count; ++i) {
+        running += sorted[i].second;
+        if (running >= 0.5f * total) {
+          median = sorted[i].first;
+          break;
+        }
+      }
+      disparity.at(x, y) = median;
     }
   });
 }

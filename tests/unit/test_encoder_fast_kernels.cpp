@@ -1,0 +1,65 @@
+// The encoder's fast kernels against their plain reference twins: equal, sample for sample.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "census_cost.h"
+#include "edge_aware_smoothing.h"
+
+namespace stereocast::encoder_internal {
+namespace {
+
+GreyImage random_grey(int w, int h, std::uint32_t seed, int levels) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> level(0, levels - 1);
+  GreyImage grey(w, h);
+  for (std::size_t i = 0; i < grey.size(); ++i)
+    grey.data()[i] = static_cast<std::uint8_t>(level(rng) * (255 / std::max(1, levels - 1)));
+  return grey;
+}
+
+TEST(FastCensus, EqualsTheReference) {
+  // Widths at and around the 9-wide window, where the fast interior is empty or tiny; few
+  // grey levels give ties with the centre, which must count as "not darker".
+  for (const auto& [w, h] : {std::pair{1, 1}, {8, 5}, {9, 7}, {10, 3}, {37, 23}, {160, 90}})
+    for (int levels : {2, 7, 256}) {
+      const GreyImage grey = random_grey(w, h, std::uint32_t(w * 131 + h + levels), levels);
+      for (int threads : {1, 3}) {
+        const CensusImage fast = census_transform(grey, threads);
+        const CensusImage reference = census_transform_reference(grey, threads);
+        ASSERT_EQ(std::memcmp(fast.data(), reference.data(), fast.size() * sizeof(std::uint64_t)),
+                  0)
+            << w << "x" << h << " levels " << levels;
+      }
+    }
+}
+
+TEST(FastWeightedMedian, EqualsTheReference) {
+  std::mt19937 rng(11);
+  for (const auto& [w, h] : {std::pair{5, 4}, {64, 48}, {131, 77}})
+    for (int radius : {1, 3, 7})
+      for (double target_share : {0.05, 0.3, 0.9}) {
+        Image guide(w, h, 3);
+        for (std::size_t i = 0; i < guide.size(); ++i)
+          guide.data()[i] = static_cast<std::uint8_t>(rng() % 256);
+        DisparityMap disparity(w, h);
+        Mask targets(w, h);
+        std::uniform_real_distribution<double> unit(0, 1);
+        for (std::size_t i = 0; i < disparity.size(); ++i) {
+          // Quarter-pixel values: many equal values, so ties in the ordering are exercised.
+          disparity.data()[i] = static_cast<float>(rng() % 40) * 0.25f;
+          targets.data()[i] = unit(rng) < target_share ? 1 : 0;
+        }
+        WeightedMedianParameters parameters;
+        parameters.radius = radius;
+        DisparityMap fast = disparity, reference = disparity;
+        weighted_median_at(fast, targets, guide, parameters, 2);
+        weighted_median_at_reference(reference, targets, guide, parameters, 1);
+        ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius << " share "
+                                   << target_share;
+      }
+}
+
+}  // namespace
+}  // namespace stereocast::encoder_internal
