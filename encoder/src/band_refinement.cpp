@@ -58,15 +58,20 @@ std::vector<Plane<std::uint16_t>> band_costs(const CensusImage& self, const Cens
   return costs;
 }
 
+Plane<int> rounded(const DisparityMap& prior) {
+  Plane<int> base(prior.width(), prior.height());
+  for (std::size_t i = 0; i < base.size(); ++i)
+    base.data()[i] = static_cast<int>(std::lround(prior.data()[i]));
+  return base;
+}
+
 }  // namespace
 
-DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
-                            const DisparityMap& prior, float sign, int band, int window,
-                            int threads) {
+DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage& other,
+                                      const DisparityMap& prior, float sign, int band,
+                                      int window, int threads) {
   const int w = self.width(), h = self.height();
-  Plane<int> base(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) base.at(x, y) = static_cast<int>(std::lround(prior.at(x, y)));
+  const Plane<int> base = rounded(prior);
   const auto costs = band_costs(self, other, base, sign, band, window, threads);
   const int n = 2 * band + 1;
   DisparityMap refined(w, h);
@@ -86,6 +91,57 @@ DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
       if (best > 0 && best + 1 < n)
         offset = parabola_offset(column[best - 1], column[best], column[best + 1]);
       refined.at(x, y) = static_cast<float>(base.at(x, y) + best - band) + offset;
+    }
+  });
+  return refined;
+}
+
+DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
+                            const DisparityMap& prior, float sign, int band, int window,
+                            int threads) {
+  const int w = self.width(), h = self.height(), n = 2 * band + 1;
+  const Plane<int> base = rounded(prior);
+  const int step = static_cast<int>(sign);
+  // Row box sums of the census distance, one plane per offset k.
+  std::vector<Plane<std::uint16_t>> costs(n, Plane<std::uint16_t>(w, h));
+  parallel_rows(threads, h, [&](int y) {
+    std::vector<int> prefix(w + 1);
+    const std::uint64_t* own = self.row(y);
+    const std::uint64_t* match = other.row(y);
+    const int* prior_row = base.row(y);
+    for (int k = 0; k < n; ++k) {
+      for (int x = 0; x < w; ++x) {
+        const int xo = x + step * (prior_row[x] + k - band);
+        prefix[x + 1] = prefix[x] + ((xo >= 0 && xo < w) ? census_distance(own[x], match[xo])
+                                                          : kOutsideCost);
+      }
+      std::uint16_t* out = costs[k].row(y);
+      for (int x = 0; x < w; ++x)
+        out[x] = static_cast<std::uint16_t>(prefix[std::min(w - 1, x + window) + 1] -
+                                            prefix[std::max(0, x - window)]);
+    }
+  });
+  DisparityMap refined(w, h);
+  parallel_rows(threads, h, [&](int y) {
+    std::vector<std::vector<int>> column(n, std::vector<int>(w, 0));
+    const int q0 = std::max(0, y - window), q1 = std::min(h - 1, y + window);
+    for (int k = 0; k < n; ++k) {
+      int* sum = column[k].data();
+      for (int q = q0; q <= q1; ++q) {
+        const std::uint16_t* row = costs[k].row(q);
+        for (int x = 0; x < w; ++x) sum[x] += row[x];
+      }
+    }
+    const int* prior_row = base.row(y);
+    float* out = refined.row(y);
+    for (int x = 0; x < w; ++x) {
+      int best = 0;  // the first minimum, as std::min_element
+      for (int k = 1; k < n; ++k)
+        if (column[k][x] < column[best][x]) best = k;
+      float offset = 0.0f;
+      if (best > 0 && best + 1 < n)
+        offset = parabola_offset(column[best - 1][x], column[best][x], column[best + 1][x]);
+      out[x] = static_cast<float>(prior_row[x] + best - band) + offset;
     }
   });
   return refined;

@@ -18,5 +18,11 @@ DisparityMap upsample_twice(const DisparityMap& coarse, int width, int height);
 DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
                             const DisparityMap& prior, float sign, int band, int window,
                             int threads);
+// The definition, box sums taken tap by tap for each pixel and candidate; refine_in_band
+// takes them from prefix sums along rows and adds whole rows for the vertical half (loops
+// the compiler vectorizes). Integer sums, so the two are equal (the tests check it).
+DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage& other,
+                                      const DisparityMap& prior, float sign, int band,
+                                      int window, int threads);
 
 }  // namespace stereocast::encoder_internal

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <random>
 
+#include "band_refinement.h"
 #include "census_cost.h"
 #include "edge_aware_smoothing.h"
 
@@ -59,6 +60,25 @@ TEST(FastWeightedMedian, EqualsTheReference) {
         ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius << " share "
                                    << target_share;
       }
+}
+
+TEST(FastBandRefinement, EqualsTheReference) {
+  std::mt19937 rng(5);
+  for (const auto& [w, h] : {std::pair{3, 2}, {40, 30}, {123, 61}}) {
+    const CensusImage a = census_transform(random_grey(w, h, 1, 256), 1);
+    const CensusImage b = census_transform(random_grey(w, h, 2, 256), 1);
+    DisparityMap prior(w, h);
+    for (std::size_t i = 0; i < prior.size(); ++i)
+      prior.data()[i] = static_cast<float>(rng() % 200) * 0.1f - 2.0f;  // some leave the image
+    for (float sign : {-1.0f, 1.0f})
+      for (int band : {1, 2})
+        for (int window : {0, 2}) {
+          const DisparityMap fast = refine_in_band(a, b, prior, sign, band, window, 3);
+          const DisparityMap reference = refine_in_band_reference(a, b, prior, sign, band, window, 1);
+          ASSERT_EQ(fast, reference) << w << "x" << h << " sign " << sign << " band " << band
+                                     << " window " << window;
+        }
+  }
 }
 
 }  // namespace
