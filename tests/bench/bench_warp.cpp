@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -165,8 +167,10 @@ bool reset_peak_rss() {
 }
 
 struct ReceiverFigures {
+  bool measured = false;
+  int threads = 1;
   bool peak_reset = false;
-  double receiver_mib = 0;    // one Receiver (1 thread), one viewer's stereo frames, forward fetch
+  double receiver_mib = 0;    // one Receiver, one viewer's stereo frames, forward fetch
   double per_viewer_mib = 0;  // each further viewer (its two eye images)
   double pose_to_frame_ms = 0;
   double pose_to_frame_max_ms = 0;
@@ -174,16 +178,19 @@ struct ReceiverFigures {
 
 double mib(long kib) { return double(kib) / 1024.0; }
 
-// Run first, before any benchmark touches the warp kernels' per-thread buffers: the decoded
-// references exist (the scene), nothing else of the decoder does.
-ReceiverFigures measure_receiver(const BenchScene& s) {
+// Run in a child process forked before any benchmark, so that each receiver's figures start
+// from the same state: the decoded references exist (the scene), nothing of the decoder does
+// (not even the warp kernels' per-thread buffers).
+ReceiverFigures measure_receiver_here(const BenchScene& s, int threads) {
   ReceiverFigures f;
+  f.measured = true;
+  f.threads = threads;
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
   SynthesisOptions options;
   options.fetch = ColourFetch::kForwardWarp;
   f.peak_reset = reset_peak_rss();
   const long before = peak_rss_kib();
-  Receiver receiver(1, options);
+  Receiver receiver(threads, options);
   receiver.set_references(refs);
   const std::array<View, 2> eyes{s.left_eye, s.right_eye};
   std::vector<WarpedImage> out(2);
@@ -227,16 +234,41 @@ ReceiverFigures measure_receiver(const BenchScene& s) {
   return f;
 }
 
-void print_receiver_figures(const ReceiverFigures& f, const RatioReporter& reporter) {
+// measure_receiver_here() in a child process (the struct comes back through a pipe).
+ReceiverFigures measure_receiver(const BenchScene& s, int threads) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t child = fork();
+  if (child < 0) return {};
+  if (child == 0) {
+    close(fds[0]);
+    const ReceiverFigures f = measure_receiver_here(s, threads);
+    const bool written = write(fds[1], &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+    _exit(written ? 0 : 1);
+  }
+  close(fds[1]);
+  ReceiverFigures f;
+  const bool read_all = read(fds[0], &f, sizeof f) == static_cast<ssize_t>(sizeof f);
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return read_all ? f : ReceiverFigures{};
+}
+
+void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const RatioReporter& reporter) {
   const double frame_1 = reporter.median_of("1920x1080/stereo_frame_threads_1");
   const double frame_2 = reporter.median_of("1920x1080/stereo_frame_threads_2");
   std::printf("\n| receiver, 1920x1080 per eye, two references, forward colours | value |\n"
               "|---|---:|\n");
-  std::printf("| peak memory of one receiver beyond the decoded references (ru_maxrss delta%s) "
-              "| %.1f MiB |\n", f.peak_reset ? "" : ", peak not reset: lower bound", f.receiver_mib);
-  std::printf("| memory per further viewer | %.1f MiB |\n", f.per_viewer_mib);
-  std::printf("| pose-to-frame (pose in -> both eye images), 1 thread, median / max | %.1f / %.1f ms |\n",
-              f.pose_to_frame_ms, f.pose_to_frame_max_ms);
+  for (const ReceiverFigures& f : figures) {
+    if (!f.measured) continue;
+    std::printf("| %d thread(s): peak memory of one receiver (one viewer) beyond the decoded references "
+                "(ru_maxrss delta%s) | %.1f MiB |\n", f.threads,
+                f.peak_reset ? "" : ", peak not reset: lower bound", f.receiver_mib);
+    std::printf("| %d thread(s): memory per further viewer | %.1f MiB |\n", f.threads, f.per_viewer_mib);
+    std::printf("| %d thread(s): pose-to-frame (pose in -> both eye images), median / max | %.1f / %.1f ms |\n",
+                f.threads, f.pose_to_frame_ms, f.pose_to_frame_max_ms);
+  }
   if (frame_1 > 0)
     std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_threads_1) | %.2f |\n",
                 (1000.0 / 60.0) / frame_1);
@@ -264,9 +296,11 @@ int main(int argc, char** argv) {
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
-  stereocast::bench::ReceiverFigures receiver_figures;
+  std::vector<stereocast::bench::ReceiverFigures> receiver_figures;
   if (figures)
-    receiver_figures = stereocast::bench::measure_receiver(stereocast::bench::scene_of_size(1920, 1080));
+    for (int threads : {1, 2})
+      receiver_figures.push_back(
+          stereocast::bench::measure_receiver(stereocast::bench::scene_of_size(1920, 1080), threads));
   stereocast::bench::register_all();
   stereocast::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
