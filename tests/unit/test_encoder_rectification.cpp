@@ -117,6 +117,17 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ToedInRig,
                                          SceneBound{"slanted", 5, 3.5},
                                          SceneBound{"occluders", 20, 13}));
 
+TEST(ToedInRigSwapped, GivesTheSameMaps) {
+  const ToedInPair p = toed_in_pair("slanted", kToeIn);
+  auto normal = encode_frame(input_of("left", p.left, p.left_image.colour),
+                             input_of("right", p.right, p.right_image.colour), {});
+  auto swapped = encode_frame(input_of("right", p.right, p.right_image.colour),
+                              input_of("left", p.left, p.left_image.colour), {});
+  ASSERT_TRUE(normal.ok() && swapped.ok());
+  EXPECT_EQ((*normal)[0].delta, (*swapped)[1].delta);
+  EXPECT_EQ((*normal)[1].delta, (*swapped)[0].delta);
+}
+
 TEST(ToedInImages, WithoutTheirRigAreRectifiedFromTheMatches) {
   const ToedInPair p = toed_in_pair("slanted", kToeIn);
   EncodeDiagnostics diagnostics;
