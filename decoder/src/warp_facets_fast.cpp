@@ -268,6 +268,11 @@ void paint_cell(const Corner* top, const Corner* bottom, const WarpPlan& plan,
 }
 
 // A cell the cell stage left to the scalar painter: gathered, then painted as plain does.
+// Kept out of line: inlined, its many live values crowd the simple cells' store loop
+// (paint_cell_row) out of registers.
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 void paint_complex_cell(const VertexRow& top, const VertexRow& bottom, int i,
                         const WarpPlan& plan, const WarpOptions& options, int W, int H,
                         WarpedImage& out) {
