@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "enc_inputs.h"
@@ -39,6 +40,7 @@ struct ToolOptions {
   InputSpec input;
   std::string output, dump_delta, dump_matches, texture = "lossless", features = "sift";
   double fps = 25;
+  double delta_precision_px = 0.05;
   int threads = 0;
 };
 
@@ -157,7 +159,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   StreamOptions stream_options;
   stream_options.texture = texture.jpeg ? TextureCoding::kJpeg : TextureCoding::kLossless;
   stream_options.jpeg_quality = texture.quality;
-  StreamWriter writer(stream_options);
+  std::optional<StreamWriter> writer;  // made once the cameras (and so δ's scale) are known
 #else
   (void)texture;
 #endif
@@ -172,6 +174,14 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       cameras = load_cameras(o.input, probe->width(), probe->height(), !o.input.right.empty(),
                              failure);
       if (!cameras.ok()) return report(exit_code_of(failure), cameras.status());
+#ifdef STEREOCAST_HAVE_BITSTREAM
+      // δ is quantised so that its error, as disparity between the pair, stays within the
+      // requested precision (a lone view has no pair: the finest step that covers its range).
+      if (cameras->right && o.delta_precision_px > 0)
+        stream_options.delta_step =
+            delta_step_for_disparity(cameras->left.view, cameras->baseline, o.delta_precision_px);
+      writer.emplace(stream_options);
+#endif
       if (!cameras->from_rig)
         std::fprintf(stderr, "stereocast-enc: no rig: the pair is taken as rectified, f = image "
                              "width, principal point at the centre, right camera 1 unit to the "
@@ -204,7 +214,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                                   stream_options.time_base.numerator);
     unit.views = std::move(views).value();
     const auto coding_start = std::chrono::steady_clock::now();
-    const Status added = writer.add(unit);
+    const Status added = writer->add(unit);
     totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     if (!added.ok()) return report(kInconsistent, added);
 #endif
@@ -216,7 +226,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   if (!o.output.empty()) {
 #ifdef STEREOCAST_HAVE_BITSTREAM
     const auto coding_start = std::chrono::steady_clock::now();
-    const std::vector<std::uint8_t> bytes = writer.finish();
+    const std::vector<std::uint8_t> bytes = writer->finish();
     totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     totals.bytes = bytes.size();
     if (const Status written = write_stream_file(o.output, bytes); !written.ok())
@@ -240,7 +250,13 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
 
 int main(int argc, char** argv) {
   CLI::App app{"stereocast-enc: a stereo pair (or one view with its δ) to a .scast stream"};
-  app.footer(kExitCodeTable);
+  app.footer(std::string("Examples:\n"
+                         "  stereocast-enc --left im2.png --right im6.png -o cones.scast\n"
+                         "  stereocast-enc --left im2.png --right im6.png --disparity-left disp2.pgm \\\n"
+                         "      --disparity-right disp6.pgm --disparity-scale 4 -o cones_gt.scast\n"
+                         "  stereocast-enc --left left.png --right right.png --rig rig.json \\\n"
+                         "      --delta-left left_delta.exr --delta-right right_delta.exr -o scene.scast\n") +
+             kExitCodeTable);
   app.set_version_flag("--version", std::string("stereocast-enc ") + STEREOCAST_VERSION);
   ToolOptions o;
   app.add_option("--left", o.input.left, "left image, or a numbered sequence (left_%04d.png)")
@@ -263,6 +279,10 @@ int main(int argc, char** argv) {
                  "write the inlier matches as CSV: frame,left_x,left_y,right_x,right_y");
   app.add_option("--threads", o.threads, "worker threads (0 = all); output identical for any N")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--delta-precision", o.delta_precision_px,
+                 "largest δ quantisation error, as disparity in pixels between the pair (0: finest)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
