@@ -80,6 +80,12 @@ void fill_holes_from_background(WarpedImage& image) {
   };
   for (int y = 0; y < H; ++y) {
     const std::uint8_t* holes = image.holes.row(y);
+    unsigned any_hole = 0;  // an OR over the row, which vectorises
+    for (int x = 0; x < W; ++x) any_hole |= holes[x];
+    if (!any_hole) {  // no hole in the row (the common case)
+      for (int x = 0; x < W; ++x) above[x] = y;
+      continue;
+    }
     for (int x = 0, last = -1; x < W; ++x) left[x] = last = holes[x] ? last : x;
     for (int x = W - 1, last = -1; x >= 0; --x) right[x] = last = holes[x] ? last : x;
     for (int x = 0; x < W; ++x) {
