@@ -105,6 +105,18 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
     pair = match_full_resolution(left, right, range, parameters);
   }
   const long inconsistent = finish_pair(pair, left, right, coarse_first, parameters);
+  if (parameters.smoothing_radius > 0) {
+    WeightedMedianParameters weights;
+    weights.radius = parameters.smoothing_radius;
+    weights.colour_sigma = parameters.smoothing_colour_sigma;
+    weights.spatial_sigma = parameters.smoothing_spatial_sigma;
+    Mask all(left.width(), left.height());
+    all.fill(1);
+    bilateral_mean_refine(pair.left, all, left, weights, parameters.smoothing_within,
+                          parameters.threads);
+    bilateral_mean_refine(pair.right, all, right, weights, parameters.smoothing_within,
+                          parameters.threads);
+  }
   if (statistics) {
     if (coarse_first) ++statistics->levels;
     else statistics->levels = 1;

@@ -13,6 +13,13 @@ struct DenseParameters {
   double max_volume = 48e6;
   int refinement_band = 2;   // ±px searched around the upsampled coarse disparity
   int refinement_window = 2; // box radius of the refinement cost
+  // Final joint bilateral mean of every disparity over the colour image, among the window's
+  // disparities within `smoothing_within` px of the centre's (sub-pixel noise on surfaces,
+  // never across a depth step); radius 0 = off.
+  int smoothing_radius = 3;
+  double smoothing_colour_sigma = 12;
+  double smoothing_spatial_sigma = 2;
+  float smoothing_within = 2.0f;
   int threads = 1;
 };
 
@@ -25,7 +32,8 @@ struct DenseStatistics {
 // Disparities for every pixel of both views (no NaN): SGM over `range` (at the finest
 // level whose volume fits), left-right check, inconsistent pixels filled from the
 // background side and then set by an edge-aware weighted median of their trusted
-// neighbours. Preconditions: equal sizes, range.min <= range.max.
+// neighbours, then every disparity smoothed by a joint bilateral mean on the colour image
+// (DenseParameters::smoothing_*). Preconditions: equal sizes, range.min <= range.max.
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
                                   const DenseParameters& parameters,
                                   DenseStatistics* statistics = nullptr);

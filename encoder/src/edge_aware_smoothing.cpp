@@ -118,4 +118,34 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
   });
 }
 
+void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                           const WeightedMedianParameters& parameters, float within,
+                           int threads) {
+  const DisparityMap source = disparity;
+  const WeightTables tables = make_tables(parameters);
+  const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
+  parallel_rows(threads, h, [&](int y) {
+    for (int x = 0; x < w; ++x) {
+      if (!targets.at(x, y)) continue;
+      const std::uint8_t* centre = &guide.at(x, y);
+      const float d0 = source.at(x, y);
+      double total = 0, sum = 0;
+      for (int qy = std::max(0, y - r); qy <= std::min(h - 1, y + r); ++qy) {
+        for (int qx = std::max(0, x - r); qx <= std::min(w - 1, x + r); ++qx) {
+          const float d = source.at(qx, qy);
+          if (std::abs(d - d0) > within) continue;
+          const std::uint8_t* q = &guide.at(qx, qy);
+          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
+                             std::abs(q[2] - centre[2]);
+          const int r2 = (qx - x) * (qx - x) + (qy - y) * (qy - y);
+          const double weight = tables.colour[colour] * tables.spatial[r2];
+          sum += weight * d;
+          total += weight;
+        }
+      }
+      if (total > 0) disparity.at(x, y) = static_cast<float>(sum / total);
+    }
+  });
+}
+
 }  // namespace stereocast::encoder_internal

@@ -26,4 +26,10 @@ void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets,
                                   const Image& guide, const WeightedMedianParameters& parameters,
                                   int threads);
 
+// Joint bilateral mean at each target over the window's disparities within `within` px of
+// the centre's (so it smooths sub-pixel noise on a surface, never across a depth step).
+void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                           const WeightedMedianParameters& parameters, float within,
+                           int threads);
+
 }  // namespace stereocast::encoder_internal

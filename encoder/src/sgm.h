@@ -17,9 +17,9 @@ namespace stereocast::encoder_internal {
 
 struct SgmParameters {
   int p1 = 8;
-  int p2 = 96;
+  int p2 = 160;
   // P2(p) = max(p1 + 1, p2 · edge_scale / (edge_scale + |I(p) − I(p − r)|)).
-  int edge_scale = 12;
+  int edge_scale = 24;
 };
 
 // S(x, y, k) for candidate disparity range.min + k, the sum over the 8 paths. Stored as two

@@ -81,5 +81,28 @@ TEST(FastBandRefinement, EqualsTheReference) {
   }
 }
 
+// The bilateral mean smooths sub-pixel noise on a surface and never mixes across a step.
+TEST(BilateralMean, SmoothsNoiseAndKeepsSteps) {
+  const int w = 40, h = 20;
+  DisparityMap d(w, h);
+  Image guide(w, h, 3);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<float> noise(-0.3f, 0.3f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      d.at(x, y) = (x < w / 2 ? 5.0f : 20.0f) + noise(random);
+      for (int c = 0; c < 3; ++c) guide.at(x, y, c) = x < w / 2 ? 40 : 200;
+    }
+  Mask all(w, h);
+  all.fill(1);
+  WeightedMedianParameters weights;
+  weights.radius = 3;
+  weights.spatial_sigma = 2;
+  bilateral_mean_refine(d, all, guide, weights, 2.0f, 1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      EXPECT_NEAR(d.at(x, y), x < w / 2 ? 5.0f : 20.0f, 0.2f) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace stereocast::encoder_internal
