@@ -1,16 +1,13 @@
-// Quality measures the tests and benchmarks share.
+// Quality measures the tests share, on top of stereocast::psnr.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
-#include <limits>
-
 #include "stereocast/image.h"
+#include "stereocast/image_metrics.h"
 
 namespace stereocast::testing {
 
 struct MaskedError {
-  double psnr_db = 0;   // over the counted pixels, 8-bit peak
+  double psnr_db = 0;   // over the counted pixels, 8-bit peak (99 dB when identical)
   long counted = 0;     // pixels in the mask that were compared
   long uncovered = 0;   // pixels in the mask that the warp left as holes
 };
@@ -20,30 +17,18 @@ struct MaskedError {
 inline MaskedError masked_psnr(const Image& test, const Image& truth, const Mask& mask,
                                const Mask& holes) {
   MaskedError e;
-  double sse = 0;
-  for (int y = 0; y < truth.height(); ++y) {
-    for (int x = 0; x < truth.width(); ++x) {
-      if (!mask.at(x, y)) continue;
-      if (holes.at(x, y)) {
-        ++e.uncovered;
-        continue;
-      }
-      ++e.counted;
-      for (int c = 0; c < 3; ++c) {
-        const double d = double(test.at(x, y, c)) - double(truth.at(x, y, c));
-        sse += d * d;
-      }
+  Mask compared(mask.width(), mask.height(), 1, 0);
+  for (std::size_t p = 0; p < mask.size(); ++p) {
+    if (!mask.data()[p]) continue;
+    if (holes.data()[p]) {
+      ++e.uncovered;
+      continue;
     }
+    ++e.counted;
+    compared.data()[p] = 1;
   }
-  const double mse = e.counted ? sse / (3.0 * double(e.counted)) : 0;
-  e.psnr_db = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+  e.psnr_db = psnr(test, truth, compared);
   return e;
-}
-
-inline double fraction_set(const Mask& mask) {
-  long n = 0;
-  for (std::size_t i = 0; i < mask.size(); ++i) n += mask.data()[i] != 0;
-  return mask.empty() ? 0 : double(n) / double(mask.size());
 }
 
 }  // namespace stereocast::testing
