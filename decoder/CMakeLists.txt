@@ -22,7 +22,6 @@ add_library(stereocast_decoder
   src/warp_reference.cpp
   src/warp_points_fast.cpp
   src/warp_facets_fast.cpp
-  src/warp_image_fast.cpp
   src/warp_facet_cells_fast.cpp
   src/task_pool.cpp
   src/receiver.cpp

@@ -2,7 +2,6 @@
 
 #include "stereocast/warp.h"
 #include "warp_kernels.h"
-#include "warp_rows_fast.h"
 
 namespace stereocast {
 
@@ -58,15 +57,14 @@ double WarpedImage::hole_fraction() const {
 namespace detail {
 
 const WarpKernels& plain_warp_kernels() {
-  static const WarpKernels kernels{
-      "plain", [](WarpedImage& out, int width, int height) { out.reset(width, height); },
-      [](WarpedImage&) {}, plain::paint_points, plain::paint_splats, plain::paint_facets};
+  static const WarpKernels kernels{"plain", plain::paint_points, plain::paint_splats,
+                                   plain::paint_facets};
   return kernels;
 }
 
 const WarpKernels& fast_warp_kernels() {
-  static const WarpKernels kernels{"fast", fast::prepare_holes_only, fast::clear_uncovered,
-                                   fast::paint_points, fast::paint_splats, fast::paint_facets};
+  static const WarpKernels kernels{"fast", fast::paint_points, fast::paint_splats,
+                                   fast::paint_facets};
   return kernels;
 }
 
@@ -80,7 +78,7 @@ const WarpKernels& active_warp_kernels() {
 
 void warp_with(const WarpKernels& kernels, const Reference& reference, const View& desired,
                const WarpOptions& options, WarpedImage& out) {
-  kernels.prepare(out, desired.width(), desired.height());
+  out.reset(desired.width(), desired.height());
   const WarpPlan plan = WarpPlan::create(reference.view(), desired);
   const int w = reference.view().width(), h = reference.view().height();
   switch (options.reconstruction) {
@@ -96,7 +94,6 @@ void warp_with(const WarpKernels& kernels, const Reference& reference, const Vie
                      out);
       break;
   }
-  kernels.finish(out);
 }
 
 }  // namespace detail

@@ -6,10 +6,12 @@
 // checks against it: point and Jacobian splats bit-identical, facets within the tolerance
 // stated there. A table of the three picks one set, as dav1d picks its DSP functions.
 //
-// Each kernel paints `out`, already reset to the desired size (all holes), in `order`. The
-// warp of a sample is x̄' = A·x̄ + δ·e; along a row, A·x̄ = (A·(0, y, 1)) + x·A₀, computed from
-// the column index rather than by repeated addition so that every sample is independent (no
-// drift, no loop-carried dependency) at the same cost of one multiply-add per component.
+// Each kernel paints `out`, already reset to the desired size (all holes), in `order`; the
+// reset is a memset, cheaper at 1080p than tracking the painted pixels and clearing the rest
+// afterwards. The warp of a sample is x̄' = A·x̄ + δ·e; along a row,
+// A·x̄ = (A·(0, y, 1)) + x·A₀, computed from the column index rather than by repeated
+// addition so that every sample is independent (no drift, no loop-carried dependency) at the
+// same cost of one multiply-add per component.
 #pragma once
 
 #include <algorithm>
@@ -20,10 +22,6 @@ namespace stereocast::detail {
 
 struct WarpKernels {
   const char* name;
-  // Sizes `out` to width x height with every pixel a hole before the painting, and
-  // completes it after; together the same as WarpedImage::reset() before the painting.
-  void (*prepare)(WarpedImage& out, int width, int height);
-  void (*finish)(WarpedImage& out);
   void (*points)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                  WarpedImage& out);
   void (*splats)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,

@@ -7,6 +7,7 @@
 // is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "warp_rows_fast.h"
 
@@ -21,16 +22,21 @@ struct RowWarp {
 };
 
 struct PointTargets {
-  std::vector<double> pixel;  // desired pixel index y'·W + x' (integer-valued), or −1
+  std::vector<std::int32_t> pixel;  // desired pixel index y'·W + x', or −1
   std::vector<float> delta_prime;
 };
 
 // Invariant: for every x, pixel[x] and delta_prime[x] are what plain::paint_points computes
-// for sample (x, y): the same operations in the same order.
+// for sample (x, y). plain's covered_range(c, 0.5, n) accepts exactly the c with
+// 0 <= c + 0.5 < n and gives the pixel floor(c + 0.5): c − 0.5 < n − 0.5 and c + 0.5 >= −0.5
+// hold there, and floor(c − 0.5) + 1 = floor(c + 0.5) because c ± 0.5 is exact for
+// |c| < 2^52, while any larger |c| fails both forms of the test. On [0, n) floor is the
+// truncation to int, which the vector units do directly; lanes that do not paint convert 0.
 STEREOCAST_ROW_LOOP
-void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, double W,
-                    double H, double* __restrict pixel, float* __restrict delta_prime) {
+void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
+                    std::int32_t* __restrict pixel, float* __restrict delta_prime) {
   const Vec3 row = k.row, a0 = k.a0, e = k.e;
+  const double w = W, h = H;
   for (int x = 0; x < n; ++x) {
     const double d = delta_row[x];
     const double xd = x;
@@ -38,12 +44,11 @@ void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, 
     const double hy = row.y + xd * a0.y + d * e.y;
     const double hw = row.z + xd * a0.z + d * e.z;
     const double inv_w = 1.0 / hw;
-    const double u = hx * inv_w, v = hy * inv_w;
-    double u_lo, u_hi, v_lo, v_hi;
-    covered_span(u, 0.5, W, u_lo, u_hi);
-    covered_span(v, 0.5, H, v_lo, v_hi);
-    const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
-    pixel[x] = paints ? v_lo * W + u_lo : -1.0;
+    const double tu = hx * inv_w + 0.5, tv = hy * inv_w + 0.5;
+    const bool paints = known_delta(d) & (hw > 0) & (tu >= 0) & (tu < w) & (tv >= 0) & (tv < h);
+    const std::int32_t pu = static_cast<std::int32_t>(paints ? tu : 0.0);
+    const std::int32_t pv = static_cast<std::int32_t>(paints ? tv : 0.0);
+    pixel[x] = paints ? pv * W + pu : -1;
     delta_prime[x] = static_cast<float>(d * inv_w);
   }
 }
@@ -57,14 +62,10 @@ struct PaintPlanes {
   std::uint8_t* holes;
   explicit PaintPlanes(WarpedImage& out)
       : colour(out.colour.data()), delta(out.delta.data()), holes(out.holes.data()) {}
-  // All three source bytes are loaded before the first store: a store to the image could
-  // alias the source, which would otherwise order each load after the previous store.
+  // One three-byte copy: the source (a reference) and the image never overlap, which
+  // memcpy states, so the compiler loads the colour before storing any of it.
   void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
-    const std::uint8_t r = rgb[0], g = rgb[1], b = rgb[2];
-    std::uint8_t* c = colour + 3 * pixel;
-    c[0] = r;
-    c[1] = g;
-    c[2] = b;
+    std::memcpy(colour + 3 * pixel, rgb, 3);
     delta[pixel] = dp;
     holes[pixel] = 0;
   }
@@ -118,17 +119,23 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   WarpedImage& out) {
   thread_local PointTargets targets;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
-  double* const pixel = thread_buffer(targets.pixel, n);
+  std::int32_t* const pixel = thread_buffer(targets.pixel, n);
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
   const PaintPlanes planes(out);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns)
-        for (int x = cols.begin; x != cols.end; x += cols.step)
-          if (pixel[x] >= 0)
-            planes.paint(static_cast<std::size_t>(pixel[x]), colour_row + 3 * x, delta_prime[x]);
+      for (const IndexRun& cols : order.columns) {
+        // The run's bounds in registers: through `cols` they would be reloaded after every
+        // byte store.
+        const int begin = cols.begin, end = cols.end, step = cols.step;
+        for (int x = begin; x != end; x += step) {
+          const std::int32_t target = pixel[x];
+          if (target >= 0)
+            planes.paint(static_cast<std::size_t>(target), colour_row + 3 * x, delta_prime[x]);
+        }
+      }
     }
   }
 }

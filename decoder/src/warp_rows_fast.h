@@ -1,5 +1,5 @@
 // Shared pieces of the fast kernels: per-thread row buffers, the arithmetic the plain
-// kernels use written so that a row of samples vectorises, and the image's deferred clear.
+// kernels use written so that a row of samples vectorises.
 #pragma once
 
 #include <cfloat>
@@ -61,11 +61,5 @@ T* thread_buffer(std::vector<T>& buffer, int size) {
   if (static_cast<int>(buffer.size()) < size) buffer.resize(static_cast<std::size_t>(size));
   return buffer.data();
 }
-
-// The fast set's image preparation: only `holes` is set before painting, and colour and δ'
-// are cleared afterwards where nothing landed, so pixels the warp covers are written once.
-// The result is what WarpedImage::reset() followed by the same painting gives.
-void prepare_holes_only(WarpedImage& out, int width, int height);
-void clear_uncovered(WarpedImage& out);
 
 }  // namespace stereocast::detail::fast
