@@ -108,7 +108,7 @@ void vertex_bounds(const double* __restrict u, const double* __restrict v,
   for (int x = 0; x < n; ++x) {
     const bool ok = valid[x] > 0;
     const double uc = clamp_to(u[x], -2.0, W + 1.0), vc = clamp_to(v[x], -2.0, H + 1.0);
-    const double uf = floor_exact(uc), vf = floor_exact(vc);
+    const double uf = std::floor(uc), vf = std::floor(vc);
     u_floor[x] = ok ? uf : kNoHigh;
     v_floor[x] = ok ? vf : kNoHigh;
     u_ceil[x] = ok ? (uc > uf ? uf + 1.0 : uf) : kNoLow;

@@ -72,19 +72,17 @@ struct PaintPlanes {
 };
 
 struct SplatBoxes {
-  std::vector<double> x0, x1, y0, y1;  // inclusive desired pixel box; x0 > x1: none
+  std::vector<std::int32_t> first;  // desired pixel index of the box's top-left, or −1: none
+  std::vector<std::int32_t> columns, rows;  // the box's size in pixels
   std::vector<float> delta_prime;
 };
 
 // Invariant: the box and δ' of every sample are plain::paint_splats' for the same sample.
 STEREOCAST_ROW_LOOP
 void warp_splat_row(const RowWarp& k, const Vec3& a1, double max_half,
-                    const float* __restrict delta_row, int n, double W, double H, SplatBoxes& b) {
-  double* __restrict x0 = b.x0.data();
-  double* __restrict x1 = b.x1.data();
-  double* __restrict y0 = b.y0.data();
-  double* __restrict y1 = b.y1.data();
-  float* __restrict delta_prime = b.delta_prime.data();
+                    const float* __restrict delta_row, int n, double W, double H,
+                    std::int32_t* __restrict first, std::int32_t* __restrict columns,
+                    std::int32_t* __restrict rows, float* __restrict delta_prime) {
   const Vec3 row = k.row, a0 = k.a0, e = k.e, col1 = a1;
   for (int x = 0; x < n; ++x) {
     const double d = delta_row[x];
@@ -105,10 +103,10 @@ void warp_splat_row(const RowWarp& k, const Vec3& a1, double max_half,
     covered_span(u, half_u, W, u_lo, u_hi);
     covered_span(v, half_v, H, v_lo, v_hi);
     const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
-    x0[x] = paints ? u_lo : 1.0;
-    x1[x] = paints ? u_hi : 0.0;
-    y0[x] = paints ? v_lo : 1.0;
-    y1[x] = paints ? v_hi : 0.0;
+    // Integer-valued doubles, exact, converted only where they are in range.
+    first[x] = static_cast<std::int32_t>(paints ? v_lo * W + u_lo : -1.0);
+    columns[x] = static_cast<std::int32_t>(paints ? u_hi - u_lo + 1 : 0.0);
+    rows[x] = static_cast<std::int32_t>(paints ? v_hi - v_lo + 1 : 0.0);
     delta_prime[x] = static_cast<float>(d * inv_w);
   }
 }
@@ -144,27 +142,36 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   const WarpOptions& options, WarpedImage& out) {
   thread_local SplatBoxes boxes;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
-  const double* const x0s = thread_buffer(boxes.x0, n);
-  const double* const x1s = thread_buffer(boxes.x1, n);
-  const double* const y0s = thread_buffer(boxes.y0, n);
-  const double* const y1s = thread_buffer(boxes.y1, n);
-  const float* const delta_prime = thread_buffer(boxes.delta_prime, n);
+  std::int32_t* const first = thread_buffer(boxes.first, n);
+  std::int32_t* const columns = thread_buffer(boxes.columns, n);
+  std::int32_t* const box_rows = thread_buffer(boxes.rows, n);
+  float* const delta_prime = thread_buffer(boxes.delta_prime, n);
   const PaintPlanes planes(out);
   const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       warp_splat_row(RowWarp(plan, y), plan.A.col(1), max_half, ref.delta().row(y), n, W, H,
-                     boxes);
+                     first, columns, box_rows, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns)
-        for (int x = cols.begin; x != cols.end; x += cols.step) {
-          const int x0 = static_cast<int>(x0s[x]), x1 = static_cast<int>(x1s[x]);
-          const int y0 = static_cast<int>(y0s[x]), y1 = static_cast<int>(y1s[x]);
-          for (int py = y0; py <= y1; ++py)
-            for (int px = x0; px <= x1; ++px)
-              planes.paint(static_cast<std::size_t>(py) * W + px, colour_row + 3 * x,
-                           delta_prime[x]);
+      for (const IndexRun& cols : order.columns) {
+        const int begin = cols.begin, end = cols.end, step = cols.step;
+        for (int x = begin; x != end; x += step) {
+          const std::int32_t top_left = first[x];
+          if (top_left < 0) continue;
+          const std::uint8_t* rgb = colour_row + 3 * x;
+          const float dp = delta_prime[x];
+          const int box_w = columns[x], box_h = box_rows[x];
+          if ((box_w == 1) & (box_h == 1)) {  // most splats near unit magnification
+            planes.paint(static_cast<std::size_t>(top_left), rgb, dp);
+            continue;
+          }
+          for (int r = 0; r < box_h; ++r) {
+            const std::size_t line =
+                static_cast<std::size_t>(top_left) + static_cast<std::size_t>(r) * W;
+            for (int c = 0; c < box_w; ++c) planes.paint(line + c, rgb, dp);
+          }
         }
+      }
     }
   }
 }

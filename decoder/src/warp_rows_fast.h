@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -10,15 +11,16 @@
 
 namespace stereocast::detail::fast {
 
-// The row loops below are written for the auto-vectoriser: one element type (double) from
-// the δ load to the stored result, selects instead of branches (`&`, not `&&`), and no
-// conversion to int inside the loop (SSE2 and AVX2 have no double→int32 vector conversion
-// that GCC uses there); integer-valued doubles are exact up to 2^53. The fast kernel files
-// are compiled with -fno-trapping-math, which lets the compiler evaluate both sides of a
-// select, and -ffp-contract=off, so that no multiply-add is fused and every value stays
-// bit-identical to the plain kernels'.
+// The row loops below are written for the auto-vectoriser: double arithmetic from the δ
+// load to the result, selects instead of branches (`&`, not `&&`), and integers only where a
+// result is converted for the painting loop (integer-valued doubles are exact up to 2^53).
+// The fast kernel files are compiled with -fno-trapping-math, which lets the compiler
+// evaluate both sides of a select, and -ffp-contract=off, so that no multiply-add is fused
+// and every value stays bit-identical to the plain kernels'.
 
-// On x86-64 Linux the row loops are also built for AVX2 and picked when the CPU has it.
+// On x86-64 Linux the row loops are also built for AVX2 and AVX-512 and picked by the CPU;
+// those clones also vectorise std::floor (roundpd / vrndscalepd), the baseline SSE2 one calls
+// it per element.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define STEREOCAST_ROW_LOOP \
   __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
@@ -30,14 +32,7 @@ namespace stereocast::detail::fast {
 // the second.
 inline bool known_delta(double d) { return (d >= 0) & (d <= FLT_MAX); }
 
-// std::floor for |t| < 2^51: round to nearest through the 2^52 + 2^51 trick, then step down
-// when that rounded up. Exact, and it vectorises without SSE4.1's roundpd.
-inline double floor_exact(double t) {
-  const double nearest = (t + 0x1.8p52) - 0x1.8p52;
-  return nearest > t ? nearest - 1.0 : nearest;
-}
-
-// t clamped to [lo, hi]; NaN gives lo. Used before floor_exact where every value outside
+// t clamped to [lo, hi]; NaN gives lo. Used before std::floor where every value outside
 // [lo, hi] leads to the same clipped result as lo or hi would.
 inline double clamp_to(double t, double lo, double hi) {
   const double at_least_lo = t >= lo ? t : lo;
@@ -46,13 +41,15 @@ inline double clamp_to(double t, double lo, double hi) {
 
 // The pixel centres p with p in (c − half, c + half], clipped to [0, n − 1]: plain's
 // covered_range without branches, as integer-valued doubles. lo > hi when empty (or NaN).
-// Clamping c ± half to [−2, n + 1] first changes no clipped result.
+// Clamping c ± half to [−2, n + 1] first changes no clipped result and maps NaN to −2.
+// plain's first test (the span touches [−0.5, n − 0.5]) needs no evaluation here: where
+// c − half >= n − 0.5, lo = floor(c − half) + 1 >= n > hi, and where c + half < −0.5,
+// hi <= −1 < lo, with c ± half rounded once and used by both forms.
 inline void covered_span(double c, double half, double n, double& lo, double& hi) {
-  const bool touches = (c - half < n - 0.5) & (c + half >= -0.5);
-  const double l = floor_exact(clamp_to(c - half, -2.0, n + 1.0)) + 1.0;
-  const double h = floor_exact(clamp_to(c + half, -2.0, n + 1.0));
-  lo = touches ? (l > 0 ? l : 0.0) : 1.0;
-  hi = touches ? (h < n - 1 ? h : n - 1) : 0.0;
+  const double l = std::floor(clamp_to(c - half, -2.0, n + 1.0)) + 1.0;
+  const double h = std::floor(clamp_to(c + half, -2.0, n + 1.0));
+  lo = l > 0 ? l : 0.0;
+  hi = h < n - 1 ? h : n - 1;
 }
 
 // Scratch that lives as long as its thread: sized on first use, never freed per frame.
