@@ -38,6 +38,7 @@ target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bit
 # the target CPU flags). Neither changes what the code computes.
 set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
                             src/warp_facets_fast.cpp src/warp_facet_cells_fast.cpp
+                            src/composite.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 # The receiver's task pool.
 target_link_libraries(stereocast_decoder PRIVATE Threads::Threads)

@@ -1,4 +1,6 @@
 #include "stereocast/composite.h"
+#include "composite_plain.h"
+#include "warp_rows_fast.h"
 
 #include <algorithm>
 #include <cassert>
@@ -15,7 +17,9 @@ inline std::uint8_t round_to_byte(float x) { return std::uint8_t(int(double(x) +
 
 }  // namespace
 
-void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
+namespace detail {
+
+void composite_plain(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance) {
   assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
   const float nearer = float(1.0 + same_surface_tolerance);
@@ -56,16 +60,72 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
   }
 }
 
+}  // namespace detail
+
+namespace {
+
+// The outcome of compositing every pixel of one row (see composite() below); factor gets the
+// colour factor t of each colour byte.
+STEREOCAST_ROW_LOOP
+void composite_row_decisions(int W, float nearer, float next_weight,
+                             const std::uint8_t* __restrict next_holes,
+                             const float* __restrict next_delta, std::uint8_t* __restrict holes,
+                             float* __restrict delta, float* __restrict w_row,
+                             float* __restrict factor) {
+  for (int x = 0; x < W; ++x) {
+    const bool next_covered = next_holes[x] == 0, covered = holes[x] == 0;
+    const float d_acc = delta[x], d_next = next_delta[x], w = w_row[x];
+    const bool keep = (!next_covered) | (covered & (d_acc > nearer * d_next));
+    const bool blend = (!keep) & covered & (!(d_next > nearer * d_acc));
+    const float f = next_weight / (w + next_weight);
+    const float t = keep ? 0.0f : (blend ? f : 1.0f);
+    delta[x] = keep ? d_acc : (blend ? d_acc + f * (d_next - d_acc) : d_next);
+    w_row[x] = keep ? w : (blend ? w + next_weight : next_weight);
+    holes[x] = keep ? holes[x] : std::uint8_t(0);
+    factor[3 * x] = factor[3 * x + 1] = factor[3 * x + 2] = t;
+  }
+}
+
+STEREOCAST_ROW_LOOP
+void composite_row_colours(int bytes, const float* __restrict factor,
+                           const std::uint8_t* __restrict next_colour,
+                           std::uint8_t* __restrict colour) {
+  for (int k = 0; k < bytes; ++k) {
+    const int c = colour[k], n = next_colour[k];
+    colour[k] = round_to_byte(float(c) + factor[k] * float(n - c));
+  }
+}
+
+}  // namespace
+
+// composite_plain's result, in two passes over each row that the compiler vectorises: the
+// first decides every pixel's outcome from the planar δ', hole and weight rows, as a colour
+// factor t (keep: 0, replace: 1, blend: next's share of the weight) and the new δ', weight and
+// hole; the second applies t to the interleaved colour bytes. c + t·(n − c) is c for t = 0 and
+// n for t = 1 exactly (small integers in float), and is the blend's own expression otherwise.
+void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance) {
+  assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
+  const float nearer = float(1.0 + same_surface_tolerance);
+  const int W = accumulated.colour.width();
+  thread_local std::vector<float> factor;
+  if (factor.size() < 3 * std::size_t(W)) factor.resize(3 * std::size_t(W));
+  for (int y = 0; y < accumulated.colour.height(); ++y) {
+    composite_row_decisions(W, nearer, next_weight, next.holes.row(y), next.delta.row(y),
+                            accumulated.holes.row(y), accumulated.delta.row(y), weight.row(y),
+                            factor.data());
+    composite_row_colours(3 * W, factor.data(), next.colour.row(y), accumulated.colour.row(y));
+  }
+}
+
 void fill_holes_from_background(WarpedImage& image) {
   const int W = image.colour.width(), H = image.colour.height();
   // below[x]: the nearest covered row at or after the last one searched in column x (H: none
   // left). It only moves down, and is searched again only for a hole below it, so each
   // column is scanned once in all: no W x H table. Per-thread storage: no per-frame allocation.
-  thread_local std::vector<int> above, left, right, below;
+  thread_local std::vector<int> above, below;
   above.assign(W, -1);
   below.assign(W, -1);
-  left.resize(W);
-  right.resize(W);
   const auto covered_below = [&](int x, int y) {  // at or below y (y a hole: below it), or -1
     int& b = below[x];
     if (b < y && b != H) {
@@ -80,44 +140,49 @@ void fill_holes_from_background(WarpedImage& image) {
   };
   for (int y = 0; y < H; ++y) {
     const std::uint8_t* holes = image.holes.row(y);
-    unsigned any_hole = 0;  // an OR over the row, which vectorises
-    for (int x = 0; x < W; ++x) any_hole |= holes[x];
-    if (!any_hole) {  // no hole in the row (the common case)
-      for (int x = 0; x < W; ++x) above[x] = y;
-      continue;
-    }
-    for (int x = 0, last = -1; x < W; ++x) left[x] = last = holes[x] ? last : x;
-    for (int x = W - 1, last = -1; x >= 0; --x) right[x] = last = holes[x] ? last : x;
+    // Covered pixels become the nearest covered pixel above for the rows below (a select,
+    // which vectorises); holes are then visited run by run.
+    unsigned any_hole = 0;
     for (int x = 0; x < W; ++x) {
-      if (!holes[x]) {
-        above[x] = y;
-        continue;
+      above[x] = holes[x] ? above[x] : y;
+      any_hole |= holes[x];
+    }
+    if (!any_hole) continue;  // no hole in the row (the common case)
+    for (int run_begin = 0; run_begin < W; ++run_begin) {
+      if (!holes[run_begin]) continue;
+      int run_end = run_begin;
+      while (run_end < W && holes[run_end]) ++run_end;
+      // The nearest covered pixels left and right of every hole of the run.
+      const int left = run_begin - 1, right = run_end < W ? run_end : -1;
+      for (int x = run_begin; x < run_end; ++x) {
+        // The nearest covered pixel in each of the four directions.
+        Candidate c[4];
+        int n = 0;
+        const auto add = [&](int cx, int cy) {
+          c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy)};
+        };
+        if (left >= 0) add(left, y);
+        if (right >= 0) add(right, y);
+        if (above[x] >= 0) add(x, above[x]);
+        if (const int b = covered_below(x, y); b >= 0) add(x, b);
+        if (n == 0) continue;  // nothing covered in any direction
+        // The background side: the candidates within 10% of the farthest (smallest δ'),
+        // blended by inverse distance, so the fill is smooth but never takes the occluder's
+        // colour.
+        float farthest = c[0].delta;
+        for (int i = 1; i < n; ++i) farthest = std::min(farthest, c[i].delta);
+        float rgb[3] = {0, 0, 0}, total = 0;
+        for (int i = 0; i < n; ++i) {
+          if (!(c[i].delta <= 1.1f * farthest + 1e-12f)) continue;
+          const float w = 1.0f / c[i].distance;
+          const std::uint8_t* src = &image.colour.at(c[i].x, c[i].y);
+          for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
+          total += w;
+        }
+        for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = round_to_byte(rgb[k] / total);
+        image.delta.at(x, y) = farthest;
       }
-      // The nearest covered pixel in each of the four directions.
-      Candidate c[4];
-      int n = 0;
-      const auto add = [&](int cx, int cy) {
-        c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy)};
-      };
-      if (left[x] >= 0) add(left[x], y);
-      if (right[x] >= 0) add(right[x], y);
-      if (above[x] >= 0) add(x, above[x]);
-      if (const int b = covered_below(x, y); b >= 0) add(x, b);
-      if (n == 0) continue;  // nothing covered in any direction
-      // The background side: the candidates within 10% of the farthest (smallest δ'), blended
-      // by inverse distance, so the fill is smooth but never takes the occluder's colour.
-      float farthest = c[0].delta;
-      for (int i = 1; i < n; ++i) farthest = std::min(farthest, c[i].delta);
-      float rgb[3] = {0, 0, 0}, total = 0;
-      for (int i = 0; i < n; ++i) {
-        if (!(c[i].delta <= 1.1f * farthest + 1e-12f)) continue;
-        const float w = 1.0f / c[i].distance;
-        const std::uint8_t* src = &image.colour.at(c[i].x, c[i].y);
-        for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
-        total += w;
-      }
-      for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = round_to_byte(rgb[k] / total);
-      image.delta.at(x, y) = farthest;
+      run_begin = run_end;
     }
   }
 }

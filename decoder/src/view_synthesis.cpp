@@ -34,14 +34,18 @@ double blend_weight(const Reference& r, const View& desired, double exponent = 1
 // displaces more), not an occluder the nearest reference missed.
 void drop_contradicted(const WarpedImage& accumulated, const detail::BackProjection& nearest,
                        double tolerance_px, WarpedImage& next) {
+  const float nearer = float(1 + kSameSurface);
   for (int y = 0; y < next.colour.height(); ++y) {
+    std::uint8_t* const next_holes = next.holes.row(y);
+    const float* const next_delta = next.delta.row(y);
+    const float* const delta = accumulated.delta.row(y);
     for (int x = 0; x < next.colour.width(); ++x) {
-      if (next.holes.at(x, y) || accumulated.holes.at(x, y)) continue;
-      const float d = next.delta.at(x, y);
-      if (!(d > float(1 + kSameSurface) * accumulated.delta.at(x, y))) continue;
+      // A hole's δ' is NaN, which fails the test: only pixels both warps cover go on.
+      const float d = next_delta[x];
+      if (!(d > nearer * delta[x])) continue;
       double u, v;
       if (!nearest.locate(x, y, d, u, v) || nearest.sees(x, y, u, v, tolerance_px)) continue;
-      if (nearest.own_delta(u, v) < nearest.reference_delta(x, y, d)) next.holes.at(x, y) = 1;
+      if (nearest.own_delta(u, v) < nearest.reference_delta(x, y, d)) next_holes[x] = 1;
     }
   }
 }

@@ -73,16 +73,18 @@ void one_reference(benchmark::State& state, const BenchScene& s, Reconstruction 
 // The warp engine's synthesis: facets from both references, composited by δ', residual
 // holes filled. (synthesize_view's default also reads colour back from the references with
 // a bicubic filter: `backward` measures that too.)
-SynthesisOptions synthesis(bool backward) {
+SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction::kFacets) {
   SynthesisOptions options;
   options.fetch = backward ? ColourFetch::kBackwardBicubic : ColourFetch::kForwardWarp;
+  options.warp.reconstruction = method;
   return options;
 }
 
 // One eye from both references.
-void two_references(benchmark::State& state, const BenchScene& s, bool backward) {
+void two_references(benchmark::State& state, const BenchScene& s, bool backward,
+                    Reconstruction method = Reconstruction::kFacets) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  const SynthesisOptions options = synthesis(backward);
+  const SynthesisOptions options = synthesis(backward, method);
   WarpedImage out;
   SynthesisScratch scratch;
   for (auto _ : state) {
@@ -92,9 +94,10 @@ void two_references(benchmark::State& state, const BenchScene& s, bool backward)
 }
 
 // Both eyes of one viewer from both references, on `threads` threads.
-void stereo_frame(benchmark::State& state, const BenchScene& s, int threads, bool backward) {
+void stereo_frame(benchmark::State& state, const BenchScene& s, int threads, bool backward,
+                  Reconstruction method = Reconstruction::kFacets) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  Receiver receiver(threads, synthesis(backward));
+  Receiver receiver(threads, synthesis(backward, method));
   receiver.set_references(refs);
   const std::array<View, 2> eyes{s.left_eye, s.right_eye};
   std::array<WarpedImage, 2> out;
@@ -144,6 +147,15 @@ void register_all() {
               stereo_frame(st, s, threads, backward);
             });
     }
+    // The real-time configuration: Jacobian splats, forward colours.
+    add("two_references_splats", [](benchmark::State& st, const BenchScene& s) {
+      two_references(st, s, false, Reconstruction::kSplats);
+    });
+    for (int threads : {1, 2})
+      add("stereo_frame_splats_threads_" + std::to_string(threads),
+          [threads](benchmark::State& st, const BenchScene& s) {
+            stereo_frame(st, s, threads, false, Reconstruction::kSplats);
+          });
   }
 }
 

@@ -3,7 +3,8 @@
 // negative, infinite, zero and huge δ, depth discontinuities, epipoles inside, on and
 // outside the image and at infinity, points behind the desired view, magnifying and
 // shrinking views, 1- and 2-pixel images. Points, Jacobian splats and facets must all be
-// bit-identical: colour, δ' (NaN where nothing landed) and holes.
+// bit-identical: colour, δ' (NaN where nothing landed) and holes. The vectorised composite()
+// against its plain definition likewise.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <random>
 
+#include "composite_plain.h"
 #include "stereocast/receiver.h"
 #include "stereocast/synth.h"
 #include "warp_kernels.h"
@@ -114,6 +116,46 @@ TEST(WarpFast, SyntheticScenesBitIdentical) {
         expect_identical(ref, desired, options, name + " method " + std::to_string(int(method)));
       }
     }
+  }
+}
+
+// A warped image of random colours with holes, and δ' at a few levels with small offsets, so
+// that both sides of every same-surface test occur.
+WarpedImage random_warped(std::mt19937& rng, int w, int h) {
+  std::uniform_real_distribution<float> unit(0, 1);
+  WarpedImage image;
+  image.reset(w, h);
+  image.colour = random_colour(rng, w, h);
+  const float levels[] = {0.1f, 0.3f, 1.0f};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (unit(rng) < 0.2f) continue;  // a hole: δ' stays unknown
+      image.holes.at(x, y) = 0;
+      image.delta.at(x, y) = levels[rng() % 3] * (1 + 0.04f * (unit(rng) - 0.5f));
+    }
+  return image;
+}
+
+TEST(CompositeFast, BitIdenticalToPlain) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 1 + int(rng() % 97), h = 1 + int(rng() % 13);
+    WarpedImage fast = random_warped(rng, w, h);
+    Plane<float> fast_weight(w, h, 1, 0.7f);
+    WarpedImage plain = fast;
+    Plane<float> plain_weight = fast_weight;
+    for (int layer = 0; layer < 3; ++layer) {
+      const WarpedImage next = random_warped(rng, w, h);
+      const float next_weight = 0.2f + float(rng() % 100) / 50.0f;
+      composite(fast, fast_weight, next, next_weight, 0.02);
+      detail::composite_plain(plain, plain_weight, next, next_weight, 0.02);
+    }
+    const std::string where = "trial " + std::to_string(trial);
+    EXPECT_EQ(fast.colour, plain.colour) << where;
+    EXPECT_TRUE(same_floats(fast.delta, plain.delta)) << where;
+    EXPECT_EQ(fast.holes, plain.holes) << where;
+    EXPECT_TRUE(std::memcmp(fast_weight.data(), plain_weight.data(), fast_weight.size() * sizeof(float)) == 0)
+        << where;
   }
 }
 
