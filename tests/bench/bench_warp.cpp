@@ -198,8 +198,8 @@ ReceiverFigures measure_receiver_here(const BenchScene& s, int threads) {
   f.measured = true;
   f.threads = threads;
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  SynthesisOptions options;
-  options.fetch = ColourFetch::kForwardWarp;
+  // The real-time configuration (as stereo_frame_splats_*): Jacobian splats, forward colours.
+  const SynthesisOptions options = synthesis(false, Reconstruction::kSplats);
   f.peak_reset = reset_peak_rss();
   const long before = peak_rss_kib();
   Receiver receiver(threads, options);
@@ -268,9 +268,9 @@ ReceiverFigures measure_receiver(const BenchScene& s, int threads) {
 }
 
 void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const RatioReporter& reporter) {
-  const double frame_1 = reporter.median_of("1920x1080/stereo_frame_threads_1");
-  const double frame_2 = reporter.median_of("1920x1080/stereo_frame_threads_2");
-  std::printf("\n| receiver, 1920x1080 per eye, two references, forward colours | value |\n"
+  const double frame_1 = reporter.median_of("1920x1080/stereo_frame_splats_threads_1");
+  const double frame_2 = reporter.median_of("1920x1080/stereo_frame_splats_threads_2");
+  std::printf("\n| receiver, 1920x1080 per eye, two references, Jacobian splats, forward colours | value |\n"
               "|---|---:|\n");
   for (const ReceiverFigures& f : figures) {
     if (!f.measured) continue;
@@ -282,10 +282,10 @@ void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const R
                 f.threads, f.pose_to_frame_ms, f.pose_to_frame_max_ms);
   }
   if (frame_1 > 0)
-    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_threads_1) | %.2f |\n",
+    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_splats_threads_1) | %.2f |\n",
                 (1000.0 / 60.0) / frame_1);
   if (frame_2 > 0)
-    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_threads_2) | %.2f |\n",
+    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_splats_threads_2) | %.2f |\n",
                 (1000.0 / 60.0) / frame_2);
 }
 
