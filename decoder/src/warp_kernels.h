@@ -3,8 +3,9 @@
 //
 // Every kernel exists twice: a plain version that is the definition (warp_points.cpp,
 // warp_facets.cpp), and a fast twin (warp_*_fast.cpp) that tests/unit/test_warp_fast*.cpp
-// checks against it: point and Jacobian splats bit-identical, facets within the tolerance
-// stated there. A table of the three picks one set, as dav1d picks its DSP functions.
+// checks against it: points and facets bit-identical, Jacobian splats (single precision in
+// the fast kernel) within the tolerance stated there. A table of the three picks one set, as
+// dav1d picks its DSP functions.
 //
 // Each kernel paints `out`, already reset to the desired size (all holes), in `order`; the
 // reset is a memset, cheaper at 1080p than tracking the painted pixels and clearing the rest

@@ -1,11 +1,13 @@
-// Point samples and Jacobian splats, fast twins of warp_points.cpp (bit-identical output).
+// Point samples and Jacobian splats, fast twins of warp_points.cpp: points bit-identical,
+// splats in single precision within a stated tolerance (test_warp_fast.cpp).
 //
 // Each reference row is done in two passes. The first warps the whole row in memory order
-// with no branches, so the compiler vectorises it: the same double-precision arithmetic as
-// the plain kernels, one reciprocal per sample, giving each sample's target in the desired
-// image. The second paints the targets in the row's occlusion-compatible column order, which
+// with no branches, so the compiler vectorises it, one reciprocal per sample, giving each
+// sample's target in the desired image: for points the same double-precision arithmetic as
+// the plain kernel, for splats its single-precision counterpart. The second paints the targets in the row's occlusion-compatible column order, which
 // is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -72,42 +74,57 @@ struct PaintPlanes {
 };
 
 struct SplatBoxes {
-  std::vector<std::int32_t> first;  // desired pixel index of the box's top-left, or −1: none
+  std::vector<std::int32_t> first;          // desired pixel index of the box's top-left, or −1
   std::vector<std::int32_t> columns, rows;  // the box's size in pixels
   std::vector<float> delta_prime;
 };
 
-// Invariant: the box and δ' of every sample are plain::paint_splats' for the same sample.
+// plain::paint_splats' box and δ' for every sample of the row, in single precision: twice
+// the lanes of the double arithmetic, and float to int32 conversions of the same width. The
+// row's constant A·(0, y, 1) is formed in double and rounded once. Against the double plain
+// kernel a box edge moves only where u ± half is within float rounding (about 1e-4 px at
+// 2000 px) of a pixel centre, and δ' differs in its last bits; test_warp_fast states the
+// tolerance. Every value outside [−2, W + 1] clips alike, so the clamp keeps the int32
+// conversion in range (and sends NaN to an empty box).
 STEREOCAST_ROW_LOOP
-void warp_splat_row(const RowWarp& k, const Vec3& a1, double max_half,
-                    const float* __restrict delta_row, int n, double W, double H,
+void warp_splat_row(const WarpPlan& plan, int y, float max_half,
+                    const float* __restrict delta_row, int n, int W, int H,
                     std::int32_t* __restrict first, std::int32_t* __restrict columns,
                     std::int32_t* __restrict rows, float* __restrict delta_prime) {
-  const Vec3 row = k.row, a0 = k.a0, e = k.e, col1 = a1;
+  const Vec3 row_term = plan.A.col(1) * y + plan.A.col(2);
+  const float rx = float(row_term.x), ry = float(row_term.y), rw = float(row_term.z);
+  const float a0x = float(plan.A(0, 0)), a0y = float(plan.A(1, 0)), a0z = float(plan.A(2, 0));
+  const float a1x = float(plan.A(0, 1)), a1y = float(plan.A(1, 1)), a1z = float(plan.A(2, 1));
+  const float ex = float(plan.e.x), ey = float(plan.e.y), ez = float(plan.e.z);
+  const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
-    const double d = delta_row[x];
-    const double xd = x;
-    const double hx = row.x + xd * a0.x + d * e.x;
-    const double hy = row.y + xd * a0.y + d * e.y;
-    const double hw = row.z + xd * a0.z + d * e.z;
-    const double inv_w = 1.0 / hw;
-    const double u = hx * inv_w, v = hy * inv_w;
-    // The local Jacobian at constant δ, as in the plain kernel; std::min/std::max spelled
-    // out with their exact semantics.
-    const double du_dx = (a0.x - u * a0.z) * inv_w, du_dy = (col1.x - u * col1.z) * inv_w;
-    const double dv_dx = (a0.y - v * a0.z) * inv_w, dv_dy = (col1.y - v * col1.z) * inv_w;
-    const double su = std::abs(du_dx) + std::abs(du_dy), sv = std::abs(dv_dx) + std::abs(dv_dy);
-    const double hu = 0.5 * (1.0 < su ? su : 1.0), hv = 0.5 * (1.0 < sv ? sv : 1.0);
-    const double half_u = hu < max_half ? hu : max_half, half_v = hv < max_half ? hv : max_half;
-    double u_lo, u_hi, v_lo, v_hi;
-    covered_span(u, half_u, W, u_lo, u_hi);
-    covered_span(v, half_v, H, v_lo, v_hi);
-    const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
-    // Integer-valued doubles, exact, converted only where they are in range.
-    first[x] = static_cast<std::int32_t>(paints ? v_lo * W + u_lo : -1.0);
-    columns[x] = static_cast<std::int32_t>(paints ? u_hi - u_lo + 1 : 0.0);
-    rows[x] = static_cast<std::int32_t>(paints ? v_hi - v_lo + 1 : 0.0);
-    delta_prime[x] = static_cast<float>(d * inv_w);
+    const float d = delta_row[x];
+    const float xf = float(x);
+    const float hx = rx + xf * a0x + d * ex;
+    const float hy = ry + xf * a0y + d * ey;
+    const float hw = rw + xf * a0z + d * ez;
+    const float inv_w = 1.0f / hw;
+    const float u = hx * inv_w, v = hy * inv_w;
+    // The local Jacobian at constant δ: its image of the unit footprint bounds the box.
+    const float du_dx = (a0x - u * a0z) * inv_w, du_dy = (a1x - u * a1z) * inv_w;
+    const float dv_dx = (a0y - v * a0z) * inv_w, dv_dy = (a1y - v * a1z) * inv_w;
+    const float su = std::abs(du_dx) + std::abs(du_dy), sv = std::abs(dv_dx) + std::abs(dv_dy);
+    const float hu = 0.5f * (1.0f < su ? su : 1.0f), hv = 0.5f * (1.0f < sv ? sv : 1.0f);
+    const float half_u = hu < max_half ? hu : max_half, half_v = hv < max_half ? hv : max_half;
+    const auto clamped = [](float t, float hi) {
+      const float at_least = t >= -2.0f ? t : -2.0f;
+      return at_least <= hi ? at_least : hi;
+    };
+    // Pixel centres in (c − half, c + half], clipped to the image.
+    const std::int32_t u_lo = std::max(0, std::int32_t(std::floor(clamped(u - half_u, u_max))) + 1);
+    const std::int32_t u_hi = std::min(W - 1, std::int32_t(std::floor(clamped(u + half_u, u_max))));
+    const std::int32_t v_lo = std::max(0, std::int32_t(std::floor(clamped(v - half_v, v_max))) + 1);
+    const std::int32_t v_hi = std::min(H - 1, std::int32_t(std::floor(clamped(v + half_v, v_max))));
+    const bool paints = (d >= 0) & (d <= FLT_MAX) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
+    first[x] = paints ? v_lo * W + u_lo : -1;
+    columns[x] = paints ? u_hi - u_lo + 1 : 0;
+    rows[x] = paints ? v_hi - v_lo + 1 : 0;
+    delta_prime[x] = d * inv_w;
   }
 }
 
@@ -147,11 +164,11 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   std::int32_t* const box_rows = thread_buffer(boxes.rows, n);
   float* const delta_prime = thread_buffer(boxes.delta_prime, n);
   const PaintPlanes planes(out);
-  const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
+  const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_splat_row(RowWarp(plan, y), plan.A.col(1), max_half, ref.delta().row(y), n, W, H,
-                     first, columns, box_rows, delta_prime);
+      warp_splat_row(plan, y, max_half, ref.delta().row(y), n, W, H, first, columns, box_rows,
+                     delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns) {
         const int begin = cols.begin, end = cols.end, step = cols.step;

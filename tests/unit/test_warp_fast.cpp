@@ -2,8 +2,9 @@
 // dav1d's checkasm: random references and desired views biased to the edges — unknown,
 // negative, infinite, zero and huge δ, depth discontinuities, epipoles inside, on and
 // outside the image and at infinity, points behind the desired view, magnifying and
-// shrinking views, 1- and 2-pixel images. Points, Jacobian splats and facets must all be
-// bit-identical: colour, δ' (NaN where nothing landed) and holes. The vectorised composite()
+// shrinking views, 1- and 2-pixel images. Points and facets must be bit-identical: colour,
+// δ' (NaN where nothing landed) and holes; Jacobian splats, computed in single precision by
+// the fast kernel, within the tolerance expect_within() states. The vectorised composite()
 // against its plain definition likewise.
 #include <gtest/gtest.h>
 
@@ -69,11 +70,62 @@ bool same_floats(const DeltaMap& a, const DeltaMap& b) {
   return a.same_size(b) && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-void expect_identical(const Reference& ref, const View& desired, const WarpOptions& options,
-                      const std::string& where) {
+// How far a single-precision kernel's output is from the plain one's.
+struct Difference {
+  std::size_t pixels = 0;          // of the desired image
+  std::size_t coverage = 0;        // covered in one and a hole in the other
+  std::size_t colour = 0;          // covered in both, another colour
+  double delta_relative = 0;       // largest |δ'fast − δ'plain| / δ'plain where colours agree
+};
+
+Difference difference(const WarpedImage& fast, const WarpedImage& plain) {
+  Difference d;
+  d.pixels = fast.holes.size();
+  for (int y = 0; y < fast.holes.height(); ++y)
+    for (int x = 0; x < fast.holes.width(); ++x) {
+      if (fast.holes.at(x, y) != plain.holes.at(x, y)) {
+        ++d.coverage;
+        continue;
+      }
+      if (fast.holes.at(x, y)) continue;
+      bool same = true;
+      for (int c = 0; c < 3; ++c) same &= fast.colour.at(x, y, c) == plain.colour.at(x, y, c);
+      if (!same) {
+        ++d.colour;
+        continue;
+      }
+      const double a = fast.delta.at(x, y), b = plain.delta.at(x, y);
+      if (a != b) d.delta_relative = std::max(d.delta_relative, std::abs(a - b) / std::abs(b));
+    }
+  return d;
+}
+
+// The single-precision splat kernel's tolerance, as fractions of the desired pixels: where
+// u ± half lies within float rounding of a pixel centre a box edge moves by one pixel, so a
+// pixel changes hands between neighbouring samples (colour) or, at a silhouette, between a
+// sample and a hole (coverage).
+void expect_within(const Difference& d, double coverage, double colour, double delta_relative,
+                   const std::string& where) {
+  ASSERT_GT(d.pixels, 0u);
+  EXPECT_LE(double(d.coverage), coverage * double(d.pixels)) << where;
+  EXPECT_LE(double(d.colour), colour * double(d.pixels)) << where;
+  EXPECT_LE(d.delta_relative, delta_relative) << where;
+}
+
+// Points and facets: bit-identical. Splats: their difference is added to `splat_difference`.
+void compare_with_plain(const Reference& ref, const View& desired, const WarpOptions& options,
+                      const std::string& where, Difference& splat_difference) {
   WarpedImage plain, fast;
   detail::warp_with(plain_warp_kernels(), ref, desired, options, plain);
   detail::warp_with(fast_warp_kernels(), ref, desired, options, fast);
+  if (options.reconstruction == Reconstruction::kSplats) {
+    const Difference d = difference(fast, plain);
+    splat_difference.pixels += d.pixels;
+    splat_difference.coverage += d.coverage;
+    splat_difference.colour += d.colour;
+    splat_difference.delta_relative = std::max(splat_difference.delta_relative, d.delta_relative);
+    return;
+  }
   EXPECT_EQ(fast.colour, plain.colour) << where;
   EXPECT_TRUE(same_floats(fast.delta, plain.delta)) << where;
   EXPECT_EQ(fast.holes, plain.holes) << where;
@@ -82,7 +134,8 @@ void expect_identical(const Reference& ref, const View& desired, const WarpOptio
 constexpr Reconstruction kMethods[] = {Reconstruction::kPoints, Reconstruction::kSplats,
                                        Reconstruction::kFacets};
 
-TEST(WarpFast, RandomReferencesAndViewsBitIdentical) {
+TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
+  Difference splats;
   std::mt19937 rng(6);
   const std::array<int, 2> sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {17, 9}, {64, 48}};
   for (int trial = 0; trial < 300; ++trial) {
@@ -96,13 +149,17 @@ TEST(WarpFast, RandomReferencesAndViewsBitIdentical) {
     options.max_facet_extent_px = trial % 7 == 0 ? 1e9 : 64;
     for (Reconstruction method : kMethods) {
       options.reconstruction = method;
-      expect_identical(ref, desired, options,
-                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)));
+      compare_with_plain(ref, desired, options,
+                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)), splats);
     }
   }
+  // Measured: 3 coverage and 16 colour differences in 136 151 pixels, δ' within 2.8e-4
+  // (views far from or behind the reference magnify float rounding).
+  expect_within(splats, 0.001, 0.005, 1e-3, "random views");
 }
 
-TEST(WarpFast, SyntheticScenesBitIdentical) {
+TEST(WarpFast, SyntheticScenesMatchPlain) {
+  Difference splats;
   for (const std::string& name : synth::scene_names()) {
     const synth::Scene scene = synth::make_scene(name).value();
     const synth::Rig rig = synth::default_rig(scene, 240, 180);
@@ -113,10 +170,12 @@ TEST(WarpFast, SyntheticScenesBitIdentical) {
       for (Reconstruction method : kMethods) {
         WarpOptions options;
         options.reconstruction = method;
-        expect_identical(ref, desired, options, name + " method " + std::to_string(int(method)));
+        compare_with_plain(ref, desired, options, name + " method " + std::to_string(int(method)), splats);
       }
     }
   }
+  // Measured: 6 coverage and 976 colour differences in 388 800 pixels, δ' within 1.5e-7.
+  expect_within(splats, 0.0001, 0.005, 1e-6, "synthetic scenes");
 }
 
 // A warped image of random colours with holes, and δ' at a few levels with small offsets, so
