@@ -47,7 +47,7 @@ struct VertexRow {
   // that an invalid corner never widens a bounding box.
   std::vector<double> u_ceil, u_floor, v_ceil, v_floor;
   std::vector<double> valid;         // 1 when δ is known and w' > 0, else 0
-  std::vector<double> point_target;  // plain::paint_points' target index, or −1
+  std::vector<double> point_target;  // plain::paint_points_into_holes' target index, or −1
   // Widened copies for the vectorised cell stage (settle_simple_cells).
   std::vector<double> delta_wide, delta_prime_wide, red, green, blue;
   VertexArrays arrays() const {
@@ -98,7 +98,7 @@ void warp_vertex_positions(const WarpPlan& plan, int y, const float* __restrict 
 
 // Invariant: the bounds are ceil/floor of u and v clamped to [−2, W + 1] (which changes no
 // clipped box, see covered_span), kNoLow/kNoHigh for an invalid vertex; point_target[x] is
-// where plain::paint_points puts sample (x, y), or −1.
+// where plain::paint_points_into_holes puts sample (x, y), or −1.
 STEREOCAST_ROW_LOOP
 void vertex_bounds(const double* __restrict u, const double* __restrict v,
                    const double* __restrict valid, int n, double W, double H,

@@ -16,6 +16,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cfloat>
+#include <cstdint>
 
 #include "stereocast/warp.h"
 
@@ -62,6 +64,40 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
 }  // namespace fast
+
+// The point splat of sample (x, y), in single precision: the definition the plain and the
+// fast point kernels share (one inline function, so that they agree bit for bit; the fast
+// kernel's row loop vectorises it, sixteen samples to an AVX-512 register). The row's
+// constant A·(0, y, 1) is formed in double and rounded once; at 2000 px float puts u within
+// about 1e-4 px, far below what changes a point's pixel other than at a pixel boundary.
+struct PointRow {
+  float rx, ry, rw, a0x, a0y, a0z, ex, ey, ez;
+  PointRow(const WarpPlan& plan, int y) {
+    const Vec3 row = plan.A.col(1) * y + plan.A.col(2);
+    rx = float(row.x), ry = float(row.y), rw = float(row.z);
+    a0x = float(plan.A(0, 0)), a0y = float(plan.A(1, 0)), a0z = float(plan.A(2, 0));
+    ex = float(plan.e.x), ey = float(plan.e.y), ez = float(plan.e.z);
+  }
+};
+
+// The desired pixel index y'·W + x' sample x lands in (the pixel containing its warped
+// position, floor(u + 0.5)), or −1 where δ is unknown, the point is not in front of the
+// desired view (w' <= 0) or lands outside the image; δ' in `delta_prime`. Branch-free: on
+// [0, W) truncation is floor, and lanes that do not paint convert 0.
+inline std::int32_t point_target(const PointRow& k, int x, float d, int W, int H,
+                                 float& delta_prime) {
+  const float xf = float(x);
+  const float hx = k.rx + xf * k.a0x + d * k.ex;
+  const float hy = k.ry + xf * k.a0y + d * k.ey;
+  const float hw = k.rw + xf * k.a0z + d * k.ez;
+  const float inv_w = 1.0f / hw;
+  const float tu = hx * inv_w + 0.5f, tv = hy * inv_w + 0.5f;
+  const bool paints = (d >= 0) & (d <= FLT_MAX) & (hw > 0) & (tu >= 0) & (tu < float(W)) &
+                      (tv >= 0) & (tv < float(H));
+  const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
+  delta_prime = d * inv_w;
+  return paints ? pv * W + pu : -1;
+}
 
 // Writes one desired pixel: colour from `rgb`, δ', and marks it covered.
 inline void paint_pixel(WarpedImage& out, int px, int py, const std::uint8_t* rgb,

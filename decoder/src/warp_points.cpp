@@ -83,7 +83,21 @@ void paint_point_samples(const Reference& ref, const WarpPlan& plan, const Occlu
 
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out) {
-  paint_point_samples(ref, plan, order, [](int, int) { return true; }, out);
+  const int W = out.colour.width(), H = out.colour.height();
+  for (const IndexRun& rows : order.rows) {
+    for (int y = rows.begin; y != rows.end; y += rows.step) {
+      const PointRow k(plan, y);
+      const float* delta_row = ref.delta().row(y);
+      const std::uint8_t* colour_row = ref.colour().row(y);
+      for (const IndexRun& cols : order.columns) {
+        for (int x = cols.begin; x != cols.end; x += cols.step) {
+          float delta_prime;
+          const std::int32_t target = point_target(k, x, delta_row[x], W, H, delta_prime);
+          if (target >= 0) paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
+        }
+      }
+    }
+  }
 }
 
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,

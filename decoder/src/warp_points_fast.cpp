@@ -1,10 +1,10 @@
-// Point samples and Jacobian splats, fast twins of warp_points.cpp: points bit-identical,
-// splats in single precision within a stated tolerance (test_warp_fast.cpp).
+// Point samples and Jacobian splats, fast twins of warp_points.cpp: points bit-identical
+// (both use point_target), splats in single precision against plain's double, within the
+// tolerance test_warp_fast.cpp states.
 //
 // Each reference row is done in two passes. The first warps the whole row in memory order
 // with no branches, so the compiler vectorises it, one reciprocal per sample, giving each
-// sample's target in the desired image: for points the same double-precision arithmetic as
-// the plain kernel, for splats its single-precision counterpart. The second paints the targets in the row's occlusion-compatible column order, which
+// sample's target in the desired image. The second paints the targets in the row's occlusion-compatible column order, which
 // is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
 #include <algorithm>
 #include <cfloat>
@@ -16,42 +16,19 @@
 namespace stereocast::detail::fast {
 namespace {
 
-// The warp constants of one reference row y: x̄' = row + x·A₀ + δ·e.
-struct RowWarp {
-  Vec3 row, a0, e;
-  RowWarp(const WarpPlan& plan, int y)
-      : row(plan.A.col(1) * y + plan.A.col(2)), a0(plan.A.col(0)), e(plan.e) {}
-};
-
 struct PointTargets {
   std::vector<std::int32_t> pixel;  // desired pixel index y'·W + x', or −1
   std::vector<float> delta_prime;
 };
 
-// Invariant: for every x, pixel[x] and delta_prime[x] are what plain::paint_points computes
-// for sample (x, y). plain's covered_range(c, 0.5, n) accepts exactly the c with
-// 0 <= c + 0.5 < n and gives the pixel floor(c + 0.5): c − 0.5 < n − 0.5 and c + 0.5 >= −0.5
-// hold there, and floor(c − 0.5) + 1 = floor(c + 0.5) because c ± 0.5 is exact for
-// |c| < 2^52, while any larger |c| fails both forms of the test. On [0, n) floor is the
-// truncation to int, which the vector units do directly; lanes that do not paint convert 0.
+// point_target for every sample of the row, in memory order.
 STEREOCAST_ROW_LOOP
-void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
+void warp_point_row(const PointRow& k, const float* __restrict delta_row, int n, int W, int H,
                     std::int32_t* __restrict pixel, float* __restrict delta_prime) {
-  const Vec3 row = k.row, a0 = k.a0, e = k.e;
-  const double w = W, h = H;
   for (int x = 0; x < n; ++x) {
-    const double d = delta_row[x];
-    const double xd = x;
-    const double hx = row.x + xd * a0.x + d * e.x;
-    const double hy = row.y + xd * a0.y + d * e.y;
-    const double hw = row.z + xd * a0.z + d * e.z;
-    const double inv_w = 1.0 / hw;
-    const double tu = hx * inv_w + 0.5, tv = hy * inv_w + 0.5;
-    const bool paints = known_delta(d) & (hw > 0) & (tu >= 0) & (tu < w) & (tv >= 0) & (tv < h);
-    const std::int32_t pu = static_cast<std::int32_t>(paints ? tu : 0.0);
-    const std::int32_t pv = static_cast<std::int32_t>(paints ? tv : 0.0);
-    pixel[x] = paints ? pv * W + pu : -1;
-    delta_prime[x] = static_cast<float>(d * inv_w);
+    float dp;
+    pixel[x] = point_target(k, x, delta_row[x], W, H, dp);
+    delta_prime[x] = dp;
   }
 }
 
@@ -139,7 +116,7 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   const PaintPlanes planes(out);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+      warp_point_row(PointRow(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns) {
         // The run's bounds in registers: through `cols` they would be reloaded after every
