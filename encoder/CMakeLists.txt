@@ -12,6 +12,7 @@ add_library(stereocast_encoder
   src/rectification.cpp
   src/encoder.cpp
   src/epipolar.cpp
+  src/photo_consistency_repair.cpp
   src/features.cpp
   src/sgm.cpp
   src/sgm_reference.cpp)

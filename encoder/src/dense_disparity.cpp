@@ -7,6 +7,7 @@
 #include "census_cost.h"
 #include "disparity_selection.h"
 #include "edge_aware_smoothing.h"
+#include "photo_consistency_repair.h"
 #include "stereocast/encoder.h"
 
 namespace stereocast::encoder_internal {
@@ -116,6 +117,13 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
                           parameters.threads);
     bilateral_mean_refine(pair.right, all, right, weights, parameters.smoothing_within,
                           parameters.threads);
+  }
+  // Only at the level matched over the whole range: there max_volume bounds the search's
+  // cost; a finer level inherits the repair through its band refinement.
+  if (parameters.repair_mismatching && !coarse_first) {
+    PhotoConsistencyRepairParameters repair = parameters.repair;
+    repair.threads = parameters.threads;
+    repair_photo_inconsistent(pair, left, right, range, repair);
   }
   if (statistics) {
     if (coarse_first) ++statistics->levels;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "disparity_types.h"
+#include "photo_consistency_repair.h"
 #include "sgm.h"
 
 namespace stereocast::encoder_internal {
@@ -20,6 +21,11 @@ struct DenseParameters {
   double smoothing_colour_sigma = 12;
   double smoothing_spatial_sigma = 2;
   float smoothing_within = 2.0f;
+  // Last, the pixels whose colour disagrees with the other view at their disparity (thin
+  // structures given the background's) are matched again (photo_consistency_repair.h), at
+  // the level matched over the whole range.
+  bool repair_mismatching = true;
+  PhotoConsistencyRepairParameters repair;
   int threads = 1;
 };
 
@@ -33,7 +39,8 @@ struct DenseStatistics {
 // level whose volume fits), left-right check, inconsistent pixels filled from the
 // background side and then set by an edge-aware weighted median of their trusted
 // neighbours, then every disparity smoothed by a joint bilateral mean on the colour image
-// (DenseParameters::smoothing_*). Preconditions: equal sizes, range.min <= range.max.
+// (DenseParameters::smoothing_*), and the pixels that still disagree in colour with the other
+// view matched again with adaptive support weights. Preconditions: equal sizes, range.min <= range.max.
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
                                   const DenseParameters& parameters,
                                   DenseStatistics* statistics = nullptr);

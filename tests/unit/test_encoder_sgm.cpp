@@ -1,10 +1,13 @@
 // The dense stage's kernels against their plain definitions, and the filling rule.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 #include <random>
 
 #include "disparity_selection.h"
+#include "photo_consistency_repair.h"
 #include "sgm.h"
 #include "stereocast/encoder.h"
 
@@ -70,6 +73,45 @@ TEST(Sgm, LeftRightCheckKeepsOnlyMutualDisparities) {
   EXPECT_FLOAT_EQ(pair.right.at(7, 0), 2.0f);
   EXPECT_EQ(invalidated, 2);
   EXPECT_FLOAT_EQ(pair.left.at(5, 0), 2.0f);
+}
+
+// An upright bar 3 px thin at disparity 20 before a textured background at disparity 6,
+// both maps given the background's disparity everywhere (what a large census window and SGM
+// produce for such a bar): the bar's pixels get 20 back in both views, and the background
+// away from it keeps 6.
+TEST(PhotoConsistencyRepair, AThinBarGivenTheBackgroundsDisparityGetsItsOwn) {
+  const int w = 96, h = 40, bar_left = 40, bar_width = 3, bar_top = 8, bar_bottom = 32;
+  const int d_bar = 20, d_back = 6;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> level(60, 200);
+  std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
+  for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
+  const auto in_bar = [&](int x, int y) {
+    return y >= bar_top && y < bar_bottom && x >= bar_left && x < bar_left + bar_width;
+  };
+  // A point at left column x is at x − d in the right view.
+  const auto render = [&](int shift_back, int shift_bar) {
+    Image image(w, h, 3);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
+        for (int c = 0; c < 3; ++c)
+          image.at(x, y, c) = in_bar(x + shift_bar, y) ? std::uint8_t(c == 0 ? 250 : 20) : t[c];
+      }
+    return image;
+  };
+  const Image left = render(0, 0), right = render(d_back, d_bar);
+  PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
+  pair.left.fill(float(d_back));
+  pair.right.fill(float(d_back));
+  EXPECT_GT(repair_photo_inconsistent(pair, left, right, DisparityRange{0, 30}, {}), 0);
+  for (int y = bar_top + 4; y < bar_bottom - 4; ++y) {
+    for (int x = bar_left; x < bar_left + bar_width; ++x) {
+      EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
+      EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
+    }
+    for (int x = 60; x < 80; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
+  }
 }
 
 TEST(BackgroundFill, HolesTakeTheFartherSide) {
