@@ -103,19 +103,44 @@ void composite_row_colours(int bytes, const float* __restrict factor,
 // factor t (keep: 0, replace: 1, blend: next's share of the weight) and the new δ', weight and
 // hole; the second applies t to the interleaved colour bytes. c + t·(n − c) is c for t = 0 and
 // n for t = 1 exactly (small integers in float), and is the blend's own expression otherwise.
-void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
-               float next_weight, double same_surface_tolerance) {
-  assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
+namespace {
+
+// Both composite()s: `weight_row(y)` gives row y's weights, read and updated.
+template <typename WeightRow>
+void composite_rows(WarpedImage& accumulated, const WarpedImage& next, float next_weight,
+                    double same_surface_tolerance, WeightRow&& weight_row) {
+  assert(accumulated.colour.same_size(next.colour));
   const float nearer = float(1.0 + same_surface_tolerance);
   const int W = accumulated.colour.width();
   thread_local std::vector<float> factor;
   if (factor.size() < 3 * std::size_t(W)) factor.resize(3 * std::size_t(W));
   for (int y = 0; y < accumulated.colour.height(); ++y) {
     composite_row_decisions(W, nearer, next_weight, next.holes.row(y), next.delta.row(y),
-                            accumulated.holes.row(y), accumulated.delta.row(y), weight.row(y),
+                            accumulated.holes.row(y), accumulated.delta.row(y), weight_row(y),
                             factor.data());
     composite_row_colours(3 * W, factor.data(), next.colour.row(y), accumulated.colour.row(y));
   }
+}
+
+}  // namespace
+
+void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance) {
+  assert(accumulated.colour.same_size(weight));
+  composite_rows(accumulated, next, next_weight, same_surface_tolerance,
+                 [&](int y) { return weight.row(y); });
+}
+
+void composite(WarpedImage& accumulated, float accumulated_weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance) {
+  // One row of the uniform weights, refilled per row: the updated weights are not needed.
+  thread_local std::vector<float> row;
+  const std::size_t W = std::size_t(accumulated.colour.width());
+  if (row.size() < W) row.resize(W);
+  composite_rows(accumulated, next, next_weight, same_surface_tolerance, [&](int) {
+    std::fill(row.begin(), row.begin() + std::ptrdiff_t(W), accumulated_weight);
+    return row.data();
+  });
 }
 
 void fill_holes_from_background(WarpedImage& image) {

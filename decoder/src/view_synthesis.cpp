@@ -57,12 +57,21 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
   const WarpOptions& options = synthesis.warp;
   warp_into(*by_distance.front(), desired, options, out);
   const detail::BackProjection nearest(*by_distance.front(), desired);
-  if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
-  scratch.weight.fill(float(blend_weight(*by_distance.front(), desired)));
+  const float nearest_weight = float(blend_weight(*by_distance.front(), desired));
+  // Two references need no weight plane: every pixel the first covers weighs the same.
+  const bool uniform = by_distance.size() <= 2;
+  if (!uniform) {
+    if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
+    scratch.weight.fill(nearest_weight);
+  }
   for (std::size_t i = 1; i < by_distance.size(); ++i) {
     warp_into(*by_distance[i], desired, options, scratch.warped);
     if (synthesis.trust_nearest) drop_contradicted(out, nearest, synthesis.visibility_px, scratch.warped);
-    composite(out, scratch.weight, scratch.warped, float(blend_weight(*by_distance[i], desired)), kSameSurface);
+    const float weight = float(blend_weight(*by_distance[i], desired));
+    if (uniform)
+      composite(out, nearest_weight, scratch.warped, weight, kSameSurface);
+    else
+      composite(out, scratch.weight, scratch.warped, weight, kSameSurface);
   }
   fill_holes_from_background(out);
 }

@@ -218,6 +218,22 @@ TEST(CompositeFast, BitIdenticalToPlain) {
   }
 }
 
+TEST(CompositeFast, UniformWeightIsTheFilledPlane) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int w = 1 + int(rng() % 97), h = 1 + int(rng() % 13);
+    WarpedImage uniform = random_warped(rng, w, h);
+    WarpedImage plane = uniform;
+    Plane<float> weight(w, h, 1, 0.7f);
+    const WarpedImage next = random_warped(rng, w, h);
+    composite(uniform, 0.7f, next, 1.3f, 0.02);
+    detail::composite_plain(plane, weight, next, 1.3f, 0.02);
+    EXPECT_EQ(uniform.colour, plane.colour) << "trial " << trial;
+    EXPECT_TRUE(same_floats(uniform.delta, plane.delta)) << "trial " << trial;
+    EXPECT_EQ(uniform.holes, plane.holes) << "trial " << trial;
+  }
+}
+
 TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
   const synth::Scene scene = synth::make_scene("occluders").value();
   const synth::Rig rig = synth::default_rig(scene, 160, 120);

@@ -19,6 +19,12 @@ namespace stereocast {
 void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance = 0.02);
 
+// The same onto an `accumulated` whose covered pixels all weigh `accumulated_weight` (one
+// reference warped so far), without a weight plane: what a view from two references needs,
+// in 8 MiB less at 1080p. The result is that of the plane filled with accumulated_weight.
+void composite(WarpedImage& accumulated, float accumulated_weight, const WarpedImage& next,
+               float next_weight, double same_surface_tolerance = 0.02);
+
 // Fills every hole from the background side: of the nearest covered pixels to its left,
 // right, above and below, those within 10% of the farthest (smallest δ') are blended by
 // inverse distance, and the hole takes the farthest δ'. Disocclusions reveal background, so
