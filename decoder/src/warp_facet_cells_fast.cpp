@@ -1,6 +1,7 @@
-// See warp_facet_cells_fast.h. Every quantity here is a double and every decision a select,
-// so that the loop vectorises; the arithmetic of an accepted cell is plain's, operation for
-// operation, so its pixel is bit-identical.
+// See warp_facet_cells_fast.h. Every quantity here is a float (or an int32, the same width)
+// and every decision a select, so that the loop vectorises sixteen cells to an AVX-512
+// register; the arithmetic of an accepted cell is plain's, operation for operation, in
+// single precision.
 #include "warp_facet_cells_fast.h"
 
 // The arrays come from distinct buffers; telling GCC so spares it run-time overlap checks
@@ -21,7 +22,7 @@ namespace stereocast::detail::fast {
 namespace {
 
 struct Vertex {
-  double u, v, delta_prime, red, green, blue;
+  float u, v, delta_prime, red, green, blue;
 };
 
 inline Vertex vertex(const VertexArrays& r, int x) {
@@ -31,44 +32,44 @@ inline Vertex vertex(const VertexArrays& r, int x) {
 
 // plain's edge_function(a, b, p) with the edge in canonical order. Its tie flag is not
 // needed here: a pixel centre exactly on an edge sends its cell to the scalar painter.
-inline double edge_value(const Vertex& a, const Vertex& b, double pu, double pv) {
+inline float edge_value(const Vertex& a, const Vertex& b, float pu, float pv) {
   const bool swapped = (b.v < a.v) | ((b.v == a.v) & (b.u < a.u));
-  const double au = swapped ? b.u : a.u, av = swapped ? b.v : a.v;
-  const double du = (swapped ? a.u : b.u) - au, dv = (swapped ? a.v : b.v) - av;
-  const double e = du * (pv - av) - dv * (pu - au);
+  const float au = swapped ? b.u : a.u, av = swapped ? b.v : a.v;
+  const float du = (swapped ? a.u : b.u) - au, dv = (swapped ? a.v : b.v) - av;
+  const float e = du * (pv - av) - dv * (pu - au);
   return swapped ? -e : e;
 }
 
 // plain::rasterise_triangle at the one pixel centre q, for corners t0, t1, t2: whether q is
-// painted, and with what (colour rounded and clamped, δ' before its cast to float). `tie`
+// painted, and with what (colour rounded and clamped, δ'). `tie`
 // is set when q lies exactly on an edge or the triangle is degenerate: then plain's tie
 // rule decides, and the cell goes to the scalar painter.
 // plain reorients a folded triangle (area < 0) to (t0, t2, t1). Its canonical edges are then
 // the same three edges reversed, whose values are exactly negated; and its weights, a
-// negated edge value times 1 / (−area), are bit-identical to the unflipped ones. So the
-// flip changes only the signs and the order of the sums.
+// negated edge value times 1 / (−area), are the unflipped ones. So the flip changes only the
+// signs and the order of the sums.
 STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, const Vertex& t2,
-                                          double qu, double qv, Vertex& paint, bool& tie) {
-  const double area = edge_value(t0, t1, t2.u, t2.v);
-  const double b0 = edge_value(t1, t2, qu, qv);  // weighs t0
-  const double b1 = edge_value(t2, t0, qu, qv);  // weighs t1
-  const double b2 = edge_value(t0, t1, qu, qv);  // weighs t2
+                                          float qu, float qv, Vertex& paint, bool& tie) {
+  const float area = edge_value(t0, t1, t2.u, t2.v);
+  const float b0 = edge_value(t1, t2, qu, qv);  // weighs t0
+  const float b1 = edge_value(t2, t0, qu, qv);  // weighs t1
+  const float b2 = edge_value(t0, t1, qu, qv);  // weighs t2
   // Inside: every edge value has the sign of the area (a product, not a select on the flip,
   // which GCC cannot vectorise). A product of 0 is a tie, or an underflow: both go to the
   // scalar painter.
-  const double s0 = b0 * area, s1 = b1 * area, s2 = b2 * area;
+  const float s0 = b0 * area, s1 = b1 * area, s2 = b2 * area;
   tie = (s0 == 0) | (s1 == 0) | (s2 == 0);
   const bool inside = (s0 > 0) & (s1 > 0) & (s2 > 0);
-  const double inv_area = 1.0 / area;
-  const double l0 = b0 * inv_area, l1 = b1 * inv_area, l2 = b2 * inv_area;
+  const float inv_area = 1.0f / area;
+  const float l0 = b0 * inv_area, l1 = b1 * inv_area, l2 = b2 * inv_area;
   // ((0 + w0) + w1) + w2 in plain's vertex order: t0, t1, t2, or t0, t2, t1 when flipped.
-  const auto sum = [area](double w0, double w1, double w2) {
-    return ((0.0 + w0) + (area < 0 ? w2 : w1)) + (area < 0 ? w1 : w2);
+  const auto sum = [area](float w0, float w1, float w2) {
+    return ((0.0f + w0) + (area < 0 ? w2 : w1)) + (area < 0 ? w1 : w2);
   };
-  const auto channel = [](double total) {  // std::clamp(total + 0.5, 0.0, 255.0)
-    const double s = total + 0.5;
-    const double at_most_255 = 255.0 < s ? 255.0 : s;
-    return s < 0.0 ? 0.0 : at_most_255;
+  const auto channel = [](float total) {  // std::clamp(total + 0.5f, 0.0, 255.0)
+    const float s = total + 0.5f;
+    const float at_most_255 = 255.0f < s ? 255.0f : s;
+    return s < 0.0f ? 0.0f : at_most_255;
   };
   paint.red = channel(sum(l0 * t0.red, l1 * t1.red, l2 * t2.red));
   paint.green = channel(sum(l0 * t0.green, l1 * t1.green, l2 * t2.green));
@@ -77,19 +78,19 @@ STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, co
   return inside;
 }
 
-inline double min2(double a, double b) { return b < a ? b : a; }
-inline double max2(double a, double b) { return a < b ? b : a; }
+inline float min2(float a, float b) { return b < a ? b : a; }
+inline float max2(float a, float b) { return a < b ? b : a; }
 
 // A sufficient condition for plain's one_surface to accept through its relative-δ test
 // (computed there in float): the margin covers float rounding of the difference.
-inline bool clearly_one_surface(double d0, double d1, double d2, double relative) {
-  const double d_max = max2(max2(d0, d1), d2), d_min = min2(min2(d0, d1), d2);
-  return (d_max - d_min) * (1 + 0x1p-20) <= relative * d_max;
+inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
+  const float d_max = max2(max2(d0, d1), d2), d_min = min2(min2(d0, d1), d2);
+  return (d_max - d_min) * (1 + 0x1p-20f) <= relative * d_max;
 }
 
-inline bool small(const Vertex& a, const Vertex& b, const Vertex& c, double max_extent) {
-  const double u_extent = max2(max2(a.u, b.u), c.u) - min2(min2(a.u, b.u), c.u);
-  const double v_extent = max2(max2(a.v, b.v), c.v) - min2(min2(a.v, b.v), c.v);
+inline bool small(const Vertex& a, const Vertex& b, const Vertex& c, float max_extent) {
+  const float u_extent = max2(max2(a.u, b.u), c.u) - min2(min2(a.u, b.u), c.u);
+  const float v_extent = max2(max2(a.v, b.v), c.v) - min2(min2(a.v, b.v), c.v);
   return (u_extent <= max_extent) & (v_extent <= max_extent);
 }
 
@@ -104,17 +105,18 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
   // store might alias.
   const VertexArrays top = top_rows, bottom = bottom_rows;
   const CellResults out = results;
-  const double W = limits.width, H = limits.height;
+  const std::int32_t Wi = limits.width, Hi = limits.height;
+  const float W = float(Wi), H = float(Hi);
   STEREOCAST_INDEPENDENT_ITERATIONS
   for (int i = 0; i < cells; ++i) {
     // The pixel-centre box of the four corners (invalid ones do not widen it).
-    const double x0 = max2(0.0, min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
+    const float x0 = max2(0.0f, min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
                                      min2(bottom.u_ceil[i], bottom.u_ceil[i + 1])));
-    const double x1 = min2(W - 1, max2(max2(top.u_floor[i], top.u_floor[i + 1]),
+    const float x1 = min2(W - 1, max2(max2(top.u_floor[i], top.u_floor[i + 1]),
                                        max2(bottom.u_floor[i], bottom.u_floor[i + 1])));
-    const double y0 = max2(0.0, min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
+    const float y0 = max2(0.0f, min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
                                      min2(bottom.v_ceil[i], bottom.v_ceil[i + 1])));
-    const double y1 = min2(H - 1, max2(max2(top.v_floor[i], top.v_floor[i + 1]),
+    const float y1 = min2(H - 1, max2(max2(top.v_floor[i], top.v_floor[i + 1]),
                                        max2(bottom.v_floor[i], bottom.v_floor[i + 1])));
     const bool empty = (x0 > x1) | (y0 > y1);
     const Vertex q00 = vertex(top, i), q10 = vertex(top, i + 1);
@@ -135,7 +137,9 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
     paint.green = in_second ? second.green : first.green;
     paint.blue = in_second ? second.blue : first.blue;
     paint.delta_prime = in_second ? second.delta_prime : first.delta_prime;
-    const double pixel = (in_first | in_second) ? y0 * W + x0 : kCellPaintsNothing;
+    // x0, y0 are integer-valued; clamped, so that an empty box converts in range.
+    const std::int32_t px = std::int32_t(min2(x0, W - 1)), py = std::int32_t(min2(y0, H - 1));
+    const std::int32_t pixel = (in_first | in_second) ? py * Wi + px : kCellPaintsNothing;
     const bool settled = simple & !first_tie & !second_tie;
     out.pixel[i] = empty ? kCellPaintsNothing : (settled ? pixel : kCellIsComplex);
     out.red[i] = paint.red;

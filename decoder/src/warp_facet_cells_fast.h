@@ -1,8 +1,9 @@
 // The vectorised half of the fast facet kernel: for a whole row of cells at once, in memory
 // order, it settles every "simple" cell — the common one, whose four corners are valid, one
 // surface by the cheap relative-δ test, small, and bound exactly one pixel centre — computing
-// the one pixel it paints exactly as plain::rasterise_triangle would. Everything else is
-// left to the scalar cell painter. The caller then paints the results in occlusion order.
+// the one pixel it paints as plain::rasterise_triangle would, in single precision. Everything
+// else is left to the scalar cell painter. The caller then paints the results in occlusion
+// order.
 #pragma once
 
 #include "warp_rows_fast.h"
@@ -12,23 +13,24 @@ namespace stereocast::detail::fast {
 // One warped reference row as the cell stage reads it (structure of arrays, one value per
 // sample; see VertexRow in warp_facets_fast.cpp).
 struct VertexArrays {
-  const double *u, *v, *delta, *delta_prime, *valid;
-  const double *u_ceil, *u_floor, *v_ceil, *v_floor;
-  const double *red, *green, *blue;
+  const float *u, *v, *delta, *delta_prime, *valid;
+  const float *u_ceil, *u_floor, *v_ceil, *v_floor;
+  const float *red, *green, *blue;
 };
 
-// What a cell paints: pixel >= 0, the desired pixel index with its colour (already rounded
-// and clamped as plain does, still a double) and δ'; kCellPaintsNothing; or kCellIsComplex,
-// for the scalar painter.
+// What a cell paints: pixel >= 0, the desired pixel index with its colour (rounded and
+// clamped, still a float) and δ'; kCellPaintsNothing; or kCellIsComplex, for the scalar
+// painter.
 struct CellResults {
-  double *pixel, *red, *green, *blue, *delta_prime;
+  std::int32_t* pixel;
+  float *red, *green, *blue, *delta_prime;
 };
-inline constexpr double kCellPaintsNothing = -1, kCellIsComplex = -2;
+inline constexpr std::int32_t kCellPaintsNothing = -1, kCellIsComplex = -2;
 
 struct CellLimits {
-  double width, height;   // of the desired image
-  double max_extent;      // WarpOptions::max_facet_extent_px
-  double relative_delta;  // WarpOptions::break_relative_delta
+  int width, height;      // of the desired image
+  float max_extent;       // WarpOptions::max_facet_extent_px
+  float relative_delta;   // WarpOptions::break_relative_delta
 };
 
 // Cells 0 .. cells − 1 between rows `top` and `bottom`.

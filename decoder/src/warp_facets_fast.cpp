@@ -1,18 +1,20 @@
-// Facet reconstruction, the fast twin of warp_facets.cpp (bit-identical output).
+// Facet reconstruction, the fast twin of warp_facets.cpp: the same algorithm on vertices
+// warped in single precision, within the tolerance test_warp_fast.cpp states.
 //
-// What it does differently, none of which changes a painted value:
-//  - each reference row is warped once into structure-of-arrays buffers by branch-free,
-//    vectorised loops, which also keep every vertex's pixel-centre bounds (ceil/floor of
-//    u and v) and its point-sample target for the final point pass;
+// What it does differently:
+//  - each reference row is warped once, in single precision, into structure-of-arrays
+//    buffers by a branch-free, vectorised loop, which also keeps every vertex's pixel-centre
+//    bounds (ceil/floor of u and v) and its point-sample target for the final point pass;
 //  - a whole row of cells is first settled by a vectorised stage (warp_facet_cells_fast.cpp):
 //    a cell that bounds one pixel centre, is one surface and has no tie gets that pixel's
 //    value there; the ordered pass then only stores it. The others (about 5% of the cells
-//    in the benchmark scene) are painted here by the scalar twin of plain's rasteriser, with
-//    a cell that bounds no pixel centre skipped before any triangle test and each drawn
-//    triangle's edges put in canonical order once, not per pixel;
+//    in the benchmark scene) are painted here by plain's rasteriser on the same vertices,
+//    with a cell that bounds no pixel centre skipped before any triangle test and each
+//    drawn triangle's edges put in canonical order once, not per pixel;
 //  - the point pass into what the mesh left empty reuses the stored targets instead of
 //    warping every sample again, and looks only at targets that are holes.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "warp_facet_cells_fast.h"
@@ -21,7 +23,7 @@
 namespace stereocast::detail::fast {
 namespace {
 
-constexpr double kNoLow = 1 << 29, kNoHigh = -(1 << 29);  // bounds of an invalid vertex
+constexpr float kNoLow = 1 << 29, kNoHigh = -(1 << 29);  // bounds of an invalid vertex
 
 struct VertexRow;
 
@@ -40,109 +42,82 @@ struct Corner {
 struct VertexRow {
   int y = -1;
   const std::uint8_t* rgb = nullptr;
-  std::vector<double> hx, hy, hw, u, v;
+  std::vector<float> hx, hy, hw, u, v;
   const float* delta = nullptr;  // the reference's δ row
   std::vector<float> delta_prime;
   // ceil/floor of the clamped u and v (integer-valued); kNoLow/kNoHigh when invalid, so
   // that an invalid corner never widens a bounding box.
-  std::vector<double> u_ceil, u_floor, v_ceil, v_floor;
-  std::vector<double> valid;         // 1 when δ is known and w' > 0, else 0
-  std::vector<double> point_target;  // plain::paint_points_into_holes' target index, or −1
-  // Widened copies for the vectorised cell stage (settle_simple_cells).
-  std::vector<double> delta_wide, delta_prime_wide, red, green, blue;
+  std::vector<float> u_ceil, u_floor, v_ceil, v_floor;
+  std::vector<float> valid;  // 1 when δ is known and w' > 0, else 0
+  std::vector<float> red, green, blue;
   VertexArrays arrays() const {
-    return {u.data(),       v.data(),       delta_wide.data(), delta_prime_wide.data(),
-            valid.data(),   u_ceil.data(),  u_floor.data(),    v_ceil.data(),
-            v_floor.data(), red.data(),     green.data(),      blue.data()};
+    return {u.data(),      v.data(),       delta,         delta_prime.data(),
+            valid.data(),  u_ceil.data(),  u_floor.data(), v_ceil.data(),
+            v_floor.data(), red.data(),    green.data(),  blue.data()};
   }
   void resize(int n) {
-    for (auto* b : {&delta_wide, &delta_prime_wide, &red, &green, &blue}) thread_buffer(*b, n);
-    for (auto* b : {&hx, &hy, &hw, &u, &v, &u_ceil, &u_floor, &v_ceil, &v_floor, &valid,
-                    &point_target})
+    for (auto* b : {&hx, &hy, &hw, &u, &v, &delta_prime, &u_ceil, &u_floor, &v_ceil, &v_floor,
+                    &valid, &red, &green, &blue})
       thread_buffer(*b, n);
-    thread_buffer(delta_prime, n);
   }
 };
 
-// Invariant: hx..valid are plain's MeshVertex fields for sample (x, y) (same operations,
-// same order). Outputs are parameters, not members, so that `__restrict` tells the
-// vectoriser they do not overlap.
+// plain's MeshVertex fields for sample (x, y), in single precision (the row's constant
+// A·(0, y, 1) formed in double and rounded once, as PointRow does), with each vertex's
+// pixel-centre bounds — ceil/floor of u and v clamped to [−2, W + 1], which changes no
+// clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample target (the
+// pixel floor(u + 0.5), as point_target, or −1) for the final point pass. Outputs are
+// parameters, not members, so that `__restrict` tells the vectoriser they do not overlap.
 STEREOCAST_ROW_LOOP
-void warp_vertex_positions(const WarpPlan& plan, int y, const float* __restrict delta_row,
-                           int n, double* __restrict hx_out, double* __restrict hy_out,
-                           double* __restrict hw_out, double* __restrict u_out,
-                           double* __restrict v_out, float* __restrict delta_prime_out,
-                           double* __restrict valid_out, double* __restrict delta_wide_out,
-                           double* __restrict delta_prime_wide_out) {
-  const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
-  const double a00 = plan.A(0, 0), a10 = plan.A(1, 0), a20 = plan.A(2, 0);
-  const double ex = plan.e.x, ey = plan.e.y, ez = plan.e.z;
+void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n, int W, int H,
+                     float* __restrict hx_out, float* __restrict hy_out, float* __restrict hw_out,
+                     float* __restrict u_out, float* __restrict v_out,
+                     float* __restrict delta_prime_out, float* __restrict valid_out,
+                     float* __restrict u_ceil, float* __restrict u_floor,
+                     float* __restrict v_ceil, float* __restrict v_floor,
+                     std::int32_t* __restrict point_target) {
+  const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
-    const double d = delta_row[x], xd = x;
-    const double hx = rt.x + xd * a00 + d * ex;
-    const double hy = rt.y + xd * a10 + d * ey;
-    const double hw = rt.z + xd * a20 + d * ez;
-    const double inv_w = 1.0 / hw;
+    const float d = delta_row[x], xf = float(x);
+    const float hx = k.rx + xf * k.a0x + d * k.ex;
+    const float hy = k.ry + xf * k.a0y + d * k.ey;
+    const float hw = k.rw + xf * k.a0z + d * k.ez;
+    const float inv_w = 1.0f / hw;
+    const float u = hx * inv_w, v = hy * inv_w;
     hx_out[x] = hx;
     hy_out[x] = hy;
     hw_out[x] = hw;
-    u_out[x] = hx * inv_w;
-    v_out[x] = hy * inv_w;
-    const float delta_prime = static_cast<float>(d * inv_w);
-    delta_prime_out[x] = delta_prime;
-    delta_prime_wide_out[x] = delta_prime;
-    delta_wide_out[x] = d;
-    valid_out[x] = known_delta(d) & (hw > 0) ? 1.0 : 0.0;
-  }
-}
-
-// Invariant: the bounds are ceil/floor of u and v clamped to [−2, W + 1] (which changes no
-// clipped box, see covered_span), kNoLow/kNoHigh for an invalid vertex; point_target[x] is
-// where plain::paint_points_into_holes puts sample (x, y), or −1.
-STEREOCAST_ROW_LOOP
-void vertex_bounds(const double* __restrict u, const double* __restrict v,
-                   const double* __restrict valid, int n, double W, double H,
-                   double* __restrict u_ceil, double* __restrict u_floor,
-                   double* __restrict v_ceil, double* __restrict v_floor,
-                   double* __restrict point_target) {
-  for (int x = 0; x < n; ++x) {
-    const bool ok = valid[x] > 0;
-    const double uc = clamp_to(u[x], -2.0, W + 1.0), vc = clamp_to(v[x], -2.0, H + 1.0);
-    const double uf = std::floor(uc), vf = std::floor(vc);
+    u_out[x] = u;
+    v_out[x] = v;
+    delta_prime_out[x] = d * inv_w;
+    const bool ok = (d >= 0) & (d <= FLT_MAX) & (hw > 0);
+    valid_out[x] = ok ? 1.0f : 0.0f;
+    const auto clamped = [](float t, float hi) {  // NaN gives −2
+      const float at_least = t >= -2.0f ? t : -2.0f;
+      return at_least <= hi ? at_least : hi;
+    };
+    const float uc = clamped(u, u_max), vc = clamped(v, v_max);
+    const float uf = std::floor(uc), vf = std::floor(vc);
     u_floor[x] = ok ? uf : kNoHigh;
     v_floor[x] = ok ? vf : kNoHigh;
-    u_ceil[x] = ok ? (uc > uf ? uf + 1.0 : uf) : kNoLow;
-    v_ceil[x] = ok ? (vc > vf ? vf + 1.0 : vf) : kNoLow;
-    double u_lo, u_hi, v_lo, v_hi;
-    covered_span(u[x], 0.5, W, u_lo, u_hi);
-    covered_span(v[x], 0.5, H, v_lo, v_hi);
-    point_target[x] = ok & (u_lo <= u_hi) & (v_lo <= v_hi) ? v_lo * W + u_lo : -1.0;
+    u_ceil[x] = ok ? (uc > uf ? uf + 1.0f : uf) : kNoLow;
+    v_ceil[x] = ok ? (vc > vf ? vf + 1.0f : vf) : kNoLow;
+    const float tu = u + 0.5f, tv = v + 0.5f;
+    const bool paints = ok & (tu >= 0) & (tu < float(W)) & (tv >= 0) & (tv < float(H));
+    const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
+    point_target[x] = paints ? pv * W + pu : -1;
   }
 }
 
-// The row's colours as doubles, and its point targets as the int32 the point pass reads.
+// The row's colours as floats, for the cell stage.
 STEREOCAST_ROW_LOOP
-void widen_colours(const std::uint8_t* __restrict rgb, int n, double* __restrict red,
-                   double* __restrict green, double* __restrict blue) {
+void widen_colours(const std::uint8_t* __restrict rgb, int n, float* __restrict red,
+                   float* __restrict green, float* __restrict blue) {
   for (int x = 0; x < n; ++x) {
     red[x] = rgb[3 * x];
     green[x] = rgb[3 * x + 1];
     blue[x] = rgb[3 * x + 2];
   }
-}
-
-STEREOCAST_ROW_LOOP
-void store_targets(const double* __restrict point_target, int n, std::int32_t* __restrict out) {
-  for (int x = 0; x < n; ++x) out[x] = static_cast<std::int32_t>(point_target[x]);
-}
-
-void warp_vertex_row(const WarpPlan& plan, const float* delta_row, int n, int y, double W,
-                     double H, VertexRow& r) {
-  warp_vertex_positions(plan, y, delta_row, n, r.hx.data(), r.hy.data(), r.hw.data(),
-                        r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data(),
-                        r.delta_wide.data(), r.delta_prime_wide.data());
-  vertex_bounds(r.u.data(), r.v.data(), r.valid.data(), n, W, H, r.u_ceil.data(),
-                r.u_floor.data(), r.v_ceil.data(), r.v_floor.data(), r.point_target.data());
 }
 
 // plain's one_surface, for gathered corners.
@@ -283,7 +258,8 @@ void paint_complex_cell(const VertexRow& top, const VertexRow& bottom, int i,
 
 // The cell stage's results for one row of cells.
 struct CellRow {
-  std::vector<double> pixel, red, green, blue, delta_prime;
+  std::vector<std::int32_t> pixel;
+  std::vector<float> red, green, blue, delta_prime;
   CellResults resize(int cells) {
     return {thread_buffer(pixel, cells), thread_buffer(red, cells), thread_buffer(green, cells),
             thread_buffer(blue, cells), thread_buffer(delta_prime, cells)};
@@ -296,9 +272,9 @@ struct CellRow {
 template <typename PaintComplex>
 void paint_cell_row(const CellResults& results, const OcclusionOrder& order, WarpedImage& out,
                     PaintComplex&& paint_complex) {
-  const double *const pixel = results.pixel, *const red = results.red;
-  const double *const green = results.green, *const blue = results.blue;
-  const double* const delta_prime = results.delta_prime;
+  const std::int32_t* const pixel = results.pixel;
+  const float *const red = results.red, *const green = results.green, *const blue = results.blue;
+  const float* const delta_prime = results.delta_prime;
   std::uint8_t* const colour = out.colour.data();
   float* const delta = out.delta.data();
   std::uint8_t* const holes = out.holes.data();
@@ -309,7 +285,7 @@ void paint_cell_row(const CellResults& results, const OcclusionOrder& order, War
         colour[3 * p] = static_cast<std::uint8_t>(red[i]);
         colour[3 * p + 1] = static_cast<std::uint8_t>(green[i]);
         colour[3 * p + 2] = static_cast<std::uint8_t>(blue[i]);
-        delta[p] = static_cast<float>(delta_prime[i]);
+        delta[p] = delta_prime[i];
         holes[p] = 0;
       } else if (pixel[i] == kCellIsComplex) {
         paint_complex(i);
@@ -334,12 +310,14 @@ class VertexRowCache {
       if (r.y == y) return r;
     VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
     const int n = ref_.view().width();
-    warp_vertex_row(plan_, ref_.delta().row(y), n, y, W_, H_, slot);
+    VertexRow& r = slot;
+    warp_vertex_row(PointRow(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
+                    r.hy.data(), r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
+                    r.valid.data(), r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(),
+                    r.v_floor.data(), point_targets_ + static_cast<std::size_t>(y) * n);
     slot.y = y;
     slot.rgb = ref_.colour().row(y);
     slot.delta = ref_.delta().row(y);
-    std::int32_t* targets = point_targets_ + static_cast<std::size_t>(y) * n;
-    store_targets(slot.point_target.data(), n, targets);
     widen_colours(slot.rgb, n, slot.red.data(), slot.green.data(), slot.blue.data());
     return slot;
   }
@@ -409,8 +387,8 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   VertexRowCache cache(ref, plan, W, H, point_targets);
   thread_local CellRow settled;
   const CellResults results = settled.resize(n - 1);
-  const CellLimits limits{double(W), double(H), options.max_facet_extent_px,
-                          options.break_relative_delta};
+  const CellLimits limits{W, H, float(std::min(options.max_facet_extent_px, 1e30)),
+                          float(options.break_relative_delta)};
   for (const IndexRun& rows : order.rows) {
     for (int j = rows.begin; j != rows.end; j += rows.step) {
       const VertexRow& top = cache.row(j, j + 1);

@@ -2,9 +2,9 @@
 // dav1d's checkasm: random references and desired views biased to the edges — unknown,
 // negative, infinite, zero and huge δ, depth discontinuities, epipoles inside, on and
 // outside the image and at infinity, points behind the desired view, magnifying and
-// shrinking views, 1- and 2-pixel images. Points and facets must be bit-identical: colour,
-// δ' (NaN where nothing landed) and holes; Jacobian splats, computed in single precision by
-// the fast kernel, within the tolerance expect_within() states. The vectorised composite()
+// shrinking views, 1- and 2-pixel images. Points must be bit-identical: colour, δ' (NaN where
+// nothing landed) and holes; Jacobian splats and facets, computed in single precision by the
+// fast kernels, within the tolerance expect_within() states. The vectorised composite()
 // against its plain definition likewise.
 #include <gtest/gtest.h>
 
@@ -100,10 +100,10 @@ Difference difference(const WarpedImage& fast, const WarpedImage& plain) {
   return d;
 }
 
-// The single-precision splat kernel's tolerance, as fractions of the desired pixels: where
-// u ± half lies within float rounding of a pixel centre a box edge moves by one pixel, so a
-// pixel changes hands between neighbouring samples (colour) or, at a silhouette, between a
-// sample and a hole (coverage).
+// The single-precision kernels' tolerance, as fractions of the desired pixels: where a splat's
+// u ± half or a facet's edge lies within float rounding of a pixel centre, the pixel changes
+// hands between neighbouring samples or triangles (colour), or, at a silhouette, between a
+// surface and a hole (coverage); an interpolated colour may also round the other way.
 void expect_within(const Difference& d, double coverage, double colour, double delta_relative,
                    const std::string& where) {
   ASSERT_GT(d.pixels, 0u);
@@ -112,18 +112,26 @@ void expect_within(const Difference& d, double coverage, double colour, double d
   EXPECT_LE(d.delta_relative, delta_relative) << where;
 }
 
-// Points and facets: bit-identical. Splats: their difference is added to `splat_difference`.
+// The differences of the single-precision kernels, summed over a test's cases.
+struct Differences {
+  Difference splats, facets;
+  void add(Reconstruction method, const Difference& d) {
+    Difference& sum = method == Reconstruction::kSplats ? splats : facets;
+    sum.pixels += d.pixels;
+    sum.coverage += d.coverage;
+    sum.colour += d.colour;
+    sum.delta_relative = std::max(sum.delta_relative, d.delta_relative);
+  }
+};
+
+// Points: bit-identical. Splats and facets: their difference is added to `differences`.
 void compare_with_plain(const Reference& ref, const View& desired, const WarpOptions& options,
-                      const std::string& where, Difference& splat_difference) {
+                        const std::string& where, Differences& differences) {
   WarpedImage plain, fast;
   detail::warp_with(plain_warp_kernels(), ref, desired, options, plain);
   detail::warp_with(fast_warp_kernels(), ref, desired, options, fast);
-  if (options.reconstruction == Reconstruction::kSplats) {
-    const Difference d = difference(fast, plain);
-    splat_difference.pixels += d.pixels;
-    splat_difference.coverage += d.coverage;
-    splat_difference.colour += d.colour;
-    splat_difference.delta_relative = std::max(splat_difference.delta_relative, d.delta_relative);
+  if (options.reconstruction != Reconstruction::kPoints) {
+    differences.add(options.reconstruction, difference(fast, plain));
     return;
   }
   EXPECT_EQ(fast.colour, plain.colour) << where;
@@ -135,7 +143,7 @@ constexpr Reconstruction kMethods[] = {Reconstruction::kPoints, Reconstruction::
                                        Reconstruction::kFacets};
 
 TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
-  Difference splats;
+  Differences differences;
   std::mt19937 rng(6);
   const std::array<int, 2> sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {17, 9}, {64, 48}};
   for (int trial = 0; trial < 300; ++trial) {
@@ -150,16 +158,18 @@ TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
     for (Reconstruction method : kMethods) {
       options.reconstruction = method;
       compare_with_plain(ref, desired, options,
-                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)), splats);
+                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)), differences);
     }
   }
   // Measured: 3 coverage and 16 colour differences in 136 151 pixels, δ' within 2.8e-4
   // (views far from or behind the reference magnify float rounding).
-  expect_within(splats, 0.001, 0.005, 1e-3, "random views");
+  expect_within(differences.splats, 0.001, 0.005, 1e-3, "random views, splats");
+  // Measured: 4 coverage and 31 colour differences, δ' within 3.9e-4.
+  expect_within(differences.facets, 0.001, 0.005, 1e-3, "random views, facets");
 }
 
 TEST(WarpFast, SyntheticScenesMatchPlain) {
-  Difference splats;
+  Differences differences;
   for (const std::string& name : synth::scene_names()) {
     const synth::Scene scene = synth::make_scene(name).value();
     const synth::Rig rig = synth::default_rig(scene, 240, 180);
@@ -170,12 +180,15 @@ TEST(WarpFast, SyntheticScenesMatchPlain) {
       for (Reconstruction method : kMethods) {
         WarpOptions options;
         options.reconstruction = method;
-        compare_with_plain(ref, desired, options, name + " method " + std::to_string(int(method)), splats);
+        compare_with_plain(ref, desired, options, name + " method " + std::to_string(int(method)), differences);
       }
     }
   }
   // Measured: 6 coverage and 976 colour differences in 388 800 pixels, δ' within 1.5e-7.
-  expect_within(splats, 0.0001, 0.005, 1e-6, "synthetic scenes");
+  expect_within(differences.splats, 0.0001, 0.005, 1e-6, "synthetic scenes, splats");
+  // Measured: 17 coverage and 1206 colour differences (interpolated colours may round the
+  // other way), δ' within 3.2e-5.
+  expect_within(differences.facets, 0.0001, 0.005, 1e-4, "synthetic scenes, facets");
 }
 
 // A warped image of random colours with holes, and δ' at a few levels with small offsets, so
