@@ -109,24 +109,33 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
   const float W = float(Wi), H = float(Hi);
   STEREOCAST_INDEPENDENT_ITERATIONS
   for (int i = 0; i < cells; ++i) {
-    // The pixel-centre box of the four corners (invalid ones do not widen it).
-    const float x0 = max2(0.0f, min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
-                                     min2(bottom.u_ceil[i], bottom.u_ceil[i + 1])));
-    const float x1 = min2(W - 1, max2(max2(top.u_floor[i], top.u_floor[i + 1]),
-                                       max2(bottom.u_floor[i], bottom.u_floor[i + 1])));
-    const float y0 = max2(0.0f, min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
-                                     min2(bottom.v_ceil[i], bottom.v_ceil[i + 1])));
-    const float y1 = min2(H - 1, max2(max2(top.v_floor[i], top.v_floor[i + 1]),
-                                       max2(bottom.v_floor[i], bottom.v_floor[i + 1])));
+    // The pixel-centre box of the four corners (invalid ones do not widen it), before and
+    // after clipping to the image.
+    const float u_lo = min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
+                            min2(bottom.u_ceil[i], bottom.u_ceil[i + 1]));
+    const float u_hi = max2(max2(top.u_floor[i], top.u_floor[i + 1]),
+                            max2(bottom.u_floor[i], bottom.u_floor[i + 1]));
+    const float v_lo = min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
+                            min2(bottom.v_ceil[i], bottom.v_ceil[i + 1]));
+    const float v_hi = max2(max2(top.v_floor[i], top.v_floor[i + 1]),
+                            max2(bottom.v_floor[i], bottom.v_floor[i + 1]));
+    const float x0 = max2(0.0f, u_lo), x1 = min2(W - 1, u_hi);
+    const float y0 = max2(0.0f, v_lo), y1 = min2(H - 1, v_hi);
     const bool empty = (x0 > x1) | (y0 > y1);
     const Vertex q00 = vertex(top, i), q10 = vertex(top, i + 1);
     const Vertex q01 = vertex(bottom, i), q11 = vertex(bottom, i + 1);
+    // A quad whose corners bound exactly one pixel centre, unclipped, spans less than 2 px
+    // each way, so plain's extent test (max_extent, 64 by default) passes without being
+    // evaluated unless max_extent is below 2.
+    const bool extent_passes = (limits.max_extent >= 2.0f) |
+                               (small(q00, q10, q11, limits.max_extent) &
+                                small(q00, q11, q01, limits.max_extent));
     const bool simple =
         (top.valid[i] > 0) & (top.valid[i + 1] > 0) & (bottom.valid[i] > 0) &
-        (bottom.valid[i + 1] > 0) & (x0 == x1) & (y0 == y1) &
+        (bottom.valid[i + 1] > 0) & (u_lo == u_hi) & (v_lo == v_hi) & !empty &
         clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1], limits.relative_delta) &
         clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta) &
-        small(q00, q10, q11, limits.max_extent) & small(q00, q11, q01, limits.max_extent);
+        extent_passes;
     // The quad's halves as plain splits it; the second, painted later, wins a shared pixel.
     Vertex first, second;
     bool first_tie, second_tie;
