@@ -136,20 +136,30 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
         clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1], limits.relative_delta) &
         clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta) &
         extent_passes;
-    // The quad's halves as plain splits it; the second, painted later, wins a shared pixel.
-    Vertex first, second;
-    bool first_tie, second_tie;
-    const bool in_first = triangle_at(q00, q10, q11, x0, y0, first, first_tie);
-    const bool in_second = triangle_at(q00, q11, q01, x0, y0, second, second_tie);
+    // The quad's halves as plain splits it, (q00, q10, q11) and (q00, q11, q01), lie on
+    // either side of the diagonal q00–q11 unless the quad is folded (q10 and q01 on one
+    // side). Then only the half on the pixel centre's side can hold it, and only that one
+    // is evaluated; a folded quad, or a centre on the diagonal, goes to the scalar painter.
+    const float centre_side = edge_value(q00, q11, x0, y0);
+    const float q10_side = edge_value(q00, q11, q10.u, q10.v);
+    const float q01_side = edge_value(q00, q11, q01.u, q01.v);
+    const bool split = (q10_side * q01_side < 0) & (centre_side != 0);
+    const bool first_half = centre_side * q10_side > 0;
     Vertex paint;
-    paint.red = in_second ? second.red : first.red;
-    paint.green = in_second ? second.green : first.green;
-    paint.blue = in_second ? second.blue : first.blue;
-    paint.delta_prime = in_second ? second.delta_prime : first.delta_prime;
+    bool tie;
+    // Either half as (q00, third, q11): the weights do not depend on the orientation.
+    Vertex third;
+    third.u = first_half ? q10.u : q01.u;
+    third.v = first_half ? q10.v : q01.v;
+    third.delta_prime = first_half ? q10.delta_prime : q01.delta_prime;
+    third.red = first_half ? q10.red : q01.red;
+    third.green = first_half ? q10.green : q01.green;
+    third.blue = first_half ? q10.blue : q01.blue;
+    const bool inside = triangle_at(q00, third, q11, x0, y0, paint, tie);
     // x0, y0 are integer-valued; clamped, so that an empty box converts in range.
     const std::int32_t px = std::int32_t(min2(x0, W - 1)), py = std::int32_t(min2(y0, H - 1));
-    const std::int32_t pixel = (in_first | in_second) ? py * Wi + px : kCellPaintsNothing;
-    const bool settled = simple & !first_tie & !second_tie;
+    const std::int32_t pixel = inside ? py * Wi + px : kCellPaintsNothing;
+    const bool settled = simple & split & !tie;
     out.pixel[i] = empty ? kCellPaintsNothing : (settled ? pixel : kCellIsComplex);
     out.red[i] = paint.red;
     out.green[i] = paint.green;
