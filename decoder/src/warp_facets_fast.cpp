@@ -145,7 +145,7 @@ bool small_enough(const Corner* const t[3], double max_extent) {
 }
 
 // plain's edge_function of a→b with the endpoints put in canonical order once: value(p) is
-// bit-identical to it for every p, and `owns_ties` is its tie flag.
+// the same for every p, and `owns_ties` is its tie flag.
 struct CanonicalEdge {
   double au, av, du, dv;
   bool owns_ties;

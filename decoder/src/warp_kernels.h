@@ -3,9 +3,10 @@
 //
 // Every kernel exists twice: a plain version that is the definition (warp_points.cpp,
 // warp_facets.cpp), and a fast twin (warp_*_fast.cpp) that tests/unit/test_warp_fast*.cpp
-// checks against it: points and facets bit-identical, Jacobian splats (single precision in
-// the fast kernel) within the tolerance stated there. A table of the three picks one set, as
-// dav1d picks its DSP functions.
+// checks against it: points bit-identical (both single precision), Jacobian splats and
+// facets (single precision in the fast kernels, double in the plain ones) within the
+// tolerance stated there. A table of the three picks one set, as dav1d picks its DSP
+// functions.
 //
 // Each kernel paints `out`, already reset to the desired size (all holes), in `order`; the
 // reset is a memset, cheaper at 1080p than tracking the painted pixels and clearing the rest
@@ -111,8 +112,8 @@ inline void paint_pixel(WarpedImage& out, int px, int py, const std::uint8_t* rg
 }
 
 // Paints (px, py) with the colour and δ' of a triangle's corners interpolated at barycentric
-// weights bary[i]·inv_area. One definition for the plain and the fast facet kernels, so that
-// they agree bit for bit. Corners have `rgb` (3 bytes) and `delta_prime`.
+// weights bary[i]·inv_area. One definition for the plain kernel and the fast kernel's scalar
+// cells. Corners have `rgb` (3 bytes) and `delta_prime`.
 template <typename Corners, typename Weights>
 inline void paint_interpolated(WarpedImage& out, int px, int py, const Corners& vtx,
                                const Weights& bary, double inv_area) {

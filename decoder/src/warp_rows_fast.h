@@ -11,12 +11,12 @@
 
 namespace stereocast::detail::fast {
 
-// The row loops below are written for the auto-vectoriser: double arithmetic from the δ
-// load to the result, selects instead of branches (`&`, not `&&`), and integers only where a
-// result is converted for the painting loop (integer-valued doubles are exact up to 2^53).
-// The fast kernel files are compiled with -fno-trapping-math, which lets the compiler
-// evaluate both sides of a select, and -ffp-contract=off, so that no multiply-add is fused
-// and every value stays bit-identical to the plain kernels'.
+// The row loops are written for the auto-vectoriser: one element width from the δ load to
+// the result (float with int32, or double), selects instead of branches (`&`, not `&&`), and
+// integers only where a result is converted for the painting loop. The kernel files are
+// compiled with -fno-trapping-math, which lets the compiler evaluate both sides of a select,
+// and -ffp-contract=off, so that no multiply-add is fused: a kernel that shares its
+// arithmetic with its plain twin (points) stays bit-identical to it on every CPU.
 
 // On x86-64 Linux the row loops are also built for AVX2 and AVX-512 and picked by the CPU;
 // those clones also vectorise std::floor (roundpd / vrndscalepd), the baseline SSE2 one calls
