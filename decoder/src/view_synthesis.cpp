@@ -56,6 +56,12 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
                        const SynthesisOptions& synthesis, WarpedImage& out, SynthesisScratch& scratch) {
   const WarpOptions& options = synthesis.warp;
   warp_into(*by_distance.front(), desired, options, out);
+  if (!synthesis.blend_references) {
+    for (std::size_t i = 1; i < by_distance.size(); ++i)
+      warp_into_holes(*by_distance[i], desired, options, out);
+    fill_holes_from_background(out);
+    return;
+  }
   const detail::BackProjection nearest(*by_distance.front(), desired);
   const float nearest_weight = float(blend_weight(*by_distance.front(), desired));
   // Two references need no weight plane: every pixel the first covers weighs the same.

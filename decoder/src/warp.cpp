@@ -57,14 +57,18 @@ double WarpedImage::hole_fraction() const {
 namespace detail {
 
 const WarpKernels& plain_warp_kernels() {
-  static const WarpKernels kernels{"plain", plain::paint_points, plain::paint_splats,
-                                   plain::paint_facets};
+  static const WarpKernels kernels{"plain",      plain::paint_points, plain::paint_splats,
+                                   plain::paint_facets, nullptr,         nullptr};
   return kernels;
 }
 
 const WarpKernels& fast_warp_kernels() {
-  static const WarpKernels kernels{"fast", fast::paint_points, fast::paint_splats,
-                                   fast::paint_facets};
+  static const WarpKernels kernels{"fast",
+                                   fast::paint_points,
+                                   fast::paint_splats,
+                                   fast::paint_facets,
+                                   fast::paint_points_into_holes,
+                                   fast::paint_splats_into_holes};
   return kernels;
 }
 
@@ -96,7 +100,43 @@ void warp_with(const WarpKernels& kernels, const Reference& reference, const Vie
   }
 }
 
+void warp_into_holes_with(const WarpKernels& kernels, const Reference& reference,
+                          const View& desired, const WarpOptions& options, WarpedImage& out) {
+  if (out.colour.width() != desired.width() || out.colour.height() != desired.height()) {
+    out.reset(desired.width(), desired.height());
+  }
+  const WarpPlan plan = WarpPlan::create(reference.view(), desired);
+  const int w = reference.view().width(), h = reference.view().height();
+  if (options.reconstruction == Reconstruction::kPoints && kernels.points_into_holes) {
+    kernels.points_into_holes(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), out);
+    return;
+  }
+  if (options.reconstruction == Reconstruction::kSplats && kernels.splats_into_holes) {
+    kernels.splats_into_holes(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h),
+                              options, out);
+    return;
+  }
+  // The definition: the whole warp, copied into the holes it covers.
+  thread_local WarpedImage whole;
+  warp_with(kernels, reference, desired, options, whole);
+  for (int y = 0; y < desired.height(); ++y) {
+    std::uint8_t* holes = out.holes.row(y);
+    const std::uint8_t* covered_there = whole.holes.row(y);
+    for (int x = 0; x < desired.width(); ++x) {
+      if (!holes[x] || covered_there[x]) continue;
+      for (int c = 0; c < 3; ++c) out.colour.at(x, y, c) = whole.colour.at(x, y, c);
+      out.delta.at(x, y) = whole.delta.at(x, y);
+      holes[x] = 0;
+    }
+  }
+}
+
 }  // namespace detail
+
+void warp_into_holes(const Reference& reference, const View& desired, const WarpOptions& options,
+                     WarpedImage& out) {
+  detail::warp_into_holes_with(detail::active_warp_kernels(), reference, desired, options, out);
+}
 
 void warp_into(const Reference& reference, const View& desired, const WarpOptions& options,
                WarpedImage& out) {

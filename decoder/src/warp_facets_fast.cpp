@@ -367,7 +367,8 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
       }
     }
   }
-  for (std::size_t i = 0; i < out.holes.size(); ++i) hole[i] &= 1;  // 2 (painted) -> 0
+  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
+  for (std::size_t i = 0; i < count; ++i) hole[i] &= 1;  // 2 (painted) -> 0
 }
 
 }  // namespace

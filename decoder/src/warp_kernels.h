@@ -33,6 +33,14 @@ struct WarpKernels {
   // `order` is the facet order; the kernel derives the pixel order for its point pass.
   void (*facets)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                  const WarpOptions& options, WarpedImage& out);
+  // warp_into_holes() kernels, painting only where `out` is a hole; null where the set has
+  // none, and warp_into_holes() warps the whole view and copies it into the holes (its
+  // definition).
+  void (*points_into_holes)(const Reference& ref, const WarpPlan& plan,
+                            const OcclusionOrder& order, WarpedImage& out);
+  void (*splats_into_holes)(const Reference& ref, const WarpPlan& plan,
+                            const OcclusionOrder& order, const WarpOptions& options,
+                            WarpedImage& out);
 };
 
 const WarpKernels& plain_warp_kernels();
@@ -44,6 +52,9 @@ const WarpKernels& active_warp_kernels();
 // warp_into() with a chosen kernel set.
 void warp_with(const WarpKernels& kernels, const Reference& reference, const View& desired,
                const WarpOptions& options, WarpedImage& out);
+// warp_into_holes() with a chosen kernel set.
+void warp_into_holes_with(const WarpKernels& kernels, const Reference& reference,
+                          const View& desired, const WarpOptions& options, WarpedImage& out);
 
 namespace plain {
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
@@ -62,6 +73,11 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   WarpedImage& out);
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
+void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, WarpedImage& out);
+void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, const WarpOptions& options,
+                             WarpedImage& out);
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
 }  // namespace fast

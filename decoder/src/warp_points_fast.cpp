@@ -50,6 +50,25 @@ struct PaintPlanes {
   }
 };
 
+// PaintPlanes for warp_into_holes(): paints only pixels that were holes before this warp.
+// One it paints is marked 2 (still open to this warp's later samples, as painter's order
+// needs, but no longer a hole), and finish() turns the 2s to 0 afterwards.
+struct HolePaintPlanes : PaintPlanes {
+  using PaintPlanes::PaintPlanes;
+  void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
+    if (holes[pixel] == 0) return;
+    std::memcpy(colour + 3 * pixel, rgb, 3);
+    delta[pixel] = dp;
+    holes[pixel] = 2;
+  }
+};
+
+void finish_hole_painting(WarpedImage& out) {
+  std::uint8_t* const holes = out.holes.data();
+  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
+  for (std::size_t i = 0; i < count; ++i) holes[i] &= 1;  // 2 (painted) -> 0
+}
+
 struct SplatBoxes {
   std::vector<std::int32_t> first;          // desired pixel index of the box's top-left, or −1
   std::vector<std::int32_t> columns, rows;  // the box's size in pixels
@@ -107,13 +126,16 @@ void warp_splat_row(const WarpPlan& plan, int y, float max_half,
 
 }  // namespace
 
-void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  WarpedImage& out) {
+namespace {
+
+template <typename Planes>
+void paint_point_targets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                         WarpedImage& out) {
   thread_local PointTargets targets;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
   std::int32_t* const pixel = thread_buffer(targets.pixel, n);
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
-  const PaintPlanes planes(out);
+  const Planes planes(out);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       warp_point_row(PointRow(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
@@ -132,15 +154,16 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   }
 }
 
-void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  const WarpOptions& options, WarpedImage& out) {
+template <typename Planes>
+void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                       const WarpOptions& options, WarpedImage& out) {
   thread_local SplatBoxes boxes;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
   std::int32_t* const first = thread_buffer(boxes.first, n);
   std::int32_t* const columns = thread_buffer(boxes.columns, n);
   std::int32_t* const box_rows = thread_buffer(boxes.rows, n);
   float* const delta_prime = thread_buffer(boxes.delta_prime, n);
-  const PaintPlanes planes(out);
+  const Planes planes(out);
   const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
@@ -168,6 +191,31 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       }
     }
   }
+}
+
+}  // namespace
+
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out) {
+  paint_point_targets<PaintPlanes>(ref, plan, order, out);
+}
+
+void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  paint_splat_boxes<PaintPlanes>(ref, plan, order, options, out);
+}
+
+void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, WarpedImage& out) {
+  paint_point_targets<HolePaintPlanes>(ref, plan, order, out);
+  finish_hole_painting(out);
+}
+
+void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
+                             const OcclusionOrder& order, const WarpOptions& options,
+                             WarpedImage& out) {
+  paint_splat_boxes<HolePaintPlanes>(ref, plan, order, options, out);
+  finish_hole_painting(out);
 }
 
 }  // namespace stereocast::detail::fast

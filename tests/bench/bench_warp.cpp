@@ -73,18 +73,23 @@ void one_reference(benchmark::State& state, const BenchScene& s, Reconstruction 
 // The warp engine's synthesis: facets from both references, composited by δ', residual
 // holes filled. (synthesize_view's default also reads colour back from the references with
 // a bicubic filter: `backward` measures that too.)
-SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction::kFacets) {
+SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction::kFacets,
+                           bool blend = true) {
   SynthesisOptions options;
   options.fetch = backward ? ColourFetch::kBackwardBicubic : ColourFetch::kForwardWarp;
   options.warp.reconstruction = method;
+  options.blend_references = blend;
   return options;
 }
 
+// The real-time configuration: Jacobian splats, forward colours, the second reference only
+// filling what the nearest could not see.
+SynthesisOptions real_time() { return synthesis(false, Reconstruction::kSplats, false); }
+
 // One eye from both references.
-void two_references(benchmark::State& state, const BenchScene& s, bool backward,
-                    Reconstruction method = Reconstruction::kFacets) {
+void two_references(benchmark::State& state, const BenchScene& s,
+                    const SynthesisOptions& options) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  const SynthesisOptions options = synthesis(backward, method);
   WarpedImage out;
   SynthesisScratch scratch;
   for (auto _ : state) {
@@ -94,10 +99,10 @@ void two_references(benchmark::State& state, const BenchScene& s, bool backward,
 }
 
 // Both eyes of one viewer from both references, on `threads` threads.
-void stereo_frame(benchmark::State& state, const BenchScene& s, int threads, bool backward,
-                  Reconstruction method = Reconstruction::kFacets) {
+void stereo_frame(benchmark::State& state, const BenchScene& s, int threads,
+                  const SynthesisOptions& options) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  Receiver receiver(threads, synthesis(backward, method));
+  Receiver receiver(threads, options);
   receiver.set_references(refs);
   const std::array<View, 2> eyes{s.left_eye, s.right_eye};
   std::array<WarpedImage, 2> out;
@@ -136,26 +141,21 @@ void register_all() {
         one_reference(st, s, m, detail::plain_warp_kernels());
       });
     }
-    for (bool backward : {false, true}) {
-      const std::string fetch = backward ? "_backward_fetch" : "";
-      add("two_references" + fetch, [backward](benchmark::State& st, const BenchScene& s) {
-        two_references(st, s, backward);
-      });
+    // Facets blended (the default but for the colour fetch), facets with the bicubic
+    // read-back (the default), splats blended, and the real-time configuration.
+    const std::pair<std::string, SynthesisOptions> configurations[] = {
+        {"", synthesis(false)},
+        {"_backward_fetch", synthesis(true)},
+        {"_splats", synthesis(false, Reconstruction::kSplats)},
+        {"_real_time", real_time()}};
+    for (const auto& [suffix, options] : configurations) {
+      const SynthesisOptions o = options;
+      add("two_references" + suffix,
+          [o](benchmark::State& st, const BenchScene& s) { two_references(st, s, o); });
       for (int threads : {1, 2})
-        add("stereo_frame" + fetch + "_threads_" + std::to_string(threads),
-            [threads, backward](benchmark::State& st, const BenchScene& s) {
-              stereo_frame(st, s, threads, backward);
-            });
+        add("stereo_frame" + suffix + "_threads_" + std::to_string(threads),
+            [threads, o](benchmark::State& st, const BenchScene& s) { stereo_frame(st, s, threads, o); });
     }
-    // The real-time configuration: Jacobian splats, forward colours.
-    add("two_references_splats", [](benchmark::State& st, const BenchScene& s) {
-      two_references(st, s, false, Reconstruction::kSplats);
-    });
-    for (int threads : {1, 2})
-      add("stereo_frame_splats_threads_" + std::to_string(threads),
-          [threads](benchmark::State& st, const BenchScene& s) {
-            stereo_frame(st, s, threads, false, Reconstruction::kSplats);
-          });
   }
 }
 
@@ -198,8 +198,7 @@ ReceiverFigures measure_receiver_here(const BenchScene& s, int threads) {
   f.measured = true;
   f.threads = threads;
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  // The real-time configuration (as stereo_frame_splats_*): Jacobian splats, forward colours.
-  const SynthesisOptions options = synthesis(false, Reconstruction::kSplats);
+  const SynthesisOptions options = real_time();
   f.peak_reset = reset_peak_rss();
   const long before = peak_rss_kib();
   Receiver receiver(threads, options);
@@ -268,9 +267,9 @@ ReceiverFigures measure_receiver(const BenchScene& s, int threads) {
 }
 
 void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const RatioReporter& reporter) {
-  const double frame_1 = reporter.median_of("1920x1080/stereo_frame_splats_threads_1");
-  const double frame_2 = reporter.median_of("1920x1080/stereo_frame_splats_threads_2");
-  std::printf("\n| receiver, 1920x1080 per eye, two references, Jacobian splats, forward colours | value |\n"
+  const double frame_1 = reporter.median_of("1920x1080/stereo_frame_real_time_threads_1");
+  const double frame_2 = reporter.median_of("1920x1080/stereo_frame_real_time_threads_2");
+  std::printf("\n| receiver, 1920x1080 per eye, two references, real-time configuration | value |\n"
               "|---|---:|\n");
   for (const ReceiverFigures& f : figures) {
     if (!f.measured) continue;
@@ -282,10 +281,10 @@ void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const R
                 f.threads, f.pose_to_frame_ms, f.pose_to_frame_max_ms);
   }
   if (frame_1 > 0)
-    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_splats_threads_1) | %.2f |\n",
+    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_real_time_threads_1) | %.2f |\n",
                 (1000.0 / 60.0) / frame_1);
   if (frame_2 > 0)
-    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_splats_threads_2) | %.2f |\n",
+    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_real_time_threads_2) | %.2f |\n",
                 (1000.0 / 60.0) / frame_2);
 }
 

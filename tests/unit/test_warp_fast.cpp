@@ -247,6 +247,41 @@ TEST(CompositeFast, UniformWeightIsTheFilledPlane) {
   }
 }
 
+// warp_into_holes() against its definition (the whole warp with the same kernels, copied
+// into the holes it covers): the hole-painting point and splat kernels must give exactly
+// that, since the samples painting a hole are the same, in the same order.
+TEST(WarpFast, IntoHolesIsTheWholeWarpCopiedIntoTheHoles) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 17 + int(rng() % 40), h = 9 + int(rng() % 30);
+    const View view = View::pinhole(w, h, w, {0, 0, 0}).value();
+    const Reference ref =
+        Reference::create(view, random_colour(rng, w, h), random_delta(rng, w, h)).value();
+    const View desired = random_desired(rng, view);
+    const WarpedImage base = random_warped(rng, desired.width(), desired.height());
+    for (Reconstruction method : kMethods) {
+      WarpOptions options;
+      options.reconstruction = method;
+      for (const detail::WarpKernels* kernels : {&plain_warp_kernels(), &fast_warp_kernels()}) {
+        WarpedImage whole, expected = base, painted = base;
+        detail::warp_with(*kernels, ref, desired, options, whole);
+        for (std::size_t i = 0; i < whole.holes.size(); ++i) {
+          if (!expected.holes.data()[i] || whole.holes.data()[i]) continue;
+          std::memcpy(expected.colour.data() + 3 * i, whole.colour.data() + 3 * i, 3);
+          expected.delta.data()[i] = whole.delta.data()[i];
+          expected.holes.data()[i] = 0;
+        }
+        detail::warp_into_holes_with(*kernels, ref, desired, options, painted);
+        const std::string where = std::string(kernels->name) + " trial " + std::to_string(trial) +
+                                  " method " + std::to_string(int(method));
+        EXPECT_EQ(painted.colour, expected.colour) << where;
+        EXPECT_TRUE(same_floats(painted.delta, expected.delta)) << where;
+        EXPECT_EQ(painted.holes, expected.holes) << where;
+      }
+    }
+  }
+}
+
 TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
   const synth::Scene scene = synth::make_scene("occluders").value();
   const synth::Rig rig = synth::default_rig(scene, 160, 120);

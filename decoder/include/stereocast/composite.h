@@ -62,6 +62,11 @@ struct DeltaRefinementOptions {
 struct SynthesisOptions {
   WarpOptions warp;
   ColourFetch fetch = ColourFetch::kBackwardBicubic;
+  // Whether the references after the nearest blend with it where they see the same surface
+  // (and override it where they see a nearer one), or only fill what it could not see
+  // (warp_into_holes): the paper's order, at a small part of the cost of the second
+  // reference's warp, but with no averaging of noise or exposure across the references.
+  bool blend_references = true;
   // A reference sees a desired pixel's surface when its own δ at the back-projected
   // position, warped to the desired view, lands within this many pixels of the pixel.
   double visibility_px = 2.0;

@@ -117,6 +117,13 @@ WarpedImage warp(const Reference& reference, const View& desired, const WarpOpti
 void warp_into(const Reference& reference, const View& desired, const WarpOptions& options,
                WarpedImage& out);
 
+// Warps `reference` into the holes of `out` (already the desired size) only: each hole that
+// this reference covers gets what warp_into() would give it, every other pixel stays as it
+// is. The paper's second reference: it adds what the nearest one could not see, at a small
+// part of a whole warp's cost where the kernel paints holes directly (points and splats).
+void warp_into_holes(const Reference& reference, const View& desired, const WarpOptions& options,
+                     WarpedImage& out);
+
 // The plain definition, for tests and benchmarks: every sample fully re-projected
 // (X = C + d/δ, then projected into the desired view) and point-splatted with a Z-buffer on δ'
 // (the larger wins; ties keep the first in raster order).
