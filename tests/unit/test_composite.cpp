@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../support/image_metrics.h"
@@ -36,6 +37,38 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
   EXPECT_GT(filled.psnr_db, 28);
   std::printf("two references: holes %.2f%% -> %.3f%%; PSNR %.2f dB covered, %.2f dB after filling\n",
               100 * single, 100 * both, covered.psnr_db, filled.psnr_db);
+}
+
+// The real-time configuration (Jacobian splats, the second reference only filling what the
+// nearest could not see) against blending, on a scene with exact δ and an eye off the
+// baseline: with exact δ and one exposure, blending has little to average, so filling alone
+// must come close.
+TEST(Composite, FillingOnlyFromTheSecondReferenceComesCloseToBlending) {
+  const synth::Scene scene = synth::make_scene("occluders").value();
+  const synth::Rig rig = synth::default_rig(scene, 320, 240);
+  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
+  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+  const std::array<const Reference*, 2> refs{&left, &right};
+  const View eye = View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 +
+                                                    Vec3{0, 0.04, 0.1}).value();
+  const synth::Rendering truth = synth::render(scene, eye);
+  const Mask everywhere(320, 240, 1, 1), none(320, 240, 1, 0);
+  const auto psnr_of = [&](bool blend) {
+    SynthesisOptions options;
+    options.fetch = ColourFetch::kForwardWarp;
+    options.warp.reconstruction = Reconstruction::kSplats;
+    options.blend_references = blend;
+    WarpedImage out;
+    SynthesisScratch scratch;
+    synthesize_view(refs, eye, options, out, scratch);
+    return testing::masked_psnr(out.colour, truth.colour, everywhere, none).psnr_db;
+  };
+  const double blended = psnr_of(true), filled = psnr_of(false);
+  std::printf("splats, two references: blended %.2f dB, second only filling %.2f dB\n", blended,
+              filled);
+  EXPECT_GT(filled, 28);
+  EXPECT_GT(filled, blended - 1.0);
 }
 
 TEST(Composite, NearerSampleWinsSameSurfaceBlendsAndHolesFillFromTheBackgroundSide) {
