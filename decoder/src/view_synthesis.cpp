@@ -57,8 +57,10 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
   const WarpOptions& options = synthesis.warp;
   warp_into(*by_distance.front(), desired, options, out);
   if (!synthesis.blend_references) {
+    WarpOptions filling = options;
+    filling.reconstruction = synthesis.filling_reconstruction.value_or(options.reconstruction);
     for (std::size_t i = 1; i < by_distance.size(); ++i)
-      warp_into_holes(*by_distance[i], desired, options, out);
+      warp_into_holes(*by_distance[i], desired, filling, out);
     fill_holes_from_background(out);
     return;
   }

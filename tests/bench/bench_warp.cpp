@@ -83,8 +83,12 @@ SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction
 }
 
 // The real-time configuration: Jacobian splats, forward colours, the second reference only
-// filling what the nearest could not see.
-SynthesisOptions real_time() { return synthesis(false, Reconstruction::kSplats, false); }
+// filling what the nearest could not see, with point samples.
+SynthesisOptions real_time() {
+  SynthesisOptions options = synthesis(false, Reconstruction::kSplats, false);
+  options.filling_reconstruction = Reconstruction::kPoints;
+  return options;
+}
 
 // One eye from both references.
 void two_references(benchmark::State& state, const BenchScene& s,

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "../support/image_metrics.h"
 #include "stereocast/composite.h"
@@ -40,35 +41,42 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
 }
 
 // The real-time configuration (Jacobian splats, the second reference only filling what the
-// nearest could not see) against blending, on a scene with exact δ and an eye off the
-// baseline: with exact δ and one exposure, blending has little to average, so filling alone
-// must come close.
+// nearest could not see, with point samples) against blending, on the scenes with exact δ
+// and an eye off the baseline: with exact δ and one exposure, blending has little to
+// average, so filling alone must come close. Measured: blended / filled with points / filled
+// with splats, boxes 34.58 / 34.39 / 34.40 dB, slanted 35.05 / 34.13 / 34.46 dB, occluders
+// 31.84 / 31.81 / 31.86 dB.
 TEST(Composite, FillingOnlyFromTheSecondReferenceComesCloseToBlending) {
-  const synth::Scene scene = synth::make_scene("occluders").value();
-  const synth::Rig rig = synth::default_rig(scene, 320, 240);
-  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
-  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
-  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
-  const std::array<const Reference*, 2> refs{&left, &right};
-  const View eye = View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 +
-                                                    Vec3{0, 0.04, 0.1}).value();
-  const synth::Rendering truth = synth::render(scene, eye);
-  const Mask everywhere(320, 240, 1, 1), none(320, 240, 1, 0);
-  const auto psnr_of = [&](bool blend) {
-    SynthesisOptions options;
-    options.fetch = ColourFetch::kForwardWarp;
-    options.warp.reconstruction = Reconstruction::kSplats;
-    options.blend_references = blend;
-    WarpedImage out;
-    SynthesisScratch scratch;
-    synthesize_view(refs, eye, options, out, scratch);
-    return testing::masked_psnr(out.colour, truth.colour, everywhere, none).psnr_db;
-  };
-  const double blended = psnr_of(true), filled = psnr_of(false);
-  std::printf("splats, two references: blended %.2f dB, second only filling %.2f dB\n", blended,
-              filled);
-  EXPECT_GT(filled, 28);
-  EXPECT_GT(filled, blended - 1.0);
+  for (const std::string& name : synth::scene_names()) {
+    const synth::Scene scene = synth::make_scene(name).value();
+    const synth::Rig rig = synth::default_rig(scene, 320, 240);
+    synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+    const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
+    const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+    const std::array<const Reference*, 2> refs{&left, &right};
+    const View eye = View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 +
+                                                      Vec3{0, 0.04, 0.1}).value();
+    const synth::Rendering truth = synth::render(scene, eye);
+    const Mask everywhere(320, 240, 1, 1), none(320, 240, 1, 0);
+    const auto psnr_of = [&](bool blend, Reconstruction filling = Reconstruction::kPoints) {
+      SynthesisOptions options;
+      options.fetch = ColourFetch::kForwardWarp;
+      options.warp.reconstruction = Reconstruction::kSplats;
+      options.blend_references = blend;
+      options.filling_reconstruction = filling;
+      WarpedImage out;
+      SynthesisScratch scratch;
+      synthesize_view(refs, eye, options, out, scratch);
+      return testing::masked_psnr(out.colour, truth.colour, everywhere, none).psnr_db;
+    };
+    const double blended = psnr_of(true), filled = psnr_of(false);
+    const double filled_by_splats = psnr_of(false, Reconstruction::kSplats);
+    std::printf("%s, splats, two references: blended %.2f dB; second only filling, with points "
+                "%.2f dB, with splats %.2f dB\n", name.c_str(), blended, filled, filled_by_splats);
+    EXPECT_GT(filled, 28) << name;
+    EXPECT_GT(filled, blended - 1.0) << name;
+    EXPECT_GT(filled, filled_by_splats - 0.5) << name;
+  }
 }
 
 TEST(Composite, NearerSampleWinsSameSurfaceBlendsAndHolesFillFromTheBackgroundSide) {

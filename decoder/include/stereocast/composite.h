@@ -1,6 +1,7 @@
 // Combining warped references into one hole-free eye image (McMillan & Bishop §3, §4).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -67,6 +68,12 @@ struct SynthesisOptions {
   // (warp_into_holes): the paper's order, at a small part of the cost of the second
   // reference's warp, but with no averaging of noise or exposure across the references.
   bool blend_references = true;
+  // How the references after the nearest are reconstructed when they only fill
+  // (blend_references = false); empty: as the nearest (warp.reconstruction). What they fill
+  // is disocclusions, next to the background, which the residual hole filling completes from
+  // the background side: point samples, the cheapest, measured within 0.35 dB of splats on
+  // the synthetic scenes (test_composite), at about half the cost of a splat warp.
+  std::optional<Reconstruction> filling_reconstruction;
   // A reference sees a desired pixel's surface when its own δ at the back-projected
   // position, warped to the desired view, lands within this many pixels of the pixel.
   double visibility_px = 2.0;
