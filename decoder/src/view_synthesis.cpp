@@ -142,6 +142,15 @@ void restore_view_exposure(std::span<const Reference* const> references, const V
 
 }  // namespace
 
+SynthesisOptions real_time_synthesis() {
+  SynthesisOptions options;
+  options.warp.reconstruction = Reconstruction::kSplats;
+  options.fetch = ColourFetch::kForwardWarp;
+  options.blend_references = false;
+  options.filling_reconstruction = Reconstruction::kPoints;
+  return options;
+}
+
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
                      const SynthesisOptions& options, WarpedImage& out, SynthesisScratch& scratch) {
   if (references.empty()) {

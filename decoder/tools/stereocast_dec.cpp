@@ -31,7 +31,7 @@ struct Options {
   int threads = 1;
   double fps = 30;
   double predict_ms = 0;
-  bool no_exposure = false, verbose = false;
+  bool no_exposure = false, verbose = false, real_time = false;
 };
 
 int fail(ExitCode code, const Status& status) {
@@ -93,6 +93,7 @@ Result<RenderSettings> settings_from(const Options& o) {
                                     : o.reconstruction == "splats" ? Reconstruction::kSplats
                                                                    : Reconstruction::kFacets;
   s.synthesis.fetch = o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
+  if (o.real_time) s.synthesis = real_time_synthesis();
   for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
     STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
   return s;
@@ -161,14 +162,19 @@ int main(int argc, char** argv) {
   app.add_option("--layout", o.layout, "Stereo output layout")
       ->check(CLI::IsMember({"separate", "top-bottom", "side-by-side", "anaglyph"}))
       ->capture_default_str();
-  app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
+  CLI::Option* reconstruction = app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
       ->check(CLI::IsMember({"facets", "splats", "points"}))
       ->capture_default_str();
-  app.add_option("--colour", o.colour,
+  CLI::Option* colour = app.add_option("--colour", o.colour,
                  "bicubic: read colour back from the references (best quality); forward: the "
                  "forward warp's own colours (about twice as fast)")
       ->check(CLI::IsMember({"bicubic", "forward"}))
       ->capture_default_str();
+  app.add_flag("--real-time", o.real_time,
+               "The real-time configuration: splats, forward colours, the other references only "
+               "filling what the nearest cannot see (with point samples)")
+      ->excludes(reconstruction)
+      ->excludes(colour);
   app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--predict-ms", o.predict_ms,
                  "Predict each head pose this far ahead (the tracker-to-display latency), constant velocity")
@@ -188,6 +194,11 @@ int main(int argc, char** argv) {
       "      --track samples/tracks/sway.csv --layout anaglyph -o out/frames   # out/NNNNNN.png\n"
       "Exit codes: 0 ok, 1 usage, 2 unreadable input, 3 damaged stream (intact parts decoded),\n"
       "4 some poses not renderable (eye on or behind the screen), 5 output failure.");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every usage error exits 1, as documented.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   return run(o);
 }

@@ -67,9 +67,10 @@ Result<Viewer> load(const Options& o) {
                                    : read_display_file(o.display);
   if (!setup.ok()) return setup.status();
   Viewer v{*setup, Placement{}, std::move(*refs), std::nullopt, *parse_stereo_layout(o.layout), {}, {}, {}, {}, {}};
-  // Live rendering favours speed: the forward warp's colours (stereocast-dec reads them back
-  // bicubically for the best stills).
-  v.synthesis.fetch = ColourFetch::kForwardWarp;
+  // Live rendering favours speed: the real-time configuration (splats, forward colours, the
+  // other references only filling; stereocast-dec defaults to facets with colours read back
+  // bicubically, for the best stills).
+  v.synthesis = real_time_synthesis();
   v.synthesis.exposure = v.references.exposure;
   if (v.setup.placement) v.placement = *v.setup.placement;
   else if (v.references.placement) v.placement = *v.references.placement;
@@ -233,6 +234,11 @@ int main(int argc, char** argv) {
       "Mouse: the head follows it across the window. Arrows: 1 cm steps; W/S: toward/away;\n"
       "L: next layout; R: reset; Q or Esc: quit.\n"
       "Example: stereocast-view out/demo/boxes.scast --layout side-by-side");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every usage error exits 1, as documented.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   return stereocast::view::run(o);
 }

@@ -206,7 +206,12 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene, "Synthetic scene")->capture_default_str();
   app.add_option("-o,--output", out, "Output directory (index.html and pictures)")->required();
   app.footer("Example: stereocast-report --scene occluders -o out/report && xdg-open out/report/index.html");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every usage error exits 1, as documented.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   const stereocast::Status s = stereocast::report::run(scene, out);
   if (!s.ok()) {
     std::fprintf(stderr, "stereocast-report: %s\n", s.to_string().c_str());

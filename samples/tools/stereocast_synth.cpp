@@ -174,7 +174,12 @@ int main(int argc, char** argv) {
              "  stereocast-synth truth --scene boxes --cameras out/boxes/rig.json -o out/check");
   const std::vector<Subcommand> subcommands = {add_pair_command(app), add_truth_command(app),
                                                stereocast::synth_tool::add_demo_command(app)};
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every usage error exits 1, as documented.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   for (const Subcommand& subcommand : subcommands) {
     if (!subcommand.command->parsed()) continue;
     const Status status = subcommand.run();

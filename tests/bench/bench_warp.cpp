@@ -82,13 +82,9 @@ SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction
   return options;
 }
 
-// The real-time configuration: Jacobian splats, forward colours, the second reference only
-// filling what the nearest could not see, with point samples.
-SynthesisOptions real_time() {
-  SynthesisOptions options = synthesis(false, Reconstruction::kSplats, false);
-  options.filling_reconstruction = Reconstruction::kPoints;
-  return options;
-}
+// The real-time configuration (real_time_synthesis): Jacobian splats, forward colours, the
+// second reference only filling what the nearest could not see, with point samples.
+SynthesisOptions real_time() { return real_time_synthesis(); }
 
 // One eye from both references.
 void two_references(benchmark::State& state, const BenchScene& s,

@@ -72,6 +72,15 @@ else
   echo "ok: prediction moves the moving head"; passes=$((passes + 1))
 fi
 
+check "decode in the real-time configuration" 0 "$dec" "$work/s.scast" \
+  --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
+  --real-time -o "$work/real_time"
+if cmp -s "$work/real_time/000001_left.png" "$work/sep1/000001_left.png"; then
+  echo "FAIL: --real-time rendered what the default does"; failures=$((failures + 1))
+else
+  echo "ok: --real-time renders with its own configuration"; passes=$((passes + 1))
+fi
+
 # What users get wrong.
 check "a missing stream" 2 "$dec" "$work/none.scast" --cameras "$work/cams.json" -o "$work/x"
 head -c 100 "$work/s.scast" > "$work/cut.scast"
@@ -86,6 +95,9 @@ check "a malformed track line" 2 "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/bad.csv" -o "$work/bad"
 grep -q "bad.csv:2" "$work/err.txt" && { echo "ok: the error names the line"; passes=$((passes + 1)); } || { echo "FAIL: no line number"; failures=$((failures + 1)); }
 check "neither --cameras nor --display" 1 "$dec" "$work/s.scast" -o "$work/x"
+check "--real-time with --colour" 1 "$dec" "$work/s.scast" --display \
+  "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" --real-time \
+  --colour bicubic -o "$work/x"
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -43,10 +43,11 @@ sleep 1
 kill -0 "$viewer_pid" 2> /dev/null && { echo "FAIL: the viewer did not quit on 'q'"; exit 1; }
 viewer_pid=
 
-# What the window should show at the start: the anaglyph for a head at the nominal position.
+# What the window should show at the start: the anaglyph for a head at the nominal position,
+# in the viewer's real-time configuration.
 printf 'X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n' > "$work/nominal.csv"
 "$build/decoder/stereocast-dec" "$work/s.scast" --display "$work/display.json" \
-  --track "$work/nominal.csv" --layout anaglyph -o "$work/expected" > /dev/null
+  --track "$work/nominal.csv" --layout anaglyph --real-time -o "$work/expected" > /dev/null
 
 # Compare below the frame-time text (the top 40 rows).
 crop() { convert "$1" -crop 480x230+0+40 +repage "$2"; }

@@ -94,6 +94,10 @@ struct SynthesisOptions {
   std::vector<ExposureCorrection> exposure;
 };
 
+// The real-time configuration (README, Benchmarks): Jacobian splats, forward colours, the
+// references after the nearest only filling what it could not see, with point samples.
+SynthesisOptions real_time_synthesis();
+
 // Storage a synthesis reuses from call to call (no per-frame allocation once sized).
 struct SynthesisScratch {
   WarpedImage warped;
