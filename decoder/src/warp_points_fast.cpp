@@ -42,13 +42,32 @@ struct PaintPlanes {
   explicit PaintPlanes(WarpedImage& out)
       : colour(out.colour.data()), delta(out.delta.data()), holes(out.holes.data()) {}
   // One three-byte copy: the source (a reference) and the image never overlap, which
-  // memcpy states, so the compiler loads the colour before storing any of it.
+  // memcpy states.
   void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
     std::memcpy(colour + 3 * pixel, rgb, 3);
     delta[pixel] = dp;
     holes[pixel] = 0;
   }
+  // The same with the colour already loaded: a three-byte copy compiles to load 2, store 2,
+  // load 1, store 1, and the last load then waits on the store before it wherever the two
+  // addresses look alike to the CPU's alias check (a reference and an image of one size,
+  // under a warp that moves little). Where the loop has registers to spare (the point
+  // kernel's), loading first measured 20-30% faster; in the splat loop it measured slower.
+  void paint(std::size_t pixel, std::uint16_t red_green, std::uint8_t blue, float dp) const {
+    std::uint8_t* const c = colour + 3 * pixel;
+    std::memcpy(c, &red_green, 2);
+    c[2] = blue;
+    delta[pixel] = dp;
+    holes[pixel] = 0;
+  }
 };
+
+// A pixel's colour loaded for PaintPlanes::paint(pixel, red_green, blue, dp).
+inline std::uint16_t red_green_of(const std::uint8_t* rgb) {
+  std::uint16_t value;
+  std::memcpy(&value, rgb, 2);
+  return value;
+}
 
 // PaintPlanes for warp_into_holes(): paints only pixels that were holes before this warp.
 // One it paints is marked 2 (still open to this warp's later samples, as painter's order
@@ -58,6 +77,14 @@ struct HolePaintPlanes : PaintPlanes {
   void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
     if (holes[pixel] == 0) return;
     std::memcpy(colour + 3 * pixel, rgb, 3);
+    delta[pixel] = dp;
+    holes[pixel] = 2;
+  }
+  void paint(std::size_t pixel, std::uint16_t red_green, std::uint8_t blue, float dp) const {
+    if (holes[pixel] == 0) return;
+    std::uint8_t* const c = colour + 3 * pixel;
+    std::memcpy(c, &red_green, 2);
+    c[2] = blue;
     delta[pixel] = dp;
     holes[pixel] = 2;
   }
@@ -128,6 +155,27 @@ void warp_splat_row(const WarpPlan& plan, int y, float max_half,
 
 namespace {
 
+// One run of a row's point targets, in its order. Out of line, so that the loop has the
+// registers to itself: inlined into the row loop, its values were spilled to the stack and
+// reloaded around every pixel.
+template <typename Planes>
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+void paint_point_run(const Planes& planes, const IndexRun& cols, const std::int32_t* pixel,
+                     const float* delta_prime, const std::uint8_t* colour_row) {
+  const Planes p = planes;
+  // The run's bounds in registers: through `cols` they would be reloaded after every byte
+  // store.
+  const int begin = cols.begin, end = cols.end, step = cols.step;
+  for (int x = begin; x != end; x += step) {
+    const std::int32_t target = pixel[x];
+    if (target < 0) continue;
+    const std::uint8_t* rgb = colour_row + 3 * x;
+    p.paint(static_cast<std::size_t>(target), red_green_of(rgb), rgb[2], delta_prime[x]);
+  }
+}
+
 template <typename Planes>
 void paint_point_targets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                          WarpedImage& out) {
@@ -140,16 +188,33 @@ void paint_point_targets(const Reference& ref, const WarpPlan& plan, const Occlu
     for (int y = rows.begin; y != rows.end; y += rows.step) {
       warp_point_row(PointRow(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns) {
-        // The run's bounds in registers: through `cols` they would be reloaded after every
-        // byte store.
-        const int begin = cols.begin, end = cols.end, step = cols.step;
-        for (int x = begin; x != end; x += step) {
-          const std::int32_t target = pixel[x];
-          if (target >= 0)
-            planes.paint(static_cast<std::size_t>(target), colour_row + 3 * x, delta_prime[x]);
-        }
-      }
+      for (const IndexRun& cols : order.columns)
+        paint_point_run(planes, cols, pixel, delta_prime, colour_row);
+    }
+  }
+}
+
+// One run of a row's splat boxes, in its order (inlined: out of line, as paint_point_run,
+// it measured slower).
+template <typename Planes>
+inline void paint_splat_run(const Planes& planes, const IndexRun& cols, int W, const std::int32_t* first,
+                     const std::int32_t* columns, const std::int32_t* box_rows,
+                     const float* delta_prime, const std::uint8_t* colour_row) {
+  const Planes p = planes;
+  const int begin = cols.begin, end = cols.end, step = cols.step;
+  for (int x = begin; x != end; x += step) {
+    const std::int32_t top_left = first[x];
+    if (top_left < 0) continue;
+    const std::uint8_t* rgb = colour_row + 3 * x;
+    const float dp = delta_prime[x];
+    const int box_w = columns[x], box_h = box_rows[x];
+    if ((box_w == 1) & (box_h == 1)) {  // most splats near unit magnification
+      p.paint(static_cast<std::size_t>(top_left), rgb, dp);
+      continue;
+    }
+    for (int r = 0; r < box_h; ++r) {
+      const std::size_t line = static_cast<std::size_t>(top_left) + static_cast<std::size_t>(r) * W;
+      for (int c = 0; c < box_w; ++c) p.paint(line + c, rgb, dp);
     }
   }
 }
@@ -170,25 +235,8 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
       warp_splat_row(plan, y, max_half, ref.delta().row(y), n, W, H, first, columns, box_rows,
                      delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns) {
-        const int begin = cols.begin, end = cols.end, step = cols.step;
-        for (int x = begin; x != end; x += step) {
-          const std::int32_t top_left = first[x];
-          if (top_left < 0) continue;
-          const std::uint8_t* rgb = colour_row + 3 * x;
-          const float dp = delta_prime[x];
-          const int box_w = columns[x], box_h = box_rows[x];
-          if ((box_w == 1) & (box_h == 1)) {  // most splats near unit magnification
-            planes.paint(static_cast<std::size_t>(top_left), rgb, dp);
-            continue;
-          }
-          for (int r = 0; r < box_h; ++r) {
-            const std::size_t line =
-                static_cast<std::size_t>(top_left) + static_cast<std::size_t>(r) * W;
-            for (int c = 0; c < box_w; ++c) planes.paint(line + c, rgb, dp);
-          }
-        }
-      }
+      for (const IndexRun& cols : order.columns)
+        paint_splat_run(planes, cols, W, first, columns, box_rows, delta_prime, colour_row);
     }
   }
 }
