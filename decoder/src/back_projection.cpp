@@ -24,11 +24,21 @@ double BackProjection::parallax_rate(double x, double y, double delta_prime) con
   return std::hypot(du, dv);
 }
 
+namespace {
+
+// The nearest sample index to t, clamped to [0, n − 1]: std::lround's result wherever the
+// clamp lets it show (t > −0.5), without the libm call, which measured a tenth of the
+// bicubic read-back. NaN and huge values clamp.
+int nearest_index(double t, int n) {
+  const double r = std::floor(t + 0.5);
+  return r >= n - 1 ? n - 1 : (r >= 0 ? int(r) : 0);
+}
+
+}  // namespace
+
 float BackProjection::own_delta(double u, double v) const {
   const int W = reference_->view().width(), H = reference_->view().height();
-  const int ru = std::clamp(int(std::lround(u)), 0, W - 1);
-  const int rv = std::clamp(int(std::lround(v)), 0, H - 1);
-  return reference_->delta().at(ru, rv);
+  return reference_->delta().at(nearest_index(u, W), nearest_index(v, H));
 }
 
 bool BackProjection::sees(double x, double y, double u, double v, double tolerance_px) const {
@@ -36,7 +46,10 @@ bool BackProjection::sees(double x, double y, double u, double v, double toleran
   if (!is_known_delta(own)) return false;
   const Vec3 q = from_reference_.warp(u, v, own);
   if (!(q.z > 0)) return false;
-  return std::hypot(q.x / q.z - x, q.y / q.z - y) <= tolerance_px;
+  // The distance compared squared: std::hypot guards against overflow at a cost that
+  // measured another tenth of the read-back, and both sides here are pixel distances.
+  const double du = q.x / q.z - x, dv = q.y / q.z - y;
+  return du * du + dv * dv <= tolerance_px * tolerance_px;
 }
 
 }  // namespace stereocast::detail
