@@ -78,8 +78,40 @@ STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, co
   return inside;
 }
 
+// The cell's value at pixel centre (cx, cy), and whether the cell holds it: only the half on
+// the centre's side of the diagonal can. `clean` is false where the centre lies on the
+// diagonal or an edge (plain's tie rule then decides, in the scalar painter).
+STEREOCAST_ALWAYS_INLINE bool at_centre(const Vertex& q00, const Vertex& q10, const Vertex& q01,
+                                        const Vertex& q11, float q10_side, float cx, float cy,
+                                        Vertex& paint, bool& clean) {
+  const float centre_side = edge_value(q00, q11, cx, cy);
+  const bool first_half = centre_side * q10_side > 0;
+  // Either half as (q00, third, q11): the weights do not depend on the orientation.
+  Vertex third;
+  third.u = first_half ? q10.u : q01.u;
+  third.v = first_half ? q10.v : q01.v;
+  third.delta_prime = first_half ? q10.delta_prime : q01.delta_prime;
+  third.red = first_half ? q10.red : q01.red;
+  third.green = first_half ? q10.green : q01.green;
+  third.blue = first_half ? q10.blue : q01.blue;
+  bool tie;
+  const bool inside = triangle_at(q00, third, q11, cx, cy, paint, tie);
+  clean = (centre_side != 0) & !tie;
+  return inside;
+}
+
 inline float min2(float a, float b) { return b < a ? b : a; }
 inline float max2(float a, float b) { return a < b ? b : a; }
+
+// The index of pixel centre (cx, cy) (integer-valued) if `inside` and in the image, else
+// kCellPaintsNothing; clamped before the conversion, so that a centre off the image
+// converts in range.
+inline std::int32_t pixel_index(float cx, float cy, bool inside, float W, float H, std::int32_t Wi) {
+  const bool in_image = (cx >= 0) & (cx <= W - 1) & (cy >= 0) & (cy <= H - 1);
+  const std::int32_t px = std::int32_t(max2(0.0f, min2(cx, W - 1)));
+  const std::int32_t py = std::int32_t(max2(0.0f, min2(cy, H - 1)));
+  return inside & in_image ? py * Wi + px : kCellPaintsNothing;
+}
 
 // A sufficient condition for plain's one_surface to accept through its relative-δ test
 // (computed there in float): the margin covers float rounding of the difference.
@@ -88,11 +120,6 @@ inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
   return (d_max - d_min) * (1 + 0x1p-20f) <= relative * d_max;
 }
 
-inline bool small(const Vertex& a, const Vertex& b, const Vertex& c, float max_extent) {
-  const float u_extent = max2(max2(a.u, b.u), c.u) - min2(min2(a.u, b.u), c.u);
-  const float v_extent = max2(max2(a.v, b.v), c.v) - min2(min2(a.v, b.v), c.v);
-  return (u_extent <= max_extent) & (v_extent <= max_extent);
-}
 
 }  // namespace
 
@@ -107,6 +134,16 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
   const CellResults out = results;
   const std::int32_t Wi = limits.width, Hi = limits.height;
   const float W = float(Wi), H = float(Hi);
+  // A quad whose corners bound one or two pixel centres, unclipped, spans less than 3 px
+  // each way, so plain's extent test (max_extent, 64 by default) passes without being
+  // evaluated. Below 3 px every cell goes to the scalar painter.
+  if (!(limits.max_extent >= 3.0f)) {
+    for (int i = 0; i < cells; ++i) {
+      out.pixel[i] = kCellIsComplex;
+      out.second_pixel[i] = kCellPaintsNothing;
+    }
+    return;
+  }
   STEREOCAST_INDEPENDENT_ITERATIONS
   for (int i = 0; i < cells; ++i) {
     // The pixel-centre box of the four corners (invalid ones do not widen it), before and
@@ -124,47 +161,40 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
     const bool empty = (x0 > x1) | (y0 > y1);
     const Vertex q00 = vertex(top, i), q10 = vertex(top, i + 1);
     const Vertex q01 = vertex(bottom, i), q11 = vertex(bottom, i + 1);
-    // A quad whose corners bound exactly one pixel centre, unclipped, spans less than 2 px
-    // each way, so plain's extent test (max_extent, 64 by default) passes without being
-    // evaluated unless max_extent is below 2.
-    const bool extent_passes = (limits.max_extent >= 2.0f) |
-                               (small(q00, q10, q11, limits.max_extent) &
-                                small(q00, q11, q01, limits.max_extent));
+    // One centre, or two side by side (a view that magnifies a little makes many of those).
+    const bool one_centre = (u_lo == u_hi) & (v_lo == v_hi);
+    const bool two_centres = ((u_hi == u_lo + 1) & (v_lo == v_hi)) | ((u_lo == u_hi) & (v_hi == v_lo + 1));
     const bool simple =
         (top.valid[i] > 0) & (top.valid[i + 1] > 0) & (bottom.valid[i] > 0) &
-        (bottom.valid[i + 1] > 0) & (u_lo == u_hi) & (v_lo == v_hi) & !empty &
+        (bottom.valid[i + 1] > 0) & (one_centre | two_centres) & !empty &
         clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1], limits.relative_delta) &
-        clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta) &
-        extent_passes;
+        clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta);
     // The quad's halves as plain splits it, (q00, q10, q11) and (q00, q11, q01), lie on
     // either side of the diagonal q00–q11 unless the quad is folded (q10 and q01 on one
-    // side). Then only the half on the pixel centre's side can hold it, and only that one
-    // is evaluated; a folded quad, or a centre on the diagonal, goes to the scalar painter.
-    const float centre_side = edge_value(q00, q11, x0, y0);
+    // side); a folded quad goes to the scalar painter.
     const float q10_side = edge_value(q00, q11, q10.u, q10.v);
     const float q01_side = edge_value(q00, q11, q01.u, q01.v);
-    const bool split = (q10_side * q01_side < 0) & (centre_side != 0);
-    const bool first_half = centre_side * q10_side > 0;
-    Vertex paint;
-    bool tie;
-    // Either half as (q00, third, q11): the weights do not depend on the orientation.
-    Vertex third;
-    third.u = first_half ? q10.u : q01.u;
-    third.v = first_half ? q10.v : q01.v;
-    third.delta_prime = first_half ? q10.delta_prime : q01.delta_prime;
-    third.red = first_half ? q10.red : q01.red;
-    third.green = first_half ? q10.green : q01.green;
-    third.blue = first_half ? q10.blue : q01.blue;
-    const bool inside = triangle_at(q00, third, q11, x0, y0, paint, tie);
-    // x0, y0 are integer-valued; clamped, so that an empty box converts in range.
-    const std::int32_t px = std::int32_t(min2(x0, W - 1)), py = std::int32_t(min2(y0, H - 1));
-    const std::int32_t pixel = inside ? py * Wi + px : kCellPaintsNothing;
-    const bool settled = simple & split & !tie;
-    out.pixel[i] = empty ? kCellPaintsNothing : (settled ? pixel : kCellIsComplex);
-    out.red[i] = paint.red;
-    out.green[i] = paint.green;
-    out.blue[i] = paint.blue;
-    out.delta_prime[i] = paint.delta_prime;
+    const float split = q10_side * q01_side;  // negative when the halves lie on either side
+    // Each centre (u_lo, v_lo) and (u_hi, v_hi), the same one for a single centre.
+    Vertex first_paint, second_paint;
+    bool first_clean, second_clean;
+    const bool first_inside =
+        at_centre(q00, q10, q01, q11, q10_side, u_lo, v_lo, first_paint, first_clean);
+    const bool second_inside =
+        at_centre(q00, q10, q01, q11, q10_side, u_hi, v_hi, second_paint, second_clean);
+    const bool settled = simple & (split < 0) & first_clean & second_clean;
+    const std::int32_t first_pixel = pixel_index(u_lo, v_lo, first_inside, W, H, Wi);
+    const std::int32_t second_pixel = pixel_index(u_hi, v_hi, second_inside, W, H, Wi);
+    out.pixel[i] = empty ? kCellPaintsNothing : (settled ? first_pixel : kCellIsComplex);
+    out.second_pixel[i] = settled & !one_centre ? second_pixel : kCellPaintsNothing;
+    out.red[i] = first_paint.red;
+    out.green[i] = first_paint.green;
+    out.blue[i] = first_paint.blue;
+    out.delta_prime[i] = first_paint.delta_prime;
+    out.second_red[i] = second_paint.red;
+    out.second_green[i] = second_paint.green;
+    out.second_blue[i] = second_paint.blue;
+    out.second_delta_prime[i] = second_paint.delta_prime;
   }
 }
 

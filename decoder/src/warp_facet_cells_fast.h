@@ -1,7 +1,8 @@
 // The vectorised half of the fast facet kernel: for a whole row of cells at once, in memory
 // order, it settles every "simple" cell — the common one, whose four corners are valid, one
-// surface by the cheap relative-δ test, small, and bound exactly one pixel centre — computing
-// the one pixel it paints as plain::rasterise_triangle would, in single precision. Everything
+// surface by the cheap relative-δ test, small, and bound one pixel centre or two side by
+// side — computing the pixels it paints as plain::rasterise_triangle would, in single
+// precision. Everything
 // else is left to the scalar cell painter. The caller then paints the results in occlusion
 // order.
 #pragma once
@@ -24,6 +25,9 @@ struct VertexArrays {
 struct CellResults {
   std::int32_t* pixel;
   float *red, *green, *blue, *delta_prime;
+  // A second pixel the cell paints (a cell that bounds two centres), or kCellPaintsNothing.
+  std::int32_t* second_pixel;
+  float *second_red, *second_green, *second_blue, *second_delta_prime;
 };
 inline constexpr std::int32_t kCellPaintsNothing = -1, kCellIsComplex = -2;
 

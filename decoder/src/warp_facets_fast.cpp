@@ -258,11 +258,15 @@ void paint_complex_cell(const VertexRow& top, const VertexRow& bottom, int i,
 
 // The cell stage's results for one row of cells.
 struct CellRow {
-  std::vector<std::int32_t> pixel;
+  std::vector<std::int32_t> pixel, second_pixel;
   std::vector<float> red, green, blue, delta_prime;
+  std::vector<float> second_red, second_green, second_blue, second_delta_prime;
   CellResults resize(int cells) {
-    return {thread_buffer(pixel, cells), thread_buffer(red, cells), thread_buffer(green, cells),
-            thread_buffer(blue, cells), thread_buffer(delta_prime, cells)};
+    return {thread_buffer(pixel, cells),        thread_buffer(red, cells),
+            thread_buffer(green, cells),        thread_buffer(blue, cells),
+            thread_buffer(delta_prime, cells),  thread_buffer(second_pixel, cells),
+            thread_buffer(second_red, cells),   thread_buffer(second_green, cells),
+            thread_buffer(second_blue, cells),  thread_buffer(second_delta_prime, cells)};
   }
 };
 
@@ -272,24 +276,25 @@ struct CellRow {
 template <typename PaintComplex>
 void paint_cell_row(const CellResults& results, const OcclusionOrder& order, WarpedImage& out,
                     PaintComplex&& paint_complex) {
-  const std::int32_t* const pixel = results.pixel;
-  const float *const red = results.red, *const green = results.green, *const blue = results.blue;
-  const float* const delta_prime = results.delta_prime;
+  const CellResults r = results;
   std::uint8_t* const colour = out.colour.data();
   float* const delta = out.delta.data();
   std::uint8_t* const holes = out.holes.data();
+  const auto store = [&](std::int32_t pixel, float red, float green, float blue, float dp) {
+    const std::size_t p = static_cast<std::size_t>(pixel);
+    colour[3 * p] = static_cast<std::uint8_t>(red);
+    colour[3 * p + 1] = static_cast<std::uint8_t>(green);
+    colour[3 * p + 2] = static_cast<std::uint8_t>(blue);
+    delta[p] = dp;
+    holes[p] = 0;
+  };
   for (const IndexRun& cols : order.columns)
     for (int i = cols.begin; i != cols.end; i += cols.step) {
-      if (pixel[i] >= 0) {
-        const std::size_t p = static_cast<std::size_t>(pixel[i]);
-        colour[3 * p] = static_cast<std::uint8_t>(red[i]);
-        colour[3 * p + 1] = static_cast<std::uint8_t>(green[i]);
-        colour[3 * p + 2] = static_cast<std::uint8_t>(blue[i]);
-        delta[p] = delta_prime[i];
-        holes[p] = 0;
-      } else if (pixel[i] == kCellIsComplex) {
-        paint_complex(i);
-      }
+      if (r.pixel[i] >= 0) store(r.pixel[i], r.red[i], r.green[i], r.blue[i], r.delta_prime[i]);
+      else if (r.pixel[i] == kCellIsComplex) paint_complex(i);
+      if (r.second_pixel[i] >= 0)
+        store(r.second_pixel[i], r.second_red[i], r.second_green[i], r.second_blue[i],
+              r.second_delta_prime[i]);
     }
 }
 
