@@ -39,8 +39,13 @@ for _ in $(seq 8); do xdotool key --window "$window" Left; done
 sleep 2
 import -window "$window" "$work/moved.png"
 xdotool key --window "$window" q
-sleep 1
-kill -0 "$viewer_pid" 2> /dev/null && { echo "FAIL: the viewer did not quit on 'q'"; exit 1; }
+# A loaded machine may take a while to deliver the key and end the process: up to 10 s.
+for _ in $(seq 100); do kill -0 "$viewer_pid" 2> /dev/null || break; sleep 0.1; done
+if kill -0 "$viewer_pid" 2> /dev/null; then
+  echo "FAIL: the viewer did not quit on 'q' within 10 s; its log:"
+  cat "$work/view.log"
+  exit 1
+fi
 viewer_pid=
 
 # What the window should show at the start: the anaglyph for a head at the nominal position,
