@@ -372,8 +372,7 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
       }
     }
   }
-  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
-  for (std::size_t i = 0; i < count; ++i) hole[i] &= 1;  // 2 (painted) -> 0
+  finish_hole_painting(out);
 }
 
 }  // namespace

@@ -34,19 +34,22 @@ void warp_point_row(const PointRow& k, const float* __restrict delta_row, int n,
 
 // The desired image's planes as raw pointers, held in registers by the painting loops: a
 // byte store may alias anything, so pointers read through WarpedImage would be reloaded
-// after every pixel.
-struct PaintPlanes {
+// after every pixel. kIntoHoles: for warp_into_holes(), paint only pixels that were holes
+// before this warp; one it paints is marked 2 (still open to this warp's later samples, as
+// painter's order needs, but no longer a hole) and finish_hole_painting() turns the 2s to 0.
+template <bool kIntoHoles>
+struct Planes {
   std::uint8_t* colour;
   float* delta;
   std::uint8_t* holes;
-  explicit PaintPlanes(WarpedImage& out)
+  explicit Planes(WarpedImage& out)
       : colour(out.colour.data()), delta(out.delta.data()), holes(out.holes.data()) {}
   // One three-byte copy: the source (a reference) and the image never overlap, which
   // memcpy states.
   void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
+    if (kIntoHoles && holes[pixel] == 0) return;
     std::memcpy(colour + 3 * pixel, rgb, 3);
-    delta[pixel] = dp;
-    holes[pixel] = 0;
+    mark(pixel, dp);
   }
   // The same with the colour already loaded: a three-byte copy compiles to load 2, store 2,
   // load 1, store 1, and the last load then waits on the store before it wherever the two
@@ -54,46 +57,27 @@ struct PaintPlanes {
   // under a warp that moves little). Where the loop has registers to spare (the point
   // kernel's), loading first measured 20-30% faster; in the splat loop it measured slower.
   void paint(std::size_t pixel, std::uint16_t red_green, std::uint8_t blue, float dp) const {
+    if (kIntoHoles && holes[pixel] == 0) return;
     std::uint8_t* const c = colour + 3 * pixel;
     std::memcpy(c, &red_green, 2);
     c[2] = blue;
+    mark(pixel, dp);
+  }
+
+ private:
+  void mark(std::size_t pixel, float dp) const {
     delta[pixel] = dp;
-    holes[pixel] = 0;
+    holes[pixel] = kIntoHoles ? 2 : 0;
   }
 };
+using PaintPlanes = Planes<false>;
+using HolePaintPlanes = Planes<true>;
 
-// A pixel's colour loaded for PaintPlanes::paint(pixel, red_green, blue, dp).
+// A pixel's colour loaded for Planes::paint(pixel, red_green, blue, dp).
 inline std::uint16_t red_green_of(const std::uint8_t* rgb) {
   std::uint16_t value;
   std::memcpy(&value, rgb, 2);
   return value;
-}
-
-// PaintPlanes for warp_into_holes(): paints only pixels that were holes before this warp.
-// One it paints is marked 2 (still open to this warp's later samples, as painter's order
-// needs, but no longer a hole), and finish() turns the 2s to 0 afterwards.
-struct HolePaintPlanes : PaintPlanes {
-  using PaintPlanes::PaintPlanes;
-  void paint(std::size_t pixel, const std::uint8_t* rgb, float dp) const {
-    if (holes[pixel] == 0) return;
-    std::memcpy(colour + 3 * pixel, rgb, 3);
-    delta[pixel] = dp;
-    holes[pixel] = 2;
-  }
-  void paint(std::size_t pixel, std::uint16_t red_green, std::uint8_t blue, float dp) const {
-    if (holes[pixel] == 0) return;
-    std::uint8_t* const c = colour + 3 * pixel;
-    std::memcpy(c, &red_green, 2);
-    c[2] = blue;
-    delta[pixel] = dp;
-    holes[pixel] = 2;
-  }
-};
-
-void finish_hole_painting(WarpedImage& out) {
-  std::uint8_t* const holes = out.holes.data();
-  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
-  for (std::size_t i = 0; i < count; ++i) holes[i] &= 1;  // 2 (painted) -> 0
 }
 
 struct SplatBoxes {
@@ -264,6 +248,12 @@ void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
                              WarpedImage& out) {
   paint_splat_boxes<HolePaintPlanes>(ref, plan, order, options, out);
   finish_hole_painting(out);
+}
+
+void finish_hole_painting(WarpedImage& out) {
+  std::uint8_t* const holes = out.holes.data();
+  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
+  for (std::size_t i = 0; i < count; ++i) holes[i] &= 1;  // 2 (painted) -> 0
 }
 
 }  // namespace stereocast::detail::fast

@@ -59,4 +59,8 @@ T* thread_buffer(std::vector<T>& buffer, int size) {
   return buffer.data();
 }
 
+// After painting into holes only: a pixel painted is marked 2 while the warp runs (still
+// open to its later samples, as painter's order needs); this turns the 2s to 0 (covered).
+void finish_hole_painting(WarpedImage& out);
+
 }  // namespace stereocast::detail::fast
