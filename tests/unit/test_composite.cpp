@@ -5,6 +5,7 @@
 #include <string>
 
 #include "../support/image_metrics.h"
+#include "../support/synthetic_pair.h"
 #include "stereocast/composite.h"
 #include "stereocast/exposure.h"
 #include "stereocast/synth.h"
@@ -13,11 +14,10 @@ namespace stereocast {
 namespace {
 
 TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
-  const synth::Scene scene = synth::make_scene("occluders").value();
-  const synth::Rig rig = synth::default_rig(scene, 320, 240);
-  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
-  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
-  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
+  const testing::SyntheticPair pair = testing::synthetic_pair("occluders", 320, 240);
+  const synth::Scene& scene = pair.scene;
+  const synth::Rig& rig = pair.rig;
+  const Reference &left = pair.left, &right = pair.right;
   const View middle = View::pinhole(320, 240, 320, (rig.left.C() + rig.right.C()) * 0.5).value();
   const synth::Rendering truth = synth::render(scene, middle);
 
@@ -48,12 +48,10 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
 // 31.84 / 31.81 / 31.86 dB.
 TEST(Composite, FillingOnlyFromTheSecondReferenceComesCloseToBlending) {
   for (const std::string& name : synth::scene_names()) {
-    const synth::Scene scene = synth::make_scene(name).value();
-    const synth::Rig rig = synth::default_rig(scene, 320, 240);
-    synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
-    const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
-    const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
-    const std::array<const Reference*, 2> refs{&left, &right};
+    const testing::SyntheticPair pair = testing::synthetic_pair(name, 320, 240);
+    const synth::Scene& scene = pair.scene;
+    const synth::Rig& rig = pair.rig;
+    const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
     const View eye = View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 +
                                                       Vec3{0, 0.04, 0.1}).value();
     const synth::Rendering truth = synth::render(scene, eye);

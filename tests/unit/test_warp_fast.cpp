@@ -13,6 +13,7 @@
 #include <cstring>
 #include <random>
 
+#include "../support/synthetic_pair.h"
 #include "composite_plain.h"
 #include "stereocast/receiver.h"
 #include "stereocast/synth.h"
@@ -283,12 +284,8 @@ TEST(WarpFast, IntoHolesIsTheWholeWarpCopiedIntoTheHoles) {
 }
 
 TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
-  const synth::Scene scene = synth::make_scene("occluders").value();
-  const synth::Rig rig = synth::default_rig(scene, 160, 120);
-  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
-  const Reference left = Reference::create(rig.left, l.colour, l.delta).value();
-  const Reference right = Reference::create(rig.right, r.colour, r.delta).value();
-  const std::array<const Reference*, 2> refs{&left, &right};
+  const testing::SyntheticPair pair = testing::synthetic_pair("occluders", 160, 120);
+  const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
   std::vector<View> eyes;
   for (int viewer = 0; viewer < 3; ++viewer)
     for (double x : {0.1, 0.9}) eyes.push_back(View::pinhole(160, 120, 160, {x, 0.05 * viewer, 0.1}).value());
