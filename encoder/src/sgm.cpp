@@ -113,12 +113,7 @@ void aggregate_half(const CostVolume& volume, const GreyImage& grey,
 
 AggregatedCost aggregate_sgm(const CostVolume& volume, const GreyImage& grey,
                              const SgmParameters& parameters, int threads) {
-  AggregatedCost result;
-  result.width = volume.width;
-  result.height = volume.height;
-  result.range = volume.range;
-  result.first.assign(volume.cost.size(), 0);
-  result.second.assign(volume.cost.size(), 0);
+  AggregatedCost result = AggregatedCost::zeros_for(volume);
   if (threads >= 2) {
     std::thread upward(
         [&] { aggregate_half(volume, grey, parameters, -1, result.second); });

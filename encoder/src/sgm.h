@@ -29,6 +29,16 @@ struct AggregatedCost {
   int width = 0, height = 0;
   DisparityRange range;
   std::vector<std::uint16_t> first, second;
+  // Zero sums over `volume`'s size and range, for the paths to add into.
+  static AggregatedCost zeros_for(const CostVolume& volume) {
+    AggregatedCost sums;
+    sums.width = volume.width;
+    sums.height = volume.height;
+    sums.range = volume.range;
+    sums.first.assign(volume.cost.size(), 0);
+    sums.second.assign(volume.cost.size(), 0);
+    return sums;
+  }
   std::size_t offset(int x, int y) const {
     return (static_cast<std::size_t>(y) * width + x) * range.count();
   }

@@ -49,12 +49,7 @@ void add_path(const CostVolume& volume, const GreyImage& grey, const SgmParamete
 
 AggregatedCost aggregate_sgm_reference(const CostVolume& volume, const GreyImage& grey,
                                        const SgmParameters& parameters) {
-  AggregatedCost result;
-  result.width = volume.width;
-  result.height = volume.height;
-  result.range = volume.range;
-  result.first.assign(volume.cost.size(), 0);
-  result.second.assign(volume.cost.size(), 0);
+  AggregatedCost result = AggregatedCost::zeros_for(volume);
   // The downward half: from the left, upper left, above, upper right.
   add_path(volume, grey, parameters, 1, 0, result.first);
   add_path(volume, grey, parameters, 1, 1, result.first);
