@@ -96,16 +96,12 @@ void composite_row_colours(int bytes, const float* __restrict factor,
   }
 }
 
-}  // namespace
-
-// composite_plain's result, in two passes over each row that the compiler vectorises: the
-// first decides every pixel's outcome from the planar δ', hole and weight rows, as a colour
-// factor t (keep: 0, replace: 1, blend: next's share of the weight) and the new δ', weight and
-// hole; the second applies t to the interleaved colour bytes. c + t·(n − c) is c for t = 0 and
-// n for t = 1 exactly (small integers in float), and is the blend's own expression otherwise.
-namespace {
-
-// Both composite()s: `weight_row(y)` gives row y's weights, read and updated.
+// Both composite()s: composite_plain's result, in two passes over each row that the
+// compiler vectorises. The first decides every pixel's outcome from the planar δ', hole and
+// weight rows, as a colour factor t (keep: 0, replace: 1, blend: next's share of the weight)
+// and the new δ', weight and hole; the second applies t to the interleaved colour bytes.
+// c + t·(n − c) is c for t = 0 and n for t = 1 exactly (small integers in float), and is the
+// blend's own expression otherwise. `weight_row(y)` gives row y's weights, read and updated.
 template <typename WeightRow>
 void composite_rows(WarpedImage& accumulated, const WarpedImage& next, float next_weight,
                     double same_surface_tolerance, WeightRow&& weight_row) {
