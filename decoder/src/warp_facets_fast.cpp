@@ -14,7 +14,6 @@
 //  - the point pass into what the mesh left empty reuses the stored targets instead of
 //    warping every sample again, and looks only at targets that are holes.
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 
 #include "warp_facet_cells_fast.h"
@@ -65,8 +64,9 @@ struct VertexRow {
 // plain's MeshVertex fields for sample (x, y), in single precision (the row's constant
 // A·(0, y, 1) formed in double and rounded once, as PointRow does), with each vertex's
 // pixel-centre bounds — ceil/floor of u and v clamped to [−2, W + 1], which changes no
-// clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample target (the
-// pixel floor(u + 0.5), as point_target, or −1) for the final point pass. Outputs are
+// clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample target
+// (point_target, whose arithmetic repeats the above and is merged with it) for the final
+// point pass. Outputs are
 // parameters, not members, so that `__restrict` tells the vectoriser they do not overlap.
 STEREOCAST_ROW_LOOP
 void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n, int W, int H,
@@ -75,7 +75,7 @@ void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n
                      float* __restrict delta_prime_out, float* __restrict valid_out,
                      float* __restrict u_ceil, float* __restrict u_floor,
                      float* __restrict v_ceil, float* __restrict v_floor,
-                     std::int32_t* __restrict point_target) {
+                     std::int32_t* __restrict point_targets) {
   const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x], xf = float(x);
@@ -90,22 +90,16 @@ void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n
     u_out[x] = u;
     v_out[x] = v;
     delta_prime_out[x] = d * inv_w;
-    const bool ok = (d >= 0) & (d <= FLT_MAX) & (hw > 0);
+    const bool ok = known_delta(d) & (hw > 0);
     valid_out[x] = ok ? 1.0f : 0.0f;
-    const auto clamped = [](float t, float hi) {  // NaN gives −2
-      const float at_least = t >= -2.0f ? t : -2.0f;
-      return at_least <= hi ? at_least : hi;
-    };
-    const float uc = clamped(u, u_max), vc = clamped(v, v_max);
+    const float uc = clamp_to(u, -2.0f, u_max), vc = clamp_to(v, -2.0f, v_max);
     const float uf = std::floor(uc), vf = std::floor(vc);
     u_floor[x] = ok ? uf : kNoHigh;
     v_floor[x] = ok ? vf : kNoHigh;
     u_ceil[x] = ok ? (uc > uf ? uf + 1.0f : uf) : kNoLow;
     v_ceil[x] = ok ? (vc > vf ? vf + 1.0f : vf) : kNoLow;
-    const float tu = u + 0.5f, tv = v + 0.5f;
-    const bool paints = ok & (tu >= 0) & (tu < float(W)) & (tv >= 0) & (tv < float(H));
-    const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
-    point_target[x] = paints ? pv * W + pu : -1;
+    float unused_delta_prime;  // the same as d * inv_w, computed above
+    point_targets[x] = point_target(k, x, d, W, H, unused_delta_prime);
   }
 }
 

@@ -101,6 +101,10 @@ struct PointRow {
 // position, floor(u + 0.5)), or −1 where δ is unknown, the point is not in front of the
 // desired view (w' <= 0) or lands outside the image; δ' in `delta_prime`. Branch-free: on
 // [0, W) truncation is floor, and lanes that do not paint convert 0.
+// is_known_delta (finite and >= 0) without branches, for the vectorised loops: NaN fails
+// both tests, +inf the second.
+inline bool known_delta(float d) { return (d >= 0) & (d <= FLT_MAX); }
+
 inline std::int32_t point_target(const PointRow& k, int x, float d, int W, int H,
                                  float& delta_prime) {
   const float xf = float(x);
@@ -109,8 +113,8 @@ inline std::int32_t point_target(const PointRow& k, int x, float d, int W, int H
   const float hw = k.rw + xf * k.a0z + d * k.ez;
   const float inv_w = 1.0f / hw;
   const float tu = hx * inv_w + 0.5f, tv = hy * inv_w + 0.5f;
-  const bool paints = (d >= 0) & (d <= FLT_MAX) & (hw > 0) & (tu >= 0) & (tu < float(W)) &
-                      (tv >= 0) & (tv < float(H));
+  const bool paints = known_delta(d) & (hw > 0) & (tu >= 0) & (tu < float(W)) & (tv >= 0) &
+                      (tv < float(H));
   const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
   delta_prime = d * inv_w;
   return paints ? pv * W + pu : -1;

@@ -7,7 +7,6 @@
 // sample's target in the desired image. The second paints the targets in the row's occlusion-compatible column order, which
 // is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -91,8 +90,7 @@ struct SplatBoxes {
 // row's constant A·(0, y, 1) is formed in double and rounded once. Against the double plain
 // kernel a box edge moves only where u ± half is within float rounding (about 1e-4 px at
 // 2000 px) of a pixel centre, and δ' differs in its last bits; test_warp_fast states the
-// tolerance. Every value outside [−2, W + 1] clips alike, so the clamp keeps the int32
-// conversion in range (and sends NaN to an empty box).
+// tolerance.
 STEREOCAST_ROW_LOOP
 void warp_splat_row(const WarpPlan& plan, int y, float max_half,
                     const float* __restrict delta_row, int n, int W, int H,
@@ -103,7 +101,6 @@ void warp_splat_row(const WarpPlan& plan, int y, float max_half,
   const float a0x = float(plan.A(0, 0)), a0y = float(plan.A(1, 0)), a0z = float(plan.A(2, 0));
   const float a1x = float(plan.A(0, 1)), a1y = float(plan.A(1, 1)), a1z = float(plan.A(2, 1));
   const float ex = float(plan.e.x), ey = float(plan.e.y), ez = float(plan.e.z);
-  const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
     const float xf = float(x);
@@ -118,16 +115,10 @@ void warp_splat_row(const WarpPlan& plan, int y, float max_half,
     const float su = std::abs(du_dx) + std::abs(du_dy), sv = std::abs(dv_dx) + std::abs(dv_dy);
     const float hu = 0.5f * (1.0f < su ? su : 1.0f), hv = 0.5f * (1.0f < sv ? sv : 1.0f);
     const float half_u = hu < max_half ? hu : max_half, half_v = hv < max_half ? hv : max_half;
-    const auto clamped = [](float t, float hi) {
-      const float at_least = t >= -2.0f ? t : -2.0f;
-      return at_least <= hi ? at_least : hi;
-    };
-    // Pixel centres in (c − half, c + half], clipped to the image.
-    const std::int32_t u_lo = std::max(0, std::int32_t(std::floor(clamped(u - half_u, u_max))) + 1);
-    const std::int32_t u_hi = std::min(W - 1, std::int32_t(std::floor(clamped(u + half_u, u_max))));
-    const std::int32_t v_lo = std::max(0, std::int32_t(std::floor(clamped(v - half_v, v_max))) + 1);
-    const std::int32_t v_hi = std::min(H - 1, std::int32_t(std::floor(clamped(v + half_v, v_max))));
-    const bool paints = (d >= 0) & (d <= FLT_MAX) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
+    std::int32_t u_lo, u_hi, v_lo, v_hi;
+    covered_span(u, half_u, W, u_lo, u_hi);
+    covered_span(v, half_v, H, v_lo, v_hi);
+    const bool paints = known_delta(d) & (hw > 0) & (u_lo <= u_hi) & (v_lo <= v_hi);
     first[x] = paints ? v_lo * W + u_lo : -1;
     columns[x] = paints ? u_hi - u_lo + 1 : 0;
     rows[x] = paints ? v_hi - v_lo + 1 : 0;

@@ -2,7 +2,6 @@
 // kernels use written so that a row of samples vectorises.
 #pragma once
 
-#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -28,27 +27,25 @@ namespace stereocast::detail::fast {
 #define STEREOCAST_ROW_LOOP
 #endif
 
-// is_known_delta (finite and >= 0) for a δ widened to double: NaN fails both tests, +inf
-// the second.
-inline bool known_delta(double d) { return (d >= 0) & (d <= FLT_MAX); }
-
 // t clamped to [lo, hi]; NaN gives lo. Used before std::floor where every value outside
-// [lo, hi] leads to the same clipped result as lo or hi would.
-inline double clamp_to(double t, double lo, double hi) {
-  const double at_least_lo = t >= lo ? t : lo;
+// [lo, hi] leads to the same clipped result as lo or hi would, and keeps the conversion to
+// int32 in range.
+inline float clamp_to(float t, float lo, float hi) {
+  const float at_least_lo = t >= lo ? t : lo;
   return at_least_lo <= hi ? at_least_lo : hi;
 }
 
 // The pixel centres p with p in (c − half, c + half], clipped to [0, n − 1]: plain's
-// covered_range without branches, as integer-valued doubles. lo > hi when empty (or NaN).
-// Clamping c ± half to [−2, n + 1] first changes no clipped result and maps NaN to −2.
-// plain's first test (the span touches [−0.5, n − 0.5]) needs no evaluation here: where
-// c − half >= n − 0.5, lo = floor(c − half) + 1 >= n > hi, and where c + half < −0.5,
-// hi <= −1 < lo, with c ± half rounded once and used by both forms.
-inline void covered_span(double c, double half, double n, double& lo, double& hi) {
-  const double l = std::floor(clamp_to(c - half, -2.0, n + 1.0)) + 1.0;
-  const double h = std::floor(clamp_to(c + half, -2.0, n + 1.0));
-  lo = l > 0 ? l : 0.0;
+// covered_range without branches; lo > hi when empty (or NaN). Clamping c ± half to
+// [−2, n + 1] first changes no clipped result and maps NaN to −2. plain's first test (the
+// span touches [−0.5, n − 0.5]) needs no evaluation here: where c − half >= n − 0.5,
+// lo = floor(c − half) + 1 >= n > hi, and where c + half < −0.5, hi <= −1 < lo, with c ± half
+// rounded once and used by both forms.
+inline void covered_span(float c, float half, int n, std::int32_t& lo, std::int32_t& hi) {
+  const float top = float(n) + 1.0f;
+  const std::int32_t l = std::int32_t(std::floor(clamp_to(c - half, -2.0f, top))) + 1;
+  const std::int32_t h = std::int32_t(std::floor(clamp_to(c + half, -2.0f, top)));
+  lo = l > 0 ? l : 0;
   hi = h < n - 1 ? h : n - 1;
 }
 
