@@ -61,15 +61,14 @@ struct VertexRow {
   }
 };
 
-// plain's MeshVertex fields for sample (x, y), in single precision (the row's constant
-// A·(0, y, 1) formed in double and rounded once, as PointRow does), with each vertex's
-// pixel-centre bounds — ceil/floor of u and v clamped to [−2, W + 1], which changes no
-// clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample target
-// (point_target, whose arithmetic repeats the above and is merged with it) for the final
-// point pass. Outputs are
-// parameters, not members, so that `__restrict` tells the vectoriser they do not overlap.
+// plain's MeshVertex fields for sample (x, y), in single precision (through RowWarp), with
+// each vertex's pixel-centre bounds — ceil/floor of u and v clamped to [−2, W + 1], which
+// changes no clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample
+// target (point_target, whose arithmetic repeats the above and is merged with it) for the
+// final point pass. Outputs are parameters, not members, so that `__restrict` tells the
+// vectoriser they do not overlap.
 STEREOCAST_ROW_LOOP
-void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n, int W, int H,
+void warp_vertex_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
                      float* __restrict hx_out, float* __restrict hy_out, float* __restrict hw_out,
                      float* __restrict u_out, float* __restrict v_out,
                      float* __restrict delta_prime_out, float* __restrict valid_out,
@@ -78,10 +77,9 @@ void warp_vertex_row(const PointRow& k, const float* __restrict delta_row, int n
                      std::int32_t* __restrict point_targets) {
   const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
-    const float d = delta_row[x], xf = float(x);
-    const float hx = k.rx + xf * k.a0x + d * k.ex;
-    const float hy = k.ry + xf * k.a0y + d * k.ey;
-    const float hw = k.rw + xf * k.a0z + d * k.ez;
+    const float d = delta_row[x];
+    float hx, hy, hw;
+    k.warp(x, d, hx, hy, hw);
     const float inv_w = 1.0f / hw;
     const float u = hx * inv_w, v = hy * inv_w;
     hx_out[x] = hx;
@@ -310,7 +308,7 @@ class VertexRowCache {
     VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
     const int n = ref_.view().width();
     VertexRow& r = slot;
-    warp_vertex_row(PointRow(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
+    warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
                     r.hy.data(), r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
                     r.valid.data(), r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(),
                     r.v_floor.data(), point_targets_ + static_cast<std::size_t>(y) * n);

@@ -82,35 +82,42 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
                   const WarpOptions& options, WarpedImage& out);
 }  // namespace fast
 
-// The point splat of sample (x, y), in single precision: the definition the plain and the
-// fast point kernels share (one inline function, so that they agree bit for bit; the fast
-// kernel's row loop vectorises it, sixteen samples to an AVX-512 register). The row's
-// constant A·(0, y, 1) is formed in double and rounded once; at 2000 px float puts u within
-// about 1e-4 px, far below what changes a point's pixel other than at a pixel boundary.
-struct PointRow {
-  float rx, ry, rw, a0x, a0y, a0z, ex, ey, ez;
-  PointRow(const WarpPlan& plan, int y) {
+// The warp of reference row y in single precision, x̄' = row + x·A₀ + δ·e (with A₁ for a
+// splat's Jacobian): the row's constant A·(0, y, 1) is formed in double and rounded once; at
+// 2000 px float puts u within about 1e-4 px. The single-precision kernels all warp through
+// it, the point kernels (plain and fast) so that they agree bit for bit.
+struct RowWarp {
+  float rx, ry, rw, a0x, a0y, a0z, a1x, a1y, a1z, ex, ey, ez;
+  RowWarp(const WarpPlan& plan, int y) {
     const Vec3 row = plan.A.col(1) * y + plan.A.col(2);
     rx = float(row.x), ry = float(row.y), rw = float(row.z);
     a0x = float(plan.A(0, 0)), a0y = float(plan.A(1, 0)), a0z = float(plan.A(2, 0));
+    a1x = float(plan.A(0, 1)), a1y = float(plan.A(1, 1)), a1z = float(plan.A(2, 1));
     ex = float(plan.e.x), ey = float(plan.e.y), ez = float(plan.e.z);
+  }
+  // x̄' of sample x with reference δ d.
+  void warp(int x, float d, float& hx, float& hy, float& hw) const {
+    const float xf = float(x);
+    hx = rx + xf * a0x + d * ex;
+    hy = ry + xf * a0y + d * ey;
+    hw = rw + xf * a0z + d * ez;
   }
 };
 
-// The desired pixel index y'·W + x' sample x lands in (the pixel containing its warped
-// position, floor(u + 0.5)), or −1 where δ is unknown, the point is not in front of the
-// desired view (w' <= 0) or lands outside the image; δ' in `delta_prime`. Branch-free: on
-// [0, W) truncation is floor, and lanes that do not paint convert 0.
 // is_known_delta (finite and >= 0) without branches, for the vectorised loops: NaN fails
 // both tests, +inf the second.
 inline bool known_delta(float d) { return (d >= 0) & (d <= FLT_MAX); }
 
-inline std::int32_t point_target(const PointRow& k, int x, float d, int W, int H,
+// The point splat of sample x: the definition the plain and the fast point kernels share
+// (one inline function; the fast kernel's row loop vectorises it, sixteen samples to an
+// AVX-512 register). The desired pixel index y'·W + x' it lands in (the pixel containing its
+// warped position, floor(u + 0.5)), or −1 where δ is unknown, the point is not in front of
+// the desired view (w' <= 0) or lands outside the image; δ' in `delta_prime`. Branch-free:
+// on [0, W) truncation is floor, and lanes that do not paint convert 0.
+inline std::int32_t point_target(const RowWarp& k, int x, float d, int W, int H,
                                  float& delta_prime) {
-  const float xf = float(x);
-  const float hx = k.rx + xf * k.a0x + d * k.ex;
-  const float hy = k.ry + xf * k.a0y + d * k.ey;
-  const float hw = k.rw + xf * k.a0z + d * k.ez;
+  float hx, hy, hw;
+  k.warp(x, d, hx, hy, hw);
   const float inv_w = 1.0f / hw;
   const float tu = hx * inv_w + 0.5f, tv = hy * inv_w + 0.5f;
   const bool paints = known_delta(d) & (hw > 0) & (tu >= 0) & (tu < float(W)) & (tv >= 0) &

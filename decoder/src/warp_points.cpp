@@ -86,7 +86,7 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   const int W = out.colour.width(), H = out.colour.height();
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
-      const PointRow k(plan, y);
+      const RowWarp k(plan, y);
       const float* delta_row = ref.delta().row(y);
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns) {

@@ -22,7 +22,7 @@ struct PointTargets {
 
 // point_target for every sample of the row, in memory order.
 STEREOCAST_ROW_LOOP
-void warp_point_row(const PointRow& k, const float* __restrict delta_row, int n, int W, int H,
+void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
                     std::int32_t* __restrict pixel, float* __restrict delta_prime) {
   for (int x = 0; x < n; ++x) {
     float dp;
@@ -86,32 +86,23 @@ struct SplatBoxes {
 };
 
 // plain::paint_splats' box and δ' for every sample of the row, in single precision: twice
-// the lanes of the double arithmetic, and float to int32 conversions of the same width. The
-// row's constant A·(0, y, 1) is formed in double and rounded once. Against the double plain
-// kernel a box edge moves only where u ± half is within float rounding (about 1e-4 px at
-// 2000 px) of a pixel centre, and δ' differs in its last bits; test_warp_fast states the
-// tolerance.
+// the lanes of the double arithmetic, and float to int32 conversions of the same width.
+// Against the double plain kernel a box edge moves only where u ± half is within float
+// rounding (about 1e-4 px at 2000 px) of a pixel centre, and δ' differs in its last bits;
+// test_warp_fast states the tolerance.
 STEREOCAST_ROW_LOOP
-void warp_splat_row(const WarpPlan& plan, int y, float max_half,
-                    const float* __restrict delta_row, int n, int W, int H,
-                    std::int32_t* __restrict first, std::int32_t* __restrict columns,
+void warp_splat_row(const RowWarp& k, float max_half, const float* __restrict delta_row, int n,
+                    int W, int H, std::int32_t* __restrict first, std::int32_t* __restrict columns,
                     std::int32_t* __restrict rows, float* __restrict delta_prime) {
-  const Vec3 row_term = plan.A.col(1) * y + plan.A.col(2);
-  const float rx = float(row_term.x), ry = float(row_term.y), rw = float(row_term.z);
-  const float a0x = float(plan.A(0, 0)), a0y = float(plan.A(1, 0)), a0z = float(plan.A(2, 0));
-  const float a1x = float(plan.A(0, 1)), a1y = float(plan.A(1, 1)), a1z = float(plan.A(2, 1));
-  const float ex = float(plan.e.x), ey = float(plan.e.y), ez = float(plan.e.z);
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
-    const float xf = float(x);
-    const float hx = rx + xf * a0x + d * ex;
-    const float hy = ry + xf * a0y + d * ey;
-    const float hw = rw + xf * a0z + d * ez;
+    float hx, hy, hw;
+    k.warp(x, d, hx, hy, hw);
     const float inv_w = 1.0f / hw;
     const float u = hx * inv_w, v = hy * inv_w;
     // The local Jacobian at constant δ: its image of the unit footprint bounds the box.
-    const float du_dx = (a0x - u * a0z) * inv_w, du_dy = (a1x - u * a1z) * inv_w;
-    const float dv_dx = (a0y - v * a0z) * inv_w, dv_dy = (a1y - v * a1z) * inv_w;
+    const float du_dx = (k.a0x - u * k.a0z) * inv_w, du_dy = (k.a1x - u * k.a1z) * inv_w;
+    const float dv_dx = (k.a0y - v * k.a0z) * inv_w, dv_dy = (k.a1y - v * k.a1z) * inv_w;
     const float su = std::abs(du_dx) + std::abs(du_dy), sv = std::abs(dv_dx) + std::abs(dv_dy);
     const float hu = 0.5f * (1.0f < su ? su : 1.0f), hv = 0.5f * (1.0f < sv ? sv : 1.0f);
     const float half_u = hu < max_half ? hu : max_half, half_v = hv < max_half ? hv : max_half;
@@ -161,7 +152,7 @@ void paint_point_targets(const Reference& ref, const WarpPlan& plan, const Occlu
   const Planes planes(out);
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_point_row(PointRow(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+      warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns)
         paint_point_run(planes, cols, pixel, delta_prime, colour_row);
@@ -207,8 +198,8 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
   const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
   for (const IndexRun& rows : order.rows) {
     for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_splat_row(plan, y, max_half, ref.delta().row(y), n, W, H, first, columns, box_rows,
-                     delta_prime);
+      warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
+                     box_rows, delta_prime);
       const std::uint8_t* colour_row = ref.colour().row(y);
       for (const IndexRun& cols : order.columns)
         paint_splat_run(planes, cols, W, first, columns, box_rows, delta_prime, colour_row);
