@@ -13,6 +13,7 @@ add_library(stereocast_encoder
   src/encoder.cpp
   src/epipolar.cpp
   src/photo_consistency_repair.cpp
+  src/segment_plane_repair.cpp
   src/features.cpp
   src/sgm.cpp
   src/sgm_reference.cpp)
@@ -26,7 +27,7 @@ target_include_directories(stereocast_encoder
 target_include_directories(stereocast_encoder SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(stereocast_encoder PUBLIC stereocast_common
                       PRIVATE stereocast_warnings opencv_core opencv_imgproc opencv_features2d
-                              opencv_flann opencv_calib3d)
+                              opencv_flann opencv_calib3d opencv_ximgproc)
 
 if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp)

@@ -125,6 +125,11 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
     repair.threads = parameters.threads;
     repair_photo_inconsistent(pair, left, right, range, repair);
   }
+  if (parameters.repair_segments && !coarse_first) {
+    SegmentPlaneRepairParameters segments = parameters.segments;
+    segments.threads = parameters.threads;
+    repair_segment_planes(pair, left, right, range, segments);
+  }
   if (statistics) {
     if (coarse_first) ++statistics->levels;
     else statistics->levels = 1;

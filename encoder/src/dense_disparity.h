@@ -3,6 +3,7 @@
 
 #include "disparity_types.h"
 #include "photo_consistency_repair.h"
+#include "segment_plane_repair.h"
 #include "sgm.h"
 
 namespace stereocast::encoder_internal {
@@ -26,6 +27,10 @@ struct DenseParameters {
   // the level matched over the whole range.
   bool repair_mismatching = true;
   PhotoConsistencyRepairParameters repair;
+  // Then the segments whose pixels are largely unreliable take the plane that explains them
+  // best (segment_plane_repair.h), at the same level.
+  bool repair_segments = true;
+  SegmentPlaneRepairParameters segments;
   int threads = 1;
 };
 
@@ -39,8 +44,10 @@ struct DenseStatistics {
 // level whose volume fits), left-right check, inconsistent pixels filled from the
 // background side and then set by an edge-aware weighted median of their trusted
 // neighbours, then every disparity smoothed by a joint bilateral mean on the colour image
-// (DenseParameters::smoothing_*), and the pixels that still disagree in colour with the other
-// view matched again with adaptive support weights. Preconditions: equal sizes, range.min <= range.max.
+// (DenseParameters::smoothing_*), the pixels that still disagree in colour with the other
+// view matched again with adaptive support weights, and the colour segments left largely
+// unreliable given the plane that explains them best. Preconditions: equal sizes,
+// range.min <= range.max.
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
                                   const DenseParameters& parameters,
                                   DenseStatistics* statistics = nullptr);

@@ -8,6 +8,7 @@
 
 #include "disparity_selection.h"
 #include "photo_consistency_repair.h"
+#include "segment_plane_repair.h"
 #include "sgm.h"
 #include "stereocast/encoder.h"
 
@@ -111,6 +112,48 @@ TEST(PhotoConsistencyRepair, AThinBarGivenTheBackgroundsDisparityGetsItsOwn) {
       EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
     }
     for (int x = 60; x < 80; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
+  }
+}
+
+// A uniformly coloured bar in front of a textured background, of which only the top rows
+// were matched (in both views): the rest had the background's disparity. The bar is one
+// colour segment, whose reliable rows give it its plane; the background keeps its own.
+TEST(SegmentPlaneRepair, ASegmentMostlyGivenTheBackgroundsDisparityTakesItsReliablePlane) {
+  const int w = 120, h = 48, bar_left = 50, bar_width = 4, bar_top = 6, bar_bottom = 42, matched_rows = 8;
+  const int d_bar = 24, d_back = 6;
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> level(40, 210);
+  std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
+  for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
+  const auto in_bar = [&](int x, int y) {
+    return y >= bar_top && y < bar_bottom && x >= bar_left && x < bar_left + bar_width;
+  };
+  const auto render = [&](int shift_back, int shift_bar) {
+    Image image(w, h, 3);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
+        for (int c = 0; c < 3; ++c)
+          image.at(x, y, c) = in_bar(x + shift_bar, y) ? std::uint8_t(c == 0 ? 240 : 90) : t[c];
+      }
+    return image;
+  };
+  const Image left = render(0, 0), right = render(d_back, d_bar);
+  PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
+  pair.left.fill(float(d_back));
+  pair.right.fill(float(d_back));
+  for (int y = bar_top; y < bar_top + matched_rows; ++y)
+    for (int x = bar_left; x < bar_left + bar_width; ++x) {
+      pair.left.at(x, y) = float(d_bar);
+      pair.right.at(x - d_bar, y) = float(d_bar);
+    }
+  EXPECT_GT(repair_segment_planes(pair, left, right, DisparityRange{0, 40}, {}), 0);
+  for (int y = bar_top; y < bar_bottom; ++y) {
+    for (int x = bar_left; x < bar_left + bar_width; ++x) {
+      EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
+      EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
+    }
+    for (int x = 70; x < 100; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
   }
 }
 

@@ -1,0 +1,259 @@
+#include "segment_plane_repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/ximgproc/segmentation.hpp>
+
+#include "parallel_rows.h"
+
+namespace stereocast::encoder_internal {
+namespace {
+
+// d = a·(x − x0) + b·(y − y0) + c over the image; `valid` false: no plane.
+struct DisparityPlane {
+  double a = 0, b = 0, c = 0, x0 = 0, y0 = 0;
+  bool valid = false;
+  double at(int x, int y) const { return a * (x - x0) + b * (y - y0) + c; }
+};
+
+struct Sample {
+  int x, y;
+  float d;
+};
+
+// Segment labels (0 … count − 1) of every pixel, row-major.
+struct Segmentation {
+  std::vector<int> label;
+  int count = 0;
+};
+
+Segmentation segment(const Image& image, float scale, const SegmentPlaneRepairParameters& p) {
+  const cv::Mat view(image.height(), image.width(), CV_8UC3, const_cast<std::uint8_t*>(image.data()));
+  const cv::Ptr<cv::ximgproc::segmentation::GraphSegmentation> segmenter =
+      cv::ximgproc::segmentation::createGraphSegmentation(p.segmentation_sigma, scale,
+                                                          p.segmentation_min_size);
+  cv::Mat labels;
+  segmenter->processImage(view, labels);
+  Segmentation result;
+  result.label.assign(labels.ptr<int>(0), labels.ptr<int>(0) + labels.total());
+  for (const int l : result.label) result.count = std::max(result.count, l + 1);
+  return result;
+}
+
+// Each segment's 4-connected neighbours.
+std::vector<std::vector<int>> neighbours(const Segmentation& s, int w, int h) {
+  std::vector<std::vector<int>> result(s.count);
+  const auto link = [&](int a, int b) {
+    if (a == b) return;
+    result[a].push_back(b);
+    result[b].push_back(a);
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int l = s.label[std::size_t(y) * w + x];
+      if (x + 1 < w) link(l, s.label[std::size_t(y) * w + x + 1]);
+      if (y + 1 < h) link(l, s.label[std::size_t(y + 1) * w + x]);
+    }
+  }
+  for (std::vector<int>& n : result) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  return result;
+}
+
+// Least squares over `samples` (centred; a small ridge keeps the slopes of a segment only a
+// pixel or two wide from running away along its narrow direction).
+DisparityPlane least_squares(const std::vector<Sample>& samples) {
+  DisparityPlane plane;
+  if (samples.empty()) return plane;
+  double mx = 0, my = 0, md = 0;
+  for (const Sample& s : samples) mx += s.x, my += s.y, md += s.d;
+  const double n = double(samples.size());
+  mx /= n, my /= n, md /= n;
+  double sxx = 0, sxy = 0, syy = 0, sxd = 0, syd = 0;
+  for (const Sample& s : samples) {
+    const double dx = s.x - mx, dy = s.y - my, dd = s.d - md;
+    sxx += dx * dx, sxy += dx * dy, syy += dy * dy, sxd += dx * dd, syd += dy * dd;
+  }
+  const double ridge = 1.0 + 0.01 * n;
+  sxx += ridge, syy += ridge;
+  const double det = sxx * syy - sxy * sxy;
+  plane.a = (sxd * syy - syd * sxy) / det;
+  plane.b = (syd * sxx - sxd * sxy) / det;
+  plane.c = md, plane.x0 = mx, plane.y0 = my;
+  plane.valid = true;
+  return plane;
+}
+
+long inliers(const DisparityPlane& plane, const std::vector<Sample>& samples, double tolerance) {
+  long count = 0;
+  for (const Sample& s : samples) count += std::abs(plane.at(s.x, s.y) - s.d) <= tolerance;
+  return count;
+}
+
+// A robust plane through a segment's reliable samples: the best of a few random three-point
+// planes and the constant median, by inliers within 1 px, refitted to those inliers.
+DisparityPlane fit_plane(std::vector<Sample> samples, std::uint32_t seed) {
+  DisparityPlane best;
+  if (samples.size() < 3) return best;
+  constexpr double kTolerance = 1.0;
+  std::nth_element(samples.begin(), samples.begin() + samples.size() / 2, samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.d < b.d; });
+  best.c = samples[samples.size() / 2].d;
+  best.valid = true;
+  long best_inliers = inliers(best, samples, kTolerance);
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Sample &p = samples[pick(random)], &q = samples[pick(random)], &r = samples[pick(random)];
+    const double ux = q.x - p.x, uy = q.y - p.y, ud = q.d - p.d;
+    const double vx = r.x - p.x, vy = r.y - p.y, vd = r.d - p.d;
+    const double det = ux * vy - uy * vx;
+    if (std::abs(det) < 1.0) continue;
+    DisparityPlane plane;
+    plane.a = (ud * vy - uy * vd) / det;
+    plane.b = (ux * vd - ud * vx) / det;
+    plane.x0 = p.x, plane.y0 = p.y, plane.c = p.d;
+    plane.valid = true;
+    const long count = inliers(plane, samples, kTolerance);
+    if (count > best_inliers) best = plane, best_inliers = count;
+  }
+  std::vector<Sample> kept;
+  for (const Sample& s : samples)
+    if (std::abs(best.at(s.x, s.y) - s.d) <= kTolerance) kept.push_back(s);
+  return least_squares(kept);
+}
+
+// The view being repaired and the other one; `sign` is −1 for the left view (its match is at
+// x − d), +1 for the right view.
+struct Side {
+  const Image& self;
+  const Image& other;
+  DisparityMap& disparity;
+  const DisparityMap& other_disparity;
+  float sign;
+};
+
+double mean_abs_difference(const std::uint8_t* a, const std::uint8_t* b) {
+  return (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
+}
+
+bool reliable(const Side& side, int x, int y, const SegmentPlaneRepairParameters& p) {
+  const float d = side.disparity.at(x, y);
+  const long xo = std::lround(float(x) + side.sign * d);
+  if (xo < 0 || xo >= side.other.width()) return false;
+  return std::abs(side.other_disparity.at(int(xo), y) - d) <= p.consistency_tolerance &&
+         mean_abs_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <= p.reliable_colour;
+}
+
+// The cost of disparity d at (x, y): colour disagreement with the other view (linearly
+// interpolated), truncated; a fixed occlusion cost where the match falls outside the other
+// image or the other view shows a nearer surface there.
+double pixel_cost(const Side& side, int x, int y, double d, const SegmentPlaneRepairParameters& p) {
+  const double xo = x + side.sign * d;
+  const int w = side.other.width();
+  if (xo < 0 || xo > w - 1) return p.occlusion_cost;
+  const int x0 = std::min(int(xo), w - 2);
+  const double t = xo - x0;
+  if (side.other_disparity.at(int(std::lround(xo)), y) > d + p.consistency_tolerance)
+    return p.occlusion_cost;
+  const std::uint8_t* a = &side.other.at(x0, y);
+  const std::uint8_t* b = a + 3;
+  const std::uint8_t* c = &side.self.at(x, y);
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) sum += std::abs((1 - t) * a[k] + t * b[k] - c[k]);
+  return std::min(sum / 3.0, p.truncation);
+}
+
+// The plane (among `candidates`) that explains `members` best, when it is clearly better than
+// their current disparities; null otherwise.
+const DisparityPlane* best_plane(const Side& side, const std::vector<int>& members,
+                                 const std::vector<const DisparityPlane*>& candidates,
+                                 DisparityRange range, const SegmentPlaneRepairParameters& p) {
+  const int w = side.self.width();
+  double current = 0;
+  for (const int i : members) current += pixel_cost(side, i % w, i / w, side.disparity.data()[i], p);
+  const DisparityPlane* best = nullptr;
+  double best_cost = p.improvement * current;
+  for (const DisparityPlane* plane : candidates) {
+    if (!plane->valid) continue;
+    double cost = 0;
+    for (const int i : members) {
+      const double d = std::clamp(plane->at(i % w, i / w), double(range.min), double(range.max));
+      cost += pixel_cost(side, i % w, i / w, d, p);
+      if (cost >= best_cost) break;
+    }
+    if (cost < best_cost) best = plane, best_cost = cost;
+  }
+  return best;
+}
+
+// One pass over one view's segments; segments are independent (they read the disparities
+// as they were before the pass), so they are spread over threads.
+long repair_side(Side side, const Segmentation& segments, const std::vector<std::vector<int>>& adjacent,
+                 DisparityRange range, const SegmentPlaneRepairParameters& p) {
+  const int w = side.self.width(), h = side.self.height();
+  std::vector<std::vector<int>> pixels(segments.count);
+  for (int i = 0; i < w * h; ++i) pixels[segments.label[i]].push_back(i);
+  std::vector<std::uint8_t> is_reliable(std::size_t(w) * h);
+  parallel_rows(p.threads, h, [&](int y) {
+    for (int x = 0; x < w; ++x) is_reliable[std::size_t(y) * w + x] = reliable(side, x, y, p);
+  });
+  std::vector<DisparityPlane> planes(segments.count);
+  parallel_rows(p.threads, segments.count, [&](int s) {
+    std::vector<Sample> samples;
+    for (const int i : pixels[s])
+      if (is_reliable[i]) samples.push_back({i % w, i / w, side.disparity.data()[i]});
+    planes[s] = fit_plane(std::move(samples), std::uint32_t(s) * 2654435761u + 1);
+  });
+  std::vector<const DisparityPlane*> chosen(segments.count, nullptr);
+  parallel_rows(p.threads, segments.count, [&](int s) {
+    long unreliable = 0;
+    for (const int i : pixels[s]) unreliable += !is_reliable[i];
+    if (double(unreliable) < p.unreliable_share * double(pixels[s].size())) return;
+    std::vector<const DisparityPlane*> candidates{&planes[s]};
+    for (const int n : adjacent[s]) candidates.push_back(&planes[n]);
+    chosen[s] = best_plane(side, pixels[s], candidates, range, p);
+  });
+  long changed = 0;
+  for (int s = 0; s < segments.count; ++s) {
+    if (!chosen[s]) continue;
+    for (const int i : pixels[s]) {
+      if (is_reliable[i]) continue;
+      side.disparity.data()[i] =
+          float(std::clamp(chosen[s]->at(i % w, i / w), double(range.min), double(range.max)));
+      ++changed;
+    }
+  }
+  return changed;
+}
+
+}  // namespace
+
+long repair_segment_planes(PairDisparities& pair, const Image& left, const Image& right,
+                           DisparityRange range, const SegmentPlaneRepairParameters& parameters) {
+  const int w = left.width(), h = left.height();
+  long changed = 0;
+  for (const float scale : parameters.segmentation_scales) {
+    const Segmentation left_segments = segment(left, scale, parameters);
+    const Segmentation right_segments = segment(right, scale, parameters);
+    const std::vector<std::vector<int>> left_adjacent = neighbours(left_segments, w, h);
+    const std::vector<std::vector<int>> right_adjacent = neighbours(right_segments, w, h);
+    for (int pass = 0; pass < parameters.passes; ++pass) {
+      if (pass % 2 == 0)
+        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, left_segments, left_adjacent, range, parameters);
+      else
+        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, right_segments, right_adjacent, range, parameters);
+    }
+  }
+  return changed;
+}
+
+}  // namespace stereocast::encoder_internal

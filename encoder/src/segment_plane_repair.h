@@ -1,0 +1,49 @@
+// Giving the unreliable pixels of a colour segment the disparity plane that explains the
+// segment best.
+//
+// Pixel-wise repair can only re-match a pixel on its own window. A structure a few pixels
+// thin (a lamp's arm, a cable) or the band beside a depth step keeps failing there, because
+// every window is mostly the other surface. A colour segment of the image is, by contrast,
+// usually one surface, and its reliable pixels (left-right consistent and of the same colour
+// as their match) or its neighbours' give the few planes it can lie on. Each segment whose
+// pixels are largely unreliable tries those planes, scored by its own pixels' colour
+// agreement with the other view (a pixel that a plane puts behind the other view's surface
+// counts as occluded, at a fixed cost), and its unreliable pixels take the best plane when it
+// explains the segment clearly better than the disparities it has. This is the plane fitting
+// of segment-based stereo (Tao, Sawhney & Kumar 2001; Bleyer & Gelautz 2005), used here as a
+// repair after the pixel-wise stages rather than as the matcher itself.
+#pragma once
+
+#include <vector>
+
+#include "disparity_types.h"
+
+namespace stereocast::encoder_internal {
+
+struct SegmentPlaneRepairParameters {
+  // Felzenszwalb–Huttenlocher graph segmentation of each view: smoothing sigma, the scales k
+  // (larger: larger segments) repaired at in turn, and minimum segment size in pixels.
+  double segmentation_sigma = 0.5;
+  std::vector<float> segmentation_scales = {300, 4000};
+  int segmentation_min_size = 20;
+  // A pixel is reliable when the other view's disparity at its match is within
+  // consistency_tolerance px of its own and their colours differ by at most
+  // reliable_colour grey levels (mean absolute RGB difference).
+  float consistency_tolerance = 1.0f;
+  double reliable_colour = 20;
+  // Segments with at least this share of unreliable pixels are repaired.
+  double unreliable_share = 0.3;
+  // Per-pixel colour cost truncation and the cost of a pixel a plane puts out of sight.
+  double truncation = 40;
+  double occlusion_cost = 15;
+  // A plane is taken when its cost is below this share of the segment's current cost.
+  double improvement = 0.8;
+  int passes = 2;  // left, right, left, ... repaired in turn, each seeing the other's latest
+  int threads = 1;
+};
+
+// Repairs both views in place; returns how many pixels changed.
+long repair_segment_planes(PairDisparities& pair, const Image& left, const Image& right,
+                           DisparityRange range, const SegmentPlaneRepairParameters& parameters);
+
+}  // namespace stereocast::encoder_internal
