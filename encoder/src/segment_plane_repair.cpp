@@ -207,11 +207,16 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
     for (int x = 0; x < w; ++x) is_reliable[std::size_t(y) * w + x] = reliable(side, x, y, p);
   });
   std::vector<DisparityPlane> planes(segments.count);
+  std::vector<float> median(segments.count);
   parallel_rows(p.threads, segments.count, [&](int s) {
     std::vector<Sample> samples;
     for (const int i : pixels[s])
       if (is_reliable[i]) samples.push_back({i % w, i / w, side.disparity.data()[i]});
     planes[s] = fit_plane(std::move(samples), std::uint32_t(s) * 2654435761u + 1);
+    std::vector<float> current;
+    for (const int i : pixels[s]) current.push_back(side.disparity.data()[i]);
+    std::nth_element(current.begin(), current.begin() + current.size() / 2, current.end());
+    median[s] = current[current.size() / 2];
   });
   std::vector<const DisparityPlane*> chosen(segments.count, nullptr);
   parallel_rows(p.threads, segments.count, [&](int s) {
@@ -220,6 +225,17 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
     if (double(unreliable) < p.unreliable_share * double(pixels[s].size())) return;
     std::vector<const DisparityPlane*> candidates{&planes[s]};
     for (const int n : adjacent[s]) candidates.push_back(&planes[n]);
+    // Occlusion is cheap, so a plane far behind everything around would explain any segment
+    // as hidden in the other view: the plane must not pass, at the segment's centroid, behind
+    // the farthest of the segment's and its neighbours' median disparities.
+    double farthest = median[s];
+    for (const int n : adjacent[s]) farthest = std::min(farthest, double(median[n]));
+    double sx = 0, sy = 0;
+    for (const int i : pixels[s]) sx += i % w, sy += i / w;
+    const int cx = int(sx / double(pixels[s].size())), cy = int(sy / double(pixels[s].size()));
+    std::erase_if(candidates, [&](const DisparityPlane* c) {
+      return c->valid && c->at(cx, cy) < farthest - p.behind_neighbours;
+    });
     chosen[s] = best_plane(side, pixels[s], candidates, range, p);
   });
   long changed = 0;

@@ -36,6 +36,9 @@ struct SegmentPlaneRepairParameters {
   // Per-pixel colour cost truncation and the cost of a pixel a plane puts out of sight.
   double truncation = 40;
   double occlusion_cost = 15;
+  // No plane may put a segment more than this many px behind the farthest median disparity of
+  // it and its neighbours.
+  double behind_neighbours = 1.0;
   // A plane is taken when its cost is below this share of the segment's current cost.
   double improvement = 0.8;
   int passes = 2;  // left, right, left, ... repaired in turn, each seeing the other's latest
