@@ -76,85 +76,76 @@ TEST(Sgm, LeftRightCheckKeepsOnlyMutualDisparities) {
   EXPECT_FLOAT_EQ(pair.left.at(5, 0), 2.0f);
 }
 
+// A bar of one colour (columns [left, left + width), rows [top, bottom)) with disparity
+// d_bar in front of a random texture with d_back, seen by a left and a right view (a point
+// at left column x is at x − d in the right view).
+struct BarScene {
+  int w, h, left, width, top, bottom, d_bar, d_back;
+  std::array<std::uint8_t, 3> bar_colour;
+  unsigned seed;
+  bool in_bar(int x, int y) const { return y >= top && y < bottom && x >= left && x < left + width; }
+  Image render(int shift_back, int shift_bar) const {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> level(50, 205);
+    std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
+    for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
+    Image image(w, h, 3);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
+        for (int c = 0; c < 3; ++c) image.at(x, y, c) = in_bar(x + shift_bar, y) ? bar_colour[c] : t[c];
+      }
+    return image;
+  }
+  Image left_view() const { return render(0, 0); }
+  Image right_view() const { return render(d_back, d_bar); }
+  // Both maps with the background's disparity everywhere.
+  PairDisparities background_everywhere() const {
+    PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
+    pair.left.fill(float(d_back));
+    pair.right.fill(float(d_back));
+    return pair;
+  }
+  // The bar's rows [from, to) have d_bar in both views, and the columns [x0, x1) of those
+  // rows still d_back in the left view.
+  void expect_bar_and_background(const PairDisparities& pair, int from, int to, int x0, int x1) const {
+    for (int y = from; y < to; ++y) {
+      for (int x = left; x < left + width; ++x) {
+        EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
+        EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
+      }
+      for (int x = x0; x < x1; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
+    }
+  }
+};
+
 // An upright bar 3 px thin at disparity 20 before a textured background at disparity 6,
 // both maps given the background's disparity everywhere (what a large census window and SGM
 // produce for such a bar): the bar's pixels get 20 back in both views, and the background
 // away from it keeps 6.
 TEST(PhotoConsistencyRepair, AThinBarGivenTheBackgroundsDisparityGetsItsOwn) {
-  const int w = 96, h = 40, bar_left = 40, bar_width = 3, bar_top = 8, bar_bottom = 32;
-  const int d_bar = 20, d_back = 6;
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> level(60, 200);
-  std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
-  for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
-  const auto in_bar = [&](int x, int y) {
-    return y >= bar_top && y < bar_bottom && x >= bar_left && x < bar_left + bar_width;
-  };
-  // A point at left column x is at x − d in the right view.
-  const auto render = [&](int shift_back, int shift_bar) {
-    Image image(w, h, 3);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
-        for (int c = 0; c < 3; ++c)
-          image.at(x, y, c) = in_bar(x + shift_bar, y) ? std::uint8_t(c == 0 ? 250 : 20) : t[c];
-      }
-    return image;
-  };
-  const Image left = render(0, 0), right = render(d_back, d_bar);
-  PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
-  pair.left.fill(float(d_back));
-  pair.right.fill(float(d_back));
+  const BarScene scene{96, 40, 40, 3, 8, 32, 20, 6, {250, 20, 20}, 5};
+  const Image left = scene.left_view(), right = scene.right_view();
+  PairDisparities pair = scene.background_everywhere();
   EXPECT_GT(repair_photo_inconsistent(pair, left, right, DisparityRange{0, 30}, {}), 0);
-  for (int y = bar_top + 4; y < bar_bottom - 4; ++y) {
-    for (int x = bar_left; x < bar_left + bar_width; ++x) {
-      EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
-      EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
-    }
-    for (int x = 60; x < 80; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
-  }
+  scene.expect_bar_and_background(pair, scene.top + 4, scene.bottom - 4, 60, 80);
 }
 
-// A uniformly coloured bar in front of a textured background, of which only the top rows
-// were matched (in both views): the rest had the background's disparity. The bar is one
-// colour segment, whose reliable rows give it its plane; the background keeps its own.
+// A bar like the one above, of which only the top rows were matched (in both views): the rest
+// had the background's disparity. The bar is one colour segment, whose reliable rows give it
+// its plane; the background keeps its own.
 TEST(SegmentPlaneRepair, ASegmentMostlyGivenTheBackgroundsDisparityTakesItsReliablePlane) {
-  const int w = 120, h = 48, bar_left = 50, bar_width = 4, bar_top = 6, bar_bottom = 42, matched_rows = 8;
-  const int d_bar = 24, d_back = 6;
-  std::mt19937 rng(9);
-  std::uniform_int_distribution<int> level(40, 210);
-  std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
-  for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
-  const auto in_bar = [&](int x, int y) {
-    return y >= bar_top && y < bar_bottom && x >= bar_left && x < bar_left + bar_width;
-  };
-  const auto render = [&](int shift_back, int shift_bar) {
-    Image image(w, h, 3);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
-        for (int c = 0; c < 3; ++c)
-          image.at(x, y, c) = in_bar(x + shift_bar, y) ? std::uint8_t(c == 0 ? 240 : 90) : t[c];
-      }
-    return image;
-  };
-  const Image left = render(0, 0), right = render(d_back, d_bar);
-  PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
-  pair.left.fill(float(d_back));
-  pair.right.fill(float(d_back));
-  for (int y = bar_top; y < bar_top + matched_rows; ++y)
-    for (int x = bar_left; x < bar_left + bar_width; ++x) {
-      pair.left.at(x, y) = float(d_bar);
-      pair.right.at(x - d_bar, y) = float(d_bar);
+  const BarScene scene{120, 48, 50, 4, 6, 42, 24, 6, {240, 90, 90}, 9};
+  const int matched_rows = 8;
+  const Image left = scene.left_view(), right = scene.right_view();
+  PairDisparities pair = scene.background_everywhere();
+  for (int y = scene.top; y < scene.top + matched_rows; ++y)
+    for (int x = scene.left; x < scene.left + scene.width; ++x) {
+      pair.left.at(x, y) = float(scene.d_bar);
+      pair.right.at(x - scene.d_bar, y) = float(scene.d_bar);
     }
   EXPECT_GT(repair_segment_planes(pair, left, right, DisparityRange{0, 40}, {}), 0);
-  for (int y = bar_top; y < bar_bottom; ++y) {
-    for (int x = bar_left; x < bar_left + bar_width; ++x) {
-      EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
-      EXPECT_NEAR(pair.right.at(x - d_bar, y), d_bar, 0.5) << x << "," << y;
-    }
-    for (int x = 70; x < 100; ++x) EXPECT_EQ(pair.left.at(x, y), d_back) << x << "," << y;
-  }
+  scene.expect_bar_and_background(pair, scene.top, scene.bottom, 70, 100);
 }
 
 TEST(BackgroundFill, HolesTakeTheFartherSide) {
