@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -195,6 +196,34 @@ const DisparityPlane* best_plane(const Side& side, const std::vector<int>& membe
   return best;
 }
 
+// The pixels of segment `members` to move onto the plane fitted to all of them, with their
+// new disparities: those more than planar_tolerance off it, when at least planar_share of the
+// segment lies within it and the plane explains the pixels to move, in colour, at least as
+// well as their current disparities. Empty otherwise.
+std::vector<std::pair<int, float>> off_plane_pixels(const Side& side, const std::vector<int>& members,
+                                                    std::uint32_t seed, DisparityRange range,
+                                                    const SegmentPlaneRepairParameters& p) {
+  const int w = side.self.width();
+  std::vector<std::pair<int, float>> moves;
+  if (members.size() < 3) return moves;
+  std::vector<Sample> samples;
+  for (const int i : members) samples.push_back({i % w, i / w, side.disparity.data()[i]});
+  const DisparityPlane plane = fit_plane(samples, seed);
+  if (!plane.valid ||
+      double(inliers(plane, samples, p.planar_tolerance)) < p.planar_share * double(samples.size()))
+    return moves;
+  double on_plane = 0, now = 0;
+  for (const Sample& q : samples) {
+    const double d = std::clamp(plane.at(q.x, q.y), double(range.min), double(range.max));
+    if (std::abs(d - q.d) <= p.planar_tolerance) continue;
+    moves.push_back({q.y * w + q.x, float(d)});
+    on_plane += pixel_cost(side, q.x, q.y, d, p);
+    now += pixel_cost(side, q.x, q.y, q.d, p);
+  }
+  if (on_plane > now) moves.clear();
+  return moves;
+}
+
 // One pass over one view's segments; segments are independent (they read the disparities
 // as they were before the pass), so they are spread over threads.
 long repair_side(Side side, const Segmentation& segments, const std::vector<std::vector<int>>& adjacent,
@@ -238,8 +267,16 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
     });
     chosen[s] = best_plane(side, pixels[s], candidates, range, p);
   });
+  // The other segments: where most of a segment lies on one plane, its pixels off that plane
+  // take it, if on it they agree with the other view at least as well as they do now.
+  std::vector<std::vector<std::pair<int, float>>> onto_plane(segments.count);
+  parallel_rows(p.threads, segments.count, [&](int s) {
+    if (chosen[s]) return;
+    onto_plane[s] = off_plane_pixels(side, pixels[s], std::uint32_t(s) * 2246822519u + 7, range, p);
+  });
   long changed = 0;
   for (int s = 0; s < segments.count; ++s) {
+    for (const auto& [i, d] : onto_plane[s]) side.disparity.data()[i] = d, ++changed;
     if (!chosen[s]) continue;
     for (const int i : pixels[s]) {
       if (is_reliable[i]) continue;

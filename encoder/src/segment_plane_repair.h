@@ -9,9 +9,11 @@
 // pixels are largely unreliable tries those planes, scored by its own pixels' colour
 // agreement with the other view (a pixel that a plane puts behind the other view's surface
 // counts as occluded, at a fixed cost), and its unreliable pixels take the best plane when it
-// explains the segment clearly better than the disparities it has. This is the plane fitting
-// of segment-based stereo (Tao, Sawhney & Kumar 2001; Bleyer & Gelautz 2005), used here as a
-// repair after the pixel-wise stages rather than as the matcher itself.
+// explains the segment clearly better than the disparities it has. In the other segments, the
+// pixels off the plane that most of the segment lies on take it, when on it they agree with
+// the other view at least as well. This is the plane fitting of segment-based stereo (Tao,
+// Sawhney & Kumar 2001; Bleyer & Gelautz 2005), used here as a repair after the pixel-wise
+// stages rather than as the matcher itself.
 #pragma once
 
 #include <vector>
@@ -41,6 +43,11 @@ struct SegmentPlaneRepairParameters {
   double behind_neighbours = 1.0;
   // A plane is taken when its cost is below this share of the segment's current cost.
   double improvement = 0.8;
+  // The segments not repaired so: where at least planar_share of a segment lies within
+  // planar_tolerance px of the plane fitted to all its pixels, the pixels off it take the
+  // plane, if on it they agree with the other view at least as well as they do now.
+  double planar_share = 0.4;
+  double planar_tolerance = 2.0;
   int passes = 2;  // left, right, left, ... repaired in turn, each seeing the other's latest
   int threads = 1;
 };

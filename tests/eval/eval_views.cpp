@@ -7,7 +7,8 @@
 // For each case it reports PSNR and SSIM over the whole image and over the interior (a
 // 16 px border removed), for: stereocast (own encoder); the same stream decoded by a naive
 // decoder (nearest-pixel splats with a Z-buffer from both references, then OpenCV's Telea
-// inpainting); and, for Cones, a stream encoded from the ground-truth disparity.
+// inpainting); and, for Cones, a stream encoded from the ground-truth disparity, decoded by
+// both.
 //   Cones:   im2 + im6 -> im4 (α = 0.5)         cameras f = 450, centres (0,0,0), (1,0,0)
 //   Tsukuba: view1 + view5 -> view2, 3, 4       cameras f = 384, centres (0,0,0), (1,0,0)
 #include <opencv2/core.hpp>
@@ -203,10 +204,10 @@ void print_row(const char* scene, const char* target, const char* method, const 
               q.psnr_interior, q.ssim_interior);
 }
 
-// Evaluates one pair at the held-out views; `label` names the stream in the table.
+// Evaluates one pair at the held-out views, by stereocast and by the naive decoder; `label`
+// names the stream in the table.
 Status evaluate(const char* scene, const char* label, const Pair& pair,
-                const std::vector<std::pair<std::string, double>>& targets, const std::string& dir,
-                bool with_naive) {
+                const std::vector<std::pair<std::string, double>>& targets, const std::string& dir) {
   EncodeDiagnostics diagnostics;
   Result<UnitReferences> refs = broadcast(pair, diagnostics);
   if (!refs.ok()) return refs.status();
@@ -216,7 +217,7 @@ Status evaluate(const char* scene, const char* label, const Pair& pair,
     const View desired = View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
     print_row(scene, file.c_str(), label, measure(stereocast_view(*refs, desired), *truth));
     diagnose(scene, file, *refs, desired, *truth);
-    if (with_naive) print_row(scene, file.c_str(), "naive decoder, same stream", measure(naive_view(*refs, desired), *truth));
+    print_row(scene, file.c_str(), "naive decoder, same stream", measure(naive_view(*refs, desired), *truth));
   }
   return Status::Ok();
 }
@@ -260,13 +261,13 @@ int main(int argc, char** argv) {
               "|---|---|---|---|---|---|---|\n");
   const std::string cones = data + "/middlebury2003/cones", tsukuba = data + "/tsukuba";
   Result<Pair> pair = load_pair(cones, "im2.png", "im6.png");
-  Status s = pair.ok() ? evaluate("Cones", "stereocast", *pair, {{"im4.png", 0.5}}, cones, true) : pair.status();
+  Status s = pair.ok() ? evaluate("Cones", "stereocast", *pair, {{"im4.png", 0.5}}, cones) : pair.status();
   if (s.ok()) s = with_ground_truth(*pair, cones);
-  if (s.ok()) s = evaluate("Cones", "stereocast, ground-truth disparity", *pair, {{"im4.png", 0.5}}, cones, false);
+  if (s.ok()) s = evaluate("Cones", "stereocast, ground-truth disparity", *pair, {{"im4.png", 0.5}}, cones);
   Result<Pair> tsu = load_pair(tsukuba, "view1.png", "view5.png");
   if (s.ok()) s = tsu.ok() ? evaluate("Tsukuba", "stereocast", *tsu,
                                       {{"view2.png", 0.25}, {"view3.png", 0.5}, {"view4.png", 0.75}},
-                                      tsukuba, true)
+                                      tsukuba)
                            : tsu.status();
   if (!s.ok()) {
     std::fprintf(stderr, "stereocast-eval-views: %s\n", s.to_string().c_str());

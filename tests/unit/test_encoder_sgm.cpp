@@ -148,6 +148,25 @@ TEST(SegmentPlaneRepair, ASegmentMostlyGivenTheBackgroundsDisparityTakesItsRelia
   scene.expect_bar_and_background(pair, scene.top, scene.bottom, 70, 100);
 }
 
+// The same bar matched everywhere but in a few rows (too few to make it a segment to repair
+// as unreliable): most of the segment lies on one plane, and the rows off it take it back.
+TEST(SegmentPlaneRepair, ThePixelsOffASegmentsPlaneTakeItWhenItExplainsThemBetter) {
+  const BarScene scene{120, 48, 50, 4, 6, 42, 24, 6, {240, 90, 90}, 9};
+  const int wrong_from = 20, wrong_to = 26;
+  const Image left = scene.left_view(), right = scene.right_view();
+  PairDisparities pair = scene.background_everywhere();
+  for (int y = scene.top; y < scene.bottom; ++y)
+    for (int x = scene.left; x < scene.left + scene.width; ++x) {
+      const bool wrong = y >= wrong_from && y < wrong_to;
+      pair.left.at(x, y) = float(wrong ? scene.d_back : scene.d_bar);
+      pair.right.at(x - scene.d_bar, y) = float(wrong ? scene.d_back : scene.d_bar);
+    }
+  SegmentPlaneRepairParameters off_only;
+  off_only.unreliable_share = 1.01;  // no segment is repaired as unreliable
+  EXPECT_GT(repair_segment_planes(pair, left, right, DisparityRange{0, 40}, off_only), 0);
+  scene.expect_bar_and_background(pair, scene.top, scene.bottom, 70, 100);
+}
+
 TEST(BackgroundFill, HolesTakeTheFartherSide) {
   const float n = kUnknownDelta;
   DeltaMap delta(7, 2, 1, n);
