@@ -293,17 +293,23 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
 long repair_segment_planes(PairDisparities& pair, const Image& left, const Image& right,
                            DisparityRange range, const SegmentPlaneRepairParameters& parameters) {
   const int w = left.width(), h = left.height();
+  // The segmentations depend on the images only: all of them at once, spread over the threads
+  // (they are most of the stage's time). Index 2·scale + view, the left view first.
+  const int scales = int(parameters.segmentation_scales.size());
+  std::vector<Segmentation> segments(2 * std::size_t(scales));
+  std::vector<std::vector<std::vector<int>>> adjacent(segments.size());
+  parallel_rows(parameters.threads, 2 * scales, [&](int i) {
+    segments[i] = segment(i % 2 == 0 ? left : right, parameters.segmentation_scales[i / 2], parameters);
+    adjacent[i] = neighbours(segments[i], w, h);
+  });
   long changed = 0;
-  for (const float scale : parameters.segmentation_scales) {
-    const Segmentation left_segments = segment(left, scale, parameters);
-    const Segmentation right_segments = segment(right, scale, parameters);
-    const std::vector<std::vector<int>> left_adjacent = neighbours(left_segments, w, h);
-    const std::vector<std::vector<int>> right_adjacent = neighbours(right_segments, w, h);
+  for (int scale = 0; scale < scales; ++scale) {
     for (int pass = 0; pass < parameters.passes; ++pass) {
+      const int i = 2 * scale + pass % 2;
       if (pass % 2 == 0)
-        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, left_segments, left_adjacent, range, parameters);
+        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, segments[i], adjacent[i], range, parameters);
       else
-        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, right_segments, right_adjacent, range, parameters);
+        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, segments[i], adjacent[i], range, parameters);
     }
   }
   return changed;
