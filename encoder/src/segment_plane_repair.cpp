@@ -99,8 +99,9 @@ long inliers(const DisparityPlane& plane, const std::vector<Sample>& samples, do
   return count;
 }
 
-// A robust plane through a segment's reliable samples: the best of a few random three-point
-// planes and the constant median, by inliers within 1 px, refitted to those inliers.
+// A robust plane through a segment's samples (its reliable pixels, or all of them): the best
+// of a few random three-point planes and the constant median, by inliers within 1 px,
+// refitted to those inliers.
 DisparityPlane fit_plane(std::vector<Sample> samples, std::uint32_t seed) {
   DisparityPlane best;
   if (samples.size() < 3) return best;
