@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/segmentation.hpp>
 
 #include "parallel_rows.h"
@@ -34,10 +35,24 @@ struct Segmentation {
   int count = 0;
 };
 
-Segmentation segment(const Image& image, float scale, const SegmentPlaneRepairParameters& p) {
-  const cv::Mat view(image.height(), image.width(), CV_8UC3, const_cast<std::uint8_t*>(image.data()));
+Segmentation segment(const Image& image, const SegmentPlaneRepairParameters::Segmentation& how,
+                     const SegmentPlaneRepairParameters& p) {
+  const cv::Mat rgb(image.height(), image.width(), CV_8UC3, const_cast<std::uint8_t*>(image.data()));
+  cv::Mat view = rgb;
+  if (how.chroma_gain > 0) {
+    cv::Mat lab;
+    cv::cvtColor(rgb, lab, cv::COLOR_RGB2Lab);
+    std::vector<cv::Mat> channels;
+    cv::split(lab, channels);
+    // 8-bit a* and b* are offset by 128: scale about it.
+    for (int c = 1; c < 3; ++c)
+      channels[c].convertTo(channels[c], CV_8U, how.chroma_gain, 128.0 * (1.0 - how.chroma_gain));
+    cv::Mat chroma;  // not into `view`: merge would write through it into the caller's image
+    cv::merge(channels, chroma);
+    view = chroma;
+  }
   const cv::Ptr<cv::ximgproc::segmentation::GraphSegmentation> segmenter =
-      cv::ximgproc::segmentation::createGraphSegmentation(p.segmentation_sigma, scale,
+      cv::ximgproc::segmentation::createGraphSegmentation(p.segmentation_sigma, how.scale,
                                                           p.segmentation_min_size);
   cv::Mat labels;
   segmenter->processImage(view, labels);
@@ -295,12 +310,12 @@ long repair_segment_planes(PairDisparities& pair, const Image& left, const Image
                            DisparityRange range, const SegmentPlaneRepairParameters& parameters) {
   const int w = left.width(), h = left.height();
   // The segmentations depend on the images only: all of them at once, spread over the threads
-  // (they are most of the stage's time). Index 2·scale + view, the left view first.
-  const int scales = int(parameters.segmentation_scales.size());
+  // (they are most of the stage's time). Index 2·level + view, the left view first.
+  const int scales = int(parameters.segmentations.size());
   std::vector<Segmentation> segments(2 * std::size_t(scales));
   std::vector<std::vector<std::vector<int>>> adjacent(segments.size());
   parallel_rows(parameters.threads, 2 * scales, [&](int i) {
-    segments[i] = segment(i % 2 == 0 ? left : right, parameters.segmentation_scales[i / 2], parameters);
+    segments[i] = segment(i % 2 == 0 ? left : right, parameters.segmentations[i / 2], parameters);
     adjacent[i] = neighbours(segments[i], w, h);
   });
   long changed = 0;

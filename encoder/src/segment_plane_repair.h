@@ -23,10 +23,17 @@
 namespace stereocast::encoder_internal {
 
 struct SegmentPlaneRepairParameters {
-  // Felzenszwalb–Huttenlocher graph segmentation of each view: smoothing sigma, the scales k
-  // (larger: larger segments) repaired at in turn, and minimum segment size in pixels.
+  // Felzenszwalb–Huttenlocher graph segmentation of each view: smoothing sigma, the
+  // segmentations repaired at in turn, and minimum segment size in pixels.
   double segmentation_sigma = 0.5;
-  std::vector<float> segmentation_scales = {300, 4000};
+  struct Segmentation {
+    float scale;         // k: larger, larger segments
+    double chroma_gain;  // 0: on RGB; else on CIE Lab with a* and b* scaled by this
+  };
+  // Two on RGB, fine then coarse; then one on chroma, fine: a structure a few pixels thin
+  // and of its own hue but of the background's lightness (a lamp's arm before paper) is
+  // merged into the background on RGB, and kept apart where hue counts for more.
+  std::vector<Segmentation> segmentations = {{300, 0}, {4000, 0}, {150, 3}};
   int segmentation_min_size = 20;
   // A pixel is reliable when the other view's disparity at its match is within
   // consistency_tolerance px of its own and their colours differ by at most

@@ -1,6 +1,7 @@
 // The dense stage's kernels against their plain definitions, and the filling rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -146,6 +147,9 @@ TEST(SegmentPlaneRepair, ASegmentMostlyGivenTheBackgroundsDisparityTakesItsRelia
     }
   EXPECT_GT(repair_segment_planes(pair, left, right, DisparityRange{0, 40}, {}), 0);
   scene.expect_bar_and_background(pair, scene.top, scene.bottom, 70, 100);
+  // The segmentation wraps the images without copying them; they are left as they were.
+  EXPECT_TRUE(std::equal(left.data(), left.data() + left.size(), scene.left_view().data()));
+  EXPECT_TRUE(std::equal(right.data(), right.data() + right.size(), scene.right_view().data()));
 }
 
 // The same bar matched everywhere but in a few rows (too few to make it a segment to repair
