@@ -27,8 +27,8 @@ struct DenseParameters {
   // the level matched over the whole range.
   bool repair_mismatching = true;
   PhotoConsistencyRepairParameters repair;
-  // Then the segments whose pixels are largely unreliable take the plane that explains them
-  // best (segment_plane_repair.h), at the same level.
+  // Then, per colour segment, the unreliable pixels or those off the segment's plane take
+  // the plane that explains them best (segment_plane_repair.h), at the same level.
   bool repair_segments = true;
   SegmentPlaneRepairParameters segments;
   int threads = 1;
@@ -45,9 +45,9 @@ struct DenseStatistics {
 // background side and then set by an edge-aware weighted median of their trusted
 // neighbours, then every disparity smoothed by a joint bilateral mean on the colour image
 // (DenseParameters::smoothing_*), the pixels that still disagree in colour with the other
-// view matched again with adaptive support weights, and the colour segments left largely
-// unreliable given the plane that explains them best. Preconditions: equal sizes,
-// range.min <= range.max.
+// view matched again with adaptive support weights, and, per colour segment, the unreliable
+// pixels or those off its plane given the plane that explains them best. Preconditions:
+// equal sizes, range.min <= range.max.
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
                                   const DenseParameters& parameters,
                                   DenseStatistics* statistics = nullptr);

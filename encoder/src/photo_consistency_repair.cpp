@@ -10,10 +10,6 @@
 namespace stereocast::encoder_internal {
 namespace {
 
-double mean_abs_difference(const std::uint8_t* a, const std::uint8_t* b) {
-  return (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
-}
-
 // The view whose disparities are re-matched (`self`) and the other one; `sign` is −1 when
 // `self` is the left view (its match is at x − d), +1 for the right view.
 struct Side {
@@ -30,7 +26,7 @@ bool mismatching(const Side& side, int x, int y, double threshold) {
   if (std::isnan(d)) return false;
   const long xo = std::lround(float(x) + side.sign * d);
   if (xo < 0 || xo >= side.other.width()) return false;
-  return mean_abs_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) > threshold;
+  return mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) > threshold;
 }
 
 // The adaptive-support cost of integer disparity d at (x, y); infinite where the centre's
@@ -49,9 +45,9 @@ double support_cost(const Side& side, int x, int y, int d, const std::vector<flo
       if (qx < 0 || qx >= w || qo < 0 || qo >= w) continue;
       const std::uint8_t* q = &side.self.at(qx, qy);
       const std::uint8_t* r = &side.other.at(qo, qy);
-      const double weight = weight_of[std::lround(mean_abs_difference(q, centre))] *
-                            weight_of[std::lround(mean_abs_difference(r, centre_other))];
-      sum += weight * std::min(mean_abs_difference(q, r), p.truncation);
+      const double weight = weight_of[std::lround(mean_abs_rgb_difference(q, centre))] *
+                            weight_of[std::lround(mean_abs_rgb_difference(r, centre_other))];
+      sum += weight * std::min(mean_abs_rgb_difference(q, r), p.truncation);
       total += weight;
     }
   }

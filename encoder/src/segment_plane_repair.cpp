@@ -158,16 +158,12 @@ struct Side {
   float sign;
 };
 
-double mean_abs_difference(const std::uint8_t* a, const std::uint8_t* b) {
-  return (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
-}
-
 bool reliable(const Side& side, int x, int y, const SegmentPlaneRepairParameters& p) {
   const float d = side.disparity.at(x, y);
   const long xo = std::lround(float(x) + side.sign * d);
   if (xo < 0 || xo >= side.other.width()) return false;
   return std::abs(side.other_disparity.at(int(xo), y) - d) <= p.consistency_tolerance &&
-         mean_abs_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <= p.reliable_colour;
+         mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <= p.reliable_colour;
 }
 
 // The cost of disparity d at (x, y): colour disagreement with the other view (linearly
