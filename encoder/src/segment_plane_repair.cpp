@@ -254,6 +254,7 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
     for (const int i : pixels[s])
       if (is_reliable[i]) samples.push_back({i % w, i / w, side.disparity.data()[i]});
     planes[s] = fit_plane(std::move(samples), std::uint32_t(s) * 2654435761u + 1);
+    if (pixels[s].empty()) return;  // a label the segmentation did not use
     std::vector<float> current;
     for (const int i : pixels[s]) current.push_back(side.disparity.data()[i]);
     std::nth_element(current.begin(), current.begin() + current.size() / 2, current.end());
@@ -263,7 +264,7 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
   parallel_rows(p.threads, segments.count, [&](int s) {
     long unreliable = 0;
     for (const int i : pixels[s]) unreliable += !is_reliable[i];
-    if (double(unreliable) < p.unreliable_share * double(pixels[s].size())) return;
+    if (pixels[s].empty() || double(unreliable) < p.unreliable_share * double(pixels[s].size())) return;
     std::vector<const DisparityPlane*> candidates{&planes[s]};
     for (const int n : adjacent[s]) candidates.push_back(&planes[n]);
     // Occlusion is cheap, so a plane far behind everything around would explain any segment
@@ -305,6 +306,7 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
 long repair_segment_planes(PairDisparities& pair, const Image& left, const Image& right,
                            DisparityRange range, const SegmentPlaneRepairParameters& parameters) {
   const int w = left.width(), h = left.height();
+  if (w < 2 || h < 1) return 0;  // no match can be interpolated between two columns
   // The segmentations depend on the images only: all of them at once, spread over the threads
   // (they are most of the stage's time). Index 2·level + view, the left view first.
   const int scales = int(parameters.segmentations.size());

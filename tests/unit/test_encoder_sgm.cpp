@@ -171,6 +171,20 @@ TEST(SegmentPlaneRepair, ThePixelsOffASegmentsPlaneTakeItWhenItExplainsThemBette
   scene.expect_bar_and_background(pair, scene.top, scene.bottom, 70, 100);
 }
 
+// Degenerate inputs: a single column, a single pixel and a uniform image leave the stage with
+// nothing to repair, and it returns without touching the disparities.
+TEST(SegmentPlaneRepair, TinyAndUniformImagesAreLeftAlone) {
+  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 1}, std::pair{40, 30}}) {
+    Image image(w, h, 3, std::uint8_t(128));
+    PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
+    pair.left.fill(0.0f);  // at infinity: every match is in the other image
+    pair.right.fill(0.0f);
+    EXPECT_EQ(repair_segment_planes(pair, image, image, DisparityRange{0, 8}, {}), 0) << w << "x" << h;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) EXPECT_EQ(pair.left.at(x, y), 0.0f) << w << "x" << h;
+  }
+}
+
 TEST(BackgroundFill, HolesTakeTheFartherSide) {
   const float n = kUnknownDelta;
   DeltaMap delta(7, 2, 1, n);
