@@ -14,7 +14,8 @@ using namespace stereocast;
 int main(int argc, char** argv) {
   if (argc != 4) return std::fprintf(stderr, "usage: %s LEFT RIGHT OUT.png\n", argv[0]), 2;
   Result<Image> left_image = read_image(argv[1]), right_image = read_image(argv[2]);
-  if (!left_image.ok() || !right_image.ok()) return std::fprintf(stderr, "cannot read the pair\n"), 2;
+  if (!left_image.ok() || !right_image.ok())
+    return std::fprintf(stderr, "cannot read the pair\n"), 2;
   const int w = left_image->width(), h = left_image->height();
 
   // Encode (default cameras: f = width, centres 1 unit apart) into a stream.
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   const Reference* references[] = {&refs->references[0], &refs->references[1]};
   WarpedImage eye;
   SynthesisScratch scratch;
-  synthesize_view(references, View::pinhole(w, h, w, {0.5, 0, 0}).value(), WarpOptions{}, eye, scratch);
+  synthesize_view(references, View::pinhole(w, h, w, {0.5, 0, 0}).value(), WarpOptions{}, eye,
+                  scratch);
   std::printf("%zu stream bytes; %.2f%% of the view filled from the background side\n",
               stream.size(), 100 * eye.hole_fraction());
   return write_image(argv[3], eye.colour).ok() ? 0 : 1;

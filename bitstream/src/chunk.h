@@ -26,8 +26,8 @@ inline constexpr ChunkType kCorrespondences{'c', 'o', 'r', 'r'};
 // length (4) + type (4) before the payload, CRC (4) after it.
 inline constexpr std::size_t kChunkOverhead = 12;
 inline constexpr std::size_t kSignatureSize = 8;
-inline constexpr std::array<std::uint8_t, kSignatureSize> kSignature{0x8A, 'S', 'C', 'A',
-                                                                     'S', 'T', 0x0D, 0x0A};
+inline constexpr std::array<std::uint8_t, kSignatureSize> kSignature{0x8A, 'S', 'C',  'A',
+                                                                     'S',  'T', 0x0D, 0x0A};
 inline constexpr std::array<std::uint8_t, 8> kSyncPayload{0x9D, 0x2B, 0x57, 0xC1,
                                                           0x00, 0xFF, 0x6E, 0x38};
 inline constexpr std::size_t kSyncChunkSize = kChunkOverhead + kSyncPayload.size();

@@ -4,7 +4,10 @@
 #include <csetjmp>
 #include <cstdio>
 
+// jpeglib.h uses FILE and size_t without including their headers, so it follows <cstdio>.
+// clang-format off
 #include <jpeglib.h>
+// clang-format on
 
 #include "plane_coding.h"
 

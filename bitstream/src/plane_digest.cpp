@@ -32,9 +32,12 @@ std::string texture_coding_name(TextureCoding coding) {
 
 std::string predictor_name(Predictor predictor) {
   switch (predictor) {
-    case Predictor::kNone: return "none";
-    case Predictor::kLeft: return "left";
-    case Predictor::kMed: return "med";
+    case Predictor::kNone:
+      return "none";
+    case Predictor::kLeft:
+      return "left";
+    case Predictor::kMed:
+      return "med";
   }
   return "?";
 }
@@ -48,9 +51,9 @@ std::string unit_log_lines(const AccessUnit& unit, const UnitInfo& info) {
                   crc32_bytes(texture_plane_bytes(rv.texture)),
                   crc32_bytes(delta_plane_bytes(rv.delta)));
     out += "unit " + std::to_string(unit.index) + " ts " + std::to_string(unit.timestamp) +
-           " view " + std::to_string(v) + " " + rv.name + " " +
-           std::to_string(rv.view.width()) + "x" + std::to_string(rv.view.height()) +
-           " texture " + texture_coding_name(info.views.at(v).texture_coding) + " " + crcs + "\n";
+           " view " + std::to_string(v) + " " + rv.name + " " + std::to_string(rv.view.width()) +
+           "x" + std::to_string(rv.view.height()) + " texture " +
+           texture_coding_name(info.views.at(v).texture_coding) + " " + crcs + "\n";
   }
   return out;
 }

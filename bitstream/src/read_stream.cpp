@@ -25,9 +25,10 @@ Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const Rea
     if (out.errors.empty())
       return Status(ErrorCode::kCorruptStream, "the stream holds no access unit");
     const StreamError& e = out.errors.front();
-    const ErrorCode code = e.id == stream_error::kUnsupportedVersion ? ErrorCode::kUnsupportedVersion
-                           : e.id == stream_error::kLimitExceeded    ? ErrorCode::kLimitExceeded
-                                                                     : ErrorCode::kCorruptStream;
+    const ErrorCode code = e.id == stream_error::kUnsupportedVersion
+                               ? ErrorCode::kUnsupportedVersion
+                           : e.id == stream_error::kLimitExceeded ? ErrorCode::kLimitExceeded
+                                                                  : ErrorCode::kCorruptStream;
     return Status(code, e.id + " at byte " + std::to_string(e.offset) + ": " + e.message);
   }
   return out;

@@ -73,27 +73,27 @@ ChunkInfo info_of(const RawChunk& c) {
 
 bool is_known(const ChunkType& t) {
   using namespace chunk_type;
-  for (const ChunkType& k : {kSync, kStreamHeader, kUnitHeader, kPlacement, kView, kTexture,
-                             kDelta, kCorrespondences})
+  for (const ChunkType& k :
+       {kSync, kStreamHeader, kUnitHeader, kPlacement, kView, kTexture, kDelta, kCorrespondences})
     if (t == k) return true;
   return false;
 }
 
 // Size checks a VIEW must pass before any of its planes is allocated.
-SegmentOutcome check_view_size(const ViewHeader& v, const StreamHeader& h,
-                               const ReadLimits& limits, std::size_t offset) {
+SegmentOutcome check_view_size(const ViewHeader& v, const StreamHeader& h, const ReadLimits& limits,
+                               std::size_t offset) {
   const std::string size = std::to_string(v.width) + "x" + std::to_string(v.height);
   if (v.width > static_cast<std::uint32_t>(h.max_width) ||
       v.height > static_cast<std::uint32_t>(h.max_height))
     return outcome(Kind::kDamaged, stream_error::kExceedsStreamLimits, offset,
                    "view " + std::to_string(v.view_index) + " is " + size +
-                       ", beyond the stream header's maximum " + std::to_string(h.max_width) +
-                       "x" + std::to_string(h.max_height));
+                       ", beyond the stream header's maximum " + std::to_string(h.max_width) + "x" +
+                       std::to_string(h.max_height));
   if (v.width > static_cast<std::uint32_t>(limits.max_width) ||
       v.height > static_cast<std::uint32_t>(limits.max_height))
-    return outcome(Kind::kDamaged, stream_error::kLimitExceeded, offset,
-                   "view " + std::to_string(v.view_index) + " is " + size +
-                       ", beyond the decoder's limit");
+    return outcome(
+        Kind::kDamaged, stream_error::kLimitExceeded, offset,
+        "view " + std::to_string(v.view_index) + " is " + size + ", beyond the decoder's limit");
   return outcome(Kind::kUnit, "", 0, "");
 }
 
@@ -130,7 +130,10 @@ struct BodyParser {
   std::vector<ViewChunks> views;
 
   BodyParser(const UnitHeader& u, const StreamHeader& h, const ReadLimits& l)
-      : unit(u), header(h), limits(l), expect(u.has_placement ? Expect::kPlacement : Expect::kView) {}
+      : unit(u),
+        header(h),
+        limits(l),
+        expect(u.has_placement ? Expect::kPlacement : Expect::kView) {}
 
   SegmentOutcome field_error(const ParseError& e, std::size_t offset) {
     return outcome(Kind::kDamaged, e.id, offset, e.message);
@@ -155,7 +158,8 @@ struct BodyParser {
       placement = p;
       expect = Expect::kView;
     } else if (c.type == kView) {
-      if (!(expect == Expect::kView || (expect == Expect::kAfterDelta && views.size() < unit.view_count)))
+      if (!(expect == Expect::kView ||
+            (expect == Expect::kAfterDelta && views.size() < unit.view_count)))
         return unexpected();
       ViewChunks v;
       if (auto e = read_view_header(c.payload, v.header)) return field_error(*e, c.offset);
@@ -178,7 +182,8 @@ struct BodyParser {
     } else if (c.type == kTexture) {
       if (expect != Expect::kTexture) return unexpected();
       ViewChunks& v = views.back();
-      if (auto e = read_texture_plane(c.payload, v.texture, v.texture_data)) return field_error(*e, c.offset);
+      if (auto e = read_texture_plane(c.payload, v.texture, v.texture_data))
+        return field_error(*e, c.offset);
       if (v.texture.coding == TextureCoding::kLossless)
         if (auto e = check_zstd_frame(v.texture_data, texture_raw_bytes(samples(v.header))))
           return field_error(*e, c.offset);
@@ -188,7 +193,8 @@ struct BodyParser {
     } else if (c.type == kDelta) {
       if (expect != Expect::kDelta) return unexpected();
       ViewChunks& v = views.back();
-      if (auto e = read_delta_plane(c.payload, v.delta, v.delta_data)) return field_error(*e, c.offset);
+      if (auto e = read_delta_plane(c.payload, v.delta, v.delta_data))
+        return field_error(*e, c.offset);
       if (auto e = check_zstd_frame(v.delta_data, delta_raw_bytes(samples(v.header))))
         return field_error(*e, c.offset);
       v.delta_offset = c.offset;
@@ -197,7 +203,8 @@ struct BodyParser {
     } else if (c.type == kCorrespondences) {
       if (expect != Expect::kAfterDelta || views.back().has_correspondences) return unexpected();
       ViewChunks& v = views.back();
-      if (auto e = read_correspondences(c.payload, v.correspondences)) return field_error(*e, c.offset);
+      if (auto e = read_correspondences(c.payload, v.correspondences))
+        return field_error(*e, c.offset);
       for (const auto& k : v.correspondences)
         if (k.other_view >= unit.view_count)
           return outcome(Kind::kDamaged, stream_error::kInvalidField, c.offset,
@@ -307,10 +314,10 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
         return outcome(Kind::kDamaged, e->id, c.offset, e->message);
       break;
     } else if (is_known(c.type) || is_critical(c.type)) {
-      return outcome(Kind::kDamaged,
-                     is_known(c.type) ? stream_error::kUnexpectedChunk
-                                      : stream_error::kUnknownCriticalChunk,
-                     c.offset, "chunk " + type_name(c.type) + " where AUHD is due");
+      return outcome(
+          Kind::kDamaged,
+          is_known(c.type) ? stream_error::kUnexpectedChunk : stream_error::kUnknownCriticalChunk,
+          c.offset, "chunk " + type_name(c.type) + " where AUHD is due");
     }
   }
   const std::size_t unit_offset = decoded.info.chunks.back().offset;
@@ -324,9 +331,9 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
                    std::to_string(uh.view_count) + " views, the stream header allows " +
                        std::to_string(header->max_views));
   if (uh.body_bytes > limits.max_unit_bytes)
-    return outcome(Kind::kDamaged, stream_error::kLimitExceeded, unit_offset,
-                   "access unit of " + std::to_string(uh.body_bytes) +
-                       " bytes exceeds the decoder's limit");
+    return outcome(
+        Kind::kDamaged, stream_error::kLimitExceeded, unit_offset,
+        "access unit of " + std::to_string(uh.body_bytes) + " bytes exceeds the decoder's limit");
   if (bytes.size() - pos < uh.body_bytes)
     return need_more_or_truncated(closed, unit_offset, "an access unit");
   const std::size_t end = pos + static_cast<std::size_t>(uh.body_bytes);
@@ -342,9 +349,9 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
     pos = c.end();
   }
   if (!body.complete())
-    return outcome(Kind::kDamaged, stream_error::kMissingChunk, unit_offset,
-                   "access unit ends before its " + std::to_string(uh.view_count) +
-                       " views are complete");
+    return outcome(
+        Kind::kDamaged, stream_error::kMissingChunk, unit_offset,
+        "access unit ends before its " + std::to_string(uh.view_count) + " views are complete");
   SegmentOutcome o;
   try {
     o = decode_views(body, decoded);

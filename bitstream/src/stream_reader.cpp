@@ -15,14 +15,16 @@ struct StreamReader::Impl {
   StartMode mode;
   enum class State { kSignature, kSegment, kScan, kDead } state;
   std::vector<std::uint8_t> buffer;
-  std::size_t pos = 0;        // into buffer
-  std::uint64_t base = 0;     // stream offset of buffer[0]
+  std::size_t pos = 0;     // into buffer
+  std::uint64_t base = 0;  // stream offset of buffer[0]
   bool closed = false;
   std::optional<StreamHeader> header;
   std::vector<StreamError> errors;
 
   Impl(ReadLimits l, StartMode m)
-      : limits(l), mode(m), state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {}
+      : limits(l),
+        mode(m),
+        state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {}
 
   std::size_t available() const { return buffer.size() - pos; }
   void report(const char* id, std::uint64_t offset, std::string message) {
@@ -95,9 +97,9 @@ bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
   if (!at_sync()) {
     const auto& sync = sync_chunk_bytes();
     const std::size_t n = std::min(available(), sync.size());
-    const bool prefix = std::equal(buffer.begin() + static_cast<std::ptrdiff_t>(pos),
-                                   buffer.begin() + static_cast<std::ptrdiff_t>(pos + n),
-                                   sync.begin());
+    const bool prefix =
+        std::equal(buffer.begin() + static_cast<std::ptrdiff_t>(pos),
+                   buffer.begin() + static_cast<std::ptrdiff_t>(pos + n), sync.begin());
     if (prefix && !closed) return false;  // a SYNC still arriving
     report(prefix ? stream_error::kTruncated : stream_error::kMissingSync, base + pos,
            prefix ? "stream ends inside a SYNC chunk" : "no SYNC chunk where a segment must begin");
@@ -108,7 +110,8 @@ bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
   const std::span<const std::uint8_t> bytes(buffer.data() + pos, available());
   SegmentOutcome o = parse_segment(bytes, closed, header, limits, mode == StartMode::kMidStream);
   switch (o.kind) {
-    case SegmentOutcome::kNeedMore: return false;
+    case SegmentOutcome::kNeedMore:
+      return false;
     case SegmentOutcome::kUnit:
       o.unit->info.offset = base + pos;
       for (ChunkInfo& c : o.unit->info.chunks) c.offset += base + pos;
@@ -133,10 +136,14 @@ bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
 bool StreamReader::Impl::step(std::optional<DecodedUnit>& out) {
   compact();
   switch (state) {
-    case State::kSignature: return step_signature();
-    case State::kScan: return step_scan();
-    case State::kSegment: return step_segment(out);
-    case State::kDead: return false;
+    case State::kSignature:
+      return step_signature();
+    case State::kScan:
+      return step_scan();
+    case State::kSegment:
+      return step_segment(out);
+    case State::kDead:
+      return false;
   }
   return false;
 }

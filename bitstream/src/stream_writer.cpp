@@ -37,8 +37,8 @@ Status check_view(const AccessUnit& unit, std::size_t v) {
     return {ErrorCode::kInvalidArgument, who + ": name not a valid camera name of <= 255 chars"};
   const int w = rv.view.width(), h = rv.view.height();
   if (rv.texture.width() != w || rv.texture.height() != h || rv.texture.channels() != 3)
-    return {ErrorCode::kSizeMismatch, who + ": texture is not " + std::to_string(w) + "x" +
-                                          std::to_string(h) + " RGB"};
+    return {ErrorCode::kSizeMismatch,
+            who + ": texture is not " + std::to_string(w) + "x" + std::to_string(h) + " RGB"};
   if (rv.delta.width() != w || rv.delta.height() != h || rv.delta.channels() != 1)
     return {ErrorCode::kSizeMismatch, who + ": δ map is not the view's size"};
   for (std::size_t i = 0; i < rv.delta.size(); ++i) {
@@ -50,7 +50,8 @@ Status check_view(const AccessUnit& unit, std::size_t v) {
     if (c.other_view >= unit.views.size() ||
         !(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.other_x) &&
           std::isfinite(c.other_y)))
-      return {ErrorCode::kInvalidArgument, who + ": correspondence to a missing view or not finite"};
+      return {ErrorCode::kInvalidArgument,
+              who + ": correspondence to a missing view or not finite"};
   return {};
 }
 
@@ -111,7 +112,8 @@ Status StreamWriter::add(const AccessUnit& unit) {
   STEREOCAST_RETURN_IF_ERROR(impl_->options_status);
   if (unit.views.empty() || unit.views.size() > 65535)
     return {ErrorCode::kInvalidArgument, "an access unit needs 1..65535 views"};
-  for (std::size_t v = 0; v < unit.views.size(); ++v) STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
+  for (std::size_t v = 0; v < unit.views.size(); ++v)
+    STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
   std::vector<std::uint8_t> body;
   if (unit.placement) write_chunk(body, chunk_type::kPlacement, write_placement(*unit.placement));
   for (std::size_t v = 0; v < unit.views.size(); ++v) {

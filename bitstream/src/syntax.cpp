@@ -9,9 +9,8 @@ namespace stereocast::bitstream_internal {
 namespace {
 
 ParseError bad_length(const char* table, std::size_t got, const std::string& expected) {
-  return {stream_error::kBadChunkLength,
-          std::string(table) + " payload is " + std::to_string(got) + " bytes, expected " +
-              expected};
+  return {stream_error::kBadChunkLength, std::string(table) + " payload is " + std::to_string(got) +
+                                             " bytes, expected " + expected};
 }
 ParseError invalid(const std::string& message) { return {stream_error::kInvalidField, message}; }
 
@@ -208,8 +207,8 @@ ParseStatus read_delta_plane(std::span<const std::uint8_t> payload, DeltaPlaneHe
   if (!valid_predictor(predictor)) return invalid("DLTA predictor " + std::to_string(predictor));
   out.predictor = static_cast<Predictor>(predictor);
   // Every code must map to a finite δ >= 0: offset >= 0, step > 0, offset + 65535·step finite.
-  if (!(std::isfinite(out.offset) && out.offset >= 0 && std::isfinite(out.step) &&
-        out.step > 0 && std::isfinite(out.offset + 65535.0 * out.step)))
+  if (!(std::isfinite(out.offset) && out.offset >= 0 && std::isfinite(out.step) && out.step > 0 &&
+        std::isfinite(out.offset + 65535.0 * out.step)))
     return invalid("DLTA quantisation offset/step not finite, offset < 0 or step <= 0");
   return std::nullopt;
 }

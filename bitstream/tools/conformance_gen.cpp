@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "conformance_scene.h"
 #include "stereocast/bitstream.h"
@@ -47,7 +46,8 @@ struct Suite {
     }
   }
 
-  void valid(const std::string& name, const std::string& what, const std::vector<std::uint8_t>& bytes) {
+  void valid(const std::string& name, const std::string& what,
+             const std::vector<std::uint8_t>& bytes) {
     Result<DecodedStream> s = read_stream(bytes);
     if (!s.ok() || !s->errors.empty()) {
       std::cerr << "conformance-gen: " << name << " does not read back cleanly\n";
@@ -61,12 +61,14 @@ struct Suite {
       for (std::size_t v = 0; v < s->units[u].views.size(); ++v) {
         const ReferenceView& rv = s->units[u].views[v];
         const bool exact = s->unit_info[u].views[v].texture_coding == TextureCoding::kLossless;
-        json p = {{"unit", u}, {"view", v},
+        json p = {{"unit", u},
+                  {"view", v},
                   {"texture_md5", md5_hex(texture_plane_bytes(rv.texture))},
                   {"texture_exact", exact},
                   {"delta_md5", md5_hex(delta_plane_bytes(rv.delta))}};
         if (!exact) {
-          const std::string ref = name + ".u" + std::to_string(u) + "v" + std::to_string(v) + ".rgb";
+          const std::string ref =
+              name + ".u" + std::to_string(u) + "v" + std::to_string(v) + ".rgb";
           save(ref, texture_plane_bytes(rv.texture));
           p["texture_reference"] = ref;
         }
@@ -74,11 +76,16 @@ struct Suite {
       }
     }
     save(name + ".log", std::vector<std::uint8_t>(log.begin(), log.end()));
-    manifest.push_back({{"file", name + ".scast"}, {"valid", true}, {"description", what},
-                        {"units", s->units.size()}, {"log", name + ".log"}, {"planes", planes}});
+    manifest.push_back({{"file", name + ".scast"},
+                        {"valid", true},
+                        {"description", what},
+                        {"units", s->units.size()},
+                        {"log", name + ".log"},
+                        {"planes", planes}});
   }
 
-  void invalid(const std::string& name, const std::string& what, const std::vector<std::uint8_t>& bytes) {
+  void invalid(const std::string& name, const std::string& what,
+               const std::vector<std::uint8_t>& bytes) {
     StreamReader r;
     r.push(bytes);
     r.close();
@@ -89,15 +96,19 @@ struct Suite {
       std::exit(2);
     }
     save(name + ".scast", bytes);
-    manifest.push_back({{"file", name + ".scast"}, {"valid", false}, {"description", what},
-                        {"error", r.errors().front().id}, {"offset", r.errors().front().offset},
+    manifest.push_back({{"file", name + ".scast"},
+                        {"valid", false},
+                        {"description", what},
+                        {"error", r.errors().front().id},
+                        {"offset", r.errors().front().offset},
                         {"intact_units", units}});
   }
 };
 
 void make_valid(Suite& s) {
   StreamOptions o;
-  s.valid("v01_one_view", "one 64x48 view, lossless, one access unit", write(units_of(1, 64, 48, 1), o));
+  s.valid("v01_one_view", "one 64x48 view, lossless, one access unit",
+          write(units_of(1, 64, 48, 1), o));
   std::vector<AccessUnit> two = units_of(1, 64, 48, 2);
   two[0].placement = *Placement::create(0.5, Mat3::identity(), Vec3{0, 0, 1.2});
   s.valid("v02_two_views", "two views with sparse correspondences and a placement", write(two, o));
@@ -109,21 +120,23 @@ void make_valid(Suite& s) {
   StreamOptions jpeg = o;
   jpeg.texture = TextureCoding::kJpeg;
   jpeg.jpeg_quality = 90;
-  s.valid("v04_jpeg", "JPEG texture at quality 90, two access units", write(units_of(2, 64, 48, 1), jpeg));
+  s.valid("v04_jpeg", "JPEG texture at quality 90, two access units",
+          write(units_of(2, 64, 48, 1), jpeg));
   StreamOptions none = o;
   none.texture_predictor = none.delta_predictor = Predictor::kNone;
   none.texture_subtract_green = false;
-  s.valid("v05_predictor_none", "no prediction, no colour transform", write(units_of(1, 40, 30, 1), none));
+  s.valid("v05_predictor_none", "no prediction, no colour transform",
+          write(units_of(1, 40, 30, 1), none));
   StreamOptions left = o;
   left.texture_predictor = left.delta_predictor = Predictor::kLeft;
-  s.valid("v06_predictor_left", "left prediction with G, R-G, B-G", write(units_of(1, 40, 30, 1), left));
-  s.valid("v07_odd_size", "37x23 view (δ mask padding), δ step for 1/20 px at baseline 0.1",
-          [&] {
-            StreamOptions q = o;
-            const auto units = units_of(1, 37, 23, 1);
-            q.delta_step = delta_step_for_disparity(units[0].views[0].view, 0.1, 1.0 / 20);
-            return write(units, q);
-          }());
+  s.valid("v06_predictor_left", "left prediction with G, R-G, B-G",
+          write(units_of(1, 40, 30, 1), left));
+  s.valid("v07_odd_size", "37x23 view (δ mask padding), δ step for 1/20 px at baseline 0.1", [&] {
+    StreamOptions q = o;
+    const auto units = units_of(1, 37, 23, 1);
+    q.delta_step = delta_step_for_disparity(units[0].views[0].view, 0.1, 1.0 / 20);
+    return write(units, q);
+  }());
 
   EditableStream anc = EditableStream::split(write(units_of(1, 32, 24, 1), o));
   conformance::EditableChunk extra;

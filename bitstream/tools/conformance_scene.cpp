@@ -19,18 +19,23 @@ std::uint32_t hash(std::uint32_t x) {
 ReferenceView make_view(int width, int height, int view_index, int frame) {
   const double baseline = 0.1 * view_index;
   Result<View> view = View::pinhole(width, height, width, Vec3{baseline, 0, 0});
-  ReferenceView rv{"cam" + std::to_string(view_index), *view, Image(width, height, 3),
-                   DeltaMap(width, height), {}};
+  ReferenceView rv{"cam" + std::to_string(view_index),
+                   *view,
+                   Image(width, height, 3),
+                   DeltaMap(width, height),
+                   {}};
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const bool box = x > width / 3 + frame && x < width / 2 + frame && y > height / 4 &&
-                       y < (3 * height) / 4;
+      const bool box =
+          x > width / 3 + frame && x < width / 2 + frame && y > height / 4 && y < (3 * height) / 4;
       const std::uint32_t noise = hash(std::uint32_t(x) * 7919u + std::uint32_t(y) * 104729u +
                                        std::uint32_t(frame) * 31u + std::uint32_t(view_index));
       const int checker = ((x / 8 + y / 8) & 1) * 40;
       rv.texture.at(x, y, 0) = std::uint8_t((x * 255 / width + checker + (noise & 7)) & 255);
-      rv.texture.at(x, y, 1) = std::uint8_t((y * 255 / height + (box ? 90 : 0) + ((noise >> 3) & 7)) & 255);
-      rv.texture.at(x, y, 2) = std::uint8_t((128 + checker - (box ? 60 : 0) + ((noise >> 6) & 3)) & 255);
+      rv.texture.at(x, y, 1) =
+          std::uint8_t((y * 255 / height + (box ? 90 : 0) + ((noise >> 3) & 7)) & 255);
+      rv.texture.at(x, y, 2) =
+          std::uint8_t((128 + checker - (box ? 60 : 0) + ((noise >> 6) & 3)) & 255);
       // δ = 1/Z: a floor slanting from Z = 8 (top) to Z = 2 (bottom), a box at Z = 1.5.
       float delta = 1.0f / (8.0f - 6.0f * float(y) / float(height));
       if (box) delta = 1.0f / 1.5f;
@@ -40,7 +45,8 @@ ReferenceView make_view(int width, int height, int view_index, int frame) {
   return rv;
 }
 
-AccessUnit make_unit(int width, int height, int views, std::uint64_t index, std::int64_t timestamp) {
+AccessUnit make_unit(int width, int height, int views, std::uint64_t index,
+                     std::int64_t timestamp) {
   AccessUnit unit;
   unit.index = index;
   unit.timestamp = timestamp;

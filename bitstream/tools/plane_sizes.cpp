@@ -72,14 +72,15 @@ int main(int argc, char** argv) {
         std::printf("zstd %2d predictor %-4s %-10s texture %7llu  δ %6llu  (δ/texture %.1f%%)\n",
                     level, predictor_name(p).c_str(), green ? "G,R-G,B-G" : "R,G,B",
                     static_cast<unsigned long long>(s.texture),
-                    static_cast<unsigned long long>(s.delta), 100.0 * double(s.delta) / double(s.texture));
+                    static_cast<unsigned long long>(s.delta),
+                    100.0 * double(s.delta) / double(s.texture));
       }
   for (double fine : {0.0, step / 4}) {
     StreamOptions o;
     o.delta_step = fine;
     const Sizes s = coded_sizes(unit, o);
-    std::printf("δ step %.4g (finest=0 means the range over 65535 codes): δ %llu bytes\n",
-                fine, static_cast<unsigned long long>(s.delta));
+    std::printf("δ step %.4g (finest=0 means the range over 65535 codes): δ %llu bytes\n", fine,
+                static_cast<unsigned long long>(s.delta));
   }
   for (int q : {75, 90, 95}) {
     StreamOptions o;

@@ -1,10 +1,9 @@
 // stereocast-inspect FILE: the structure of a .scast stream (spec/inspect.md).
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "stereocast/bitstream.h"
 #include "stereocast/plane_digest.h"
@@ -53,17 +52,22 @@ json to_json(const std::string& file, const Inspection& in) {
   j["file"] = file;
   if (in.header) {
     const StreamHeader& h = *in.header;
-    j["header"] = {{"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
-                   {"profile", h.profile},
-                   {"time_base", {h.time_base.numerator, h.time_base.denominator}},
-                   {"max_width", h.max_width}, {"max_height", h.max_height},
-                   {"max_views", h.max_views}};
+    j["header"] = {
+        {"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
+        {"profile", h.profile},
+        {"time_base", {h.time_base.numerator, h.time_base.denominator}},
+        {"max_width", h.max_width},
+        {"max_height", h.max_height},
+        {"max_views", h.max_views}};
   }
   j["units"] = json::array();
   for (const DecodedUnit& u : in.units) {
-    json ju = {{"offset", u.info.offset}, {"size", u.info.size}, {"index", u.unit.index},
+    json ju = {{"offset", u.info.offset},
+               {"size", u.info.size},
+               {"index", u.unit.index},
                {"timestamp", u.unit.timestamp},
-               {"has_stream_header", u.info.has_stream_header}, {"chunks", json::array()},
+               {"has_stream_header", u.info.has_stream_header},
+               {"chunks", json::array()},
                {"views", json::array()}};
     if (in.header) ju["seconds"] = in.header->time_base.seconds(u.unit.timestamp);
     for (const ChunkInfo& c : u.info.chunks)
@@ -77,18 +81,25 @@ json to_json(const std::string& file, const Inspection& in) {
     for (std::size_t v = 0; v < u.unit.views.size(); ++v) {
       const ReferenceView& rv = u.unit.views[v];
       const ViewCodingInfo& ci = u.info.views[v];
-      ju["views"].push_back(
-          {{"name", rv.name}, {"width", rv.view.width()}, {"height", rv.view.height()},
-           {"C", vec(rv.view.C())}, {"U", vec(rv.view.U())}, {"V", vec(rv.view.V())},
-           {"O", vec(rv.view.O())},
-           {"texture", {{"coding", texture_coding_name(ci.texture_coding)},
-                        {"predictor", predictor_name(ci.texture_predictor)},
-                        {"subtract_green", ci.texture_subtract_green},
-                        {"bytes", ci.texture_bytes}}},
-           {"delta", {{"predictor", predictor_name(ci.delta_predictor)},
-                      {"bytes", ci.delta_bytes}, {"offset", ci.delta_offset},
-                      {"step", ci.delta_step}, {"unknown_samples", ci.unknown_samples}}},
-           {"correspondences", rv.correspondences.size()}});
+      ju["views"].push_back({{"name", rv.name},
+                             {"width", rv.view.width()},
+                             {"height", rv.view.height()},
+                             {"C", vec(rv.view.C())},
+                             {"U", vec(rv.view.U())},
+                             {"V", vec(rv.view.V())},
+                             {"O", vec(rv.view.O())},
+                             {"texture",
+                              {{"coding", texture_coding_name(ci.texture_coding)},
+                               {"predictor", predictor_name(ci.texture_predictor)},
+                               {"subtract_green", ci.texture_subtract_green},
+                               {"bytes", ci.texture_bytes}}},
+                             {"delta",
+                              {{"predictor", predictor_name(ci.delta_predictor)},
+                               {"bytes", ci.delta_bytes},
+                               {"offset", ci.delta_offset},
+                               {"step", ci.delta_step},
+                               {"unknown_samples", ci.unknown_samples}}},
+                             {"correspondences", rv.correspondences.size()}});
     }
     j["units"].push_back(ju);
   }
@@ -103,10 +114,10 @@ void print_text(const std::string& file, const Inspection& in) {
   std::cout << file << "\n";
   if (in.header)
     std::cout << "  stream header: version " << in.header->version_major << "."
-              << in.header->version_minor << ", profile " << in.header->profile
-              << ", time base " << in.header->time_base.numerator << "/"
-              << in.header->time_base.denominator << " s, limits " << in.header->max_width
-              << "x" << in.header->max_height << ", " << in.header->max_views << " views\n";
+              << in.header->version_minor << ", profile " << in.header->profile << ", time base "
+              << in.header->time_base.numerator << "/" << in.header->time_base.denominator
+              << " s, limits " << in.header->max_width << "x" << in.header->max_height << ", "
+              << in.header->max_views << " views\n";
   for (const DecodedUnit& u : in.units) {
     std::cout << "  unit " << u.unit.index << " at byte " << u.info.offset << " (" << u.info.size
               << " bytes), timestamp " << u.unit.timestamp
@@ -118,17 +129,19 @@ void print_text(const std::string& file, const Inspection& in) {
       const ReferenceView& rv = u.unit.views[v];
       const ViewCodingInfo& ci = u.info.views[v];
       const Vec3 C = rv.view.C(), O = rv.view.O(), U = rv.view.U(), V = rv.view.V();
-      std::printf("    view %zu %s %dx%d C=(%g, %g, %g) U=(%g, %g, %g) V=(%g, %g, %g) O=(%g, %g, %g)\n",
-                  v, rv.name.c_str(), rv.view.width(), rv.view.height(), C.x, C.y, C.z, U.x, U.y,
-                  U.z, V.x, V.y, V.z, O.x, O.y, O.z);
-      std::printf("      texture %s (%s%s) %llu bytes; delta %llu bytes, step %.6g, offset %.6g, "
-                  "%llu unknown; %zu correspondences\n",
-                  texture_coding_name(ci.texture_coding).c_str(),
-                  predictor_name(ci.texture_predictor).c_str(),
-                  ci.texture_subtract_green ? ", G R-G B-G" : "",
-                  static_cast<unsigned long long>(ci.texture_bytes),
-                  static_cast<unsigned long long>(ci.delta_bytes), ci.delta_step, ci.delta_offset,
-                  static_cast<unsigned long long>(ci.unknown_samples), rv.correspondences.size());
+      std::printf(
+          "    view %zu %s %dx%d C=(%g, %g, %g) U=(%g, %g, %g) V=(%g, %g, %g) O=(%g, %g, %g)\n", v,
+          rv.name.c_str(), rv.view.width(), rv.view.height(), C.x, C.y, C.z, U.x, U.y, U.z, V.x,
+          V.y, V.z, O.x, O.y, O.z);
+      std::printf(
+          "      texture %s (%s%s) %llu bytes; delta %llu bytes, step %.6g, offset %.6g, "
+          "%llu unknown; %zu correspondences\n",
+          texture_coding_name(ci.texture_coding).c_str(),
+          predictor_name(ci.texture_predictor).c_str(),
+          ci.texture_subtract_green ? ", G R-G B-G" : "",
+          static_cast<unsigned long long>(ci.texture_bytes),
+          static_cast<unsigned long long>(ci.delta_bytes), ci.delta_step, ci.delta_offset,
+          static_cast<unsigned long long>(ci.unknown_samples), rv.correspondences.size());
       std::fflush(stdout);
     }
   }

@@ -1,9 +1,9 @@
 #include "stream_surgery.h"
 
+#include <zlib.h>
+
 #include <cassert>
 #include <cstring>
-
-#include <zlib.h>
 
 namespace stereocast::conformance {
 namespace {
@@ -43,7 +43,8 @@ void EditableStream::fix_unit_sizes() {
   for (std::size_t i = 0; i < chunks.size(); ++i) {
     if (std::memcmp(chunks[i].type.data(), "AUHD", 4) != 0) continue;
     std::uint64_t body = 0;
-    for (std::size_t j = i + 1; j < chunks.size() && std::memcmp(chunks[j].type.data(), "SYNC", 4); ++j)
+    for (std::size_t j = i + 1; j < chunks.size() && std::memcmp(chunks[j].type.data(), "SYNC", 4);
+         ++j)
       body += 12 + chunks[j].payload.size();
     put_u64(chunks[i].payload, 20, body);
   }

@@ -12,7 +12,7 @@ namespace stereocast::conformance {
 struct EditableChunk {
   std::array<char, 4> type{};
   std::vector<std::uint8_t> payload;
-  bool keep_crc = false;           // serialise `crc` as is instead of the correct CRC
+  bool keep_crc = false;  // serialise `crc` as is instead of the correct CRC
   std::uint32_t crc = 0;
 };
 

@@ -7,9 +7,9 @@ namespace stereocast {
 
 Result<View> View::from_p(const Vec3& C, const Mat3& P, int width, int height) {
   if (width <= 0 || height <= 0)
-    return Status(ErrorCode::kInvalidArgument, "view size must be positive, got " +
-                                                   std::to_string(width) + "x" +
-                                                   std::to_string(height));
+    return Status(
+        ErrorCode::kInvalidArgument,
+        "view size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
   if (!is_finite(C) || !P.is_finite())
     return Status(ErrorCode::kInvalidArgument, "view centre or P contains NaN or infinity");
   const std::optional<Mat3> P_inv = inverse(P);
@@ -23,13 +23,12 @@ Result<View> View::from_p(const Vec3& C, const Mat3& P, int width, int height) {
   return View(C, P, *P_inv, width, height);
 }
 
-Result<View> View::from_uvo(const Vec3& C, const Vec3& U, const Vec3& V, const Vec3& O,
-                            int width, int height) {
+Result<View> View::from_uvo(const Vec3& C, const Vec3& U, const Vec3& V, const Vec3& O, int width,
+                            int height) {
   return from_p(C, Mat3::from_columns(U, V, O), width, height);
 }
 
-Result<View> View::from_krc(const Mat3& K, const Mat3& R, const Vec3& C, int width,
-                            int height) {
+Result<View> View::from_krc(const Mat3& K, const Mat3& R, const Vec3& C, int width, int height) {
   const std::optional<Mat3> K_inv = inverse(K);
   if (!K_inv) return Status(ErrorCode::kSingularCamera, "intrinsics K are singular");
   // R must be a rotation: RᵀR = I and det R = +1, else P = Rᵀ·K⁻¹ does not mean δ = 1/Z.

@@ -19,8 +19,7 @@ std::optional<Mat3> inverse(const Mat3& a) {
   if (!(scale > 0) || !(std::abs(det) > 1e-12 * scale)) return std::nullopt;
   // The rows of the inverse are the cross products of the columns, divided by det.
   const double inv_det = 1.0 / det;
-  return Mat3::from_rows(cross(c1, c2) * inv_det, cross(c2, c0) * inv_det,
-                         cross(c0, c1) * inv_det);
+  return Mat3::from_rows(cross(c1, c2) * inv_det, cross(c2, c0) * inv_det, cross(c0, c1) * inv_det);
 }
 
 double max_abs_difference(const Mat3& a, const Mat3& b) {

@@ -125,9 +125,9 @@ Result<Plane<float>> read_scalar_map(const std::string& path) {
     if (!in.read_image(0, 0, 0, 1, native, raw.data())) return read_error(path, in);
     for (std::size_t i = 0; i < n; ++i) out.data()[i] = raw[i];
   } else {
-    return Status(ErrorCode::kUnsupportedFormat,
-                  "map '" + path + "' has sample type " + std::string(native.c_str()) +
-                      "; use float, 8-bit or 16-bit");
+    return Status(ErrorCode::kUnsupportedFormat, "map '" + path + "' has sample type " +
+                                                     std::string(native.c_str()) +
+                                                     "; use float, 8-bit or 16-bit");
   }
   return out;
 }

@@ -89,8 +89,9 @@ Result<RigCamera> parse_camera(const json& cam, const std::string& where) {
   }
   if (has_distortion(cam))
     return Status(ErrorCode::kUnsupportedFormat,
-                  where + " (\"" + name + "\"): lens distortion is not supported; undistort the "
-                  "images first and give the undistorted camera");
+                  where + " (\"" + name +
+                      "\"): lens distortion is not supported; undistort the "
+                      "images first and give the undistorted camera");
   Result<RigCamera> camera =
       parse_view(cam, name, cam["width"].get<int>(), cam["height"].get<int>());
   if (!camera.ok())

@@ -1,12 +1,12 @@
 #include "stereocast/composite.h"
-#include "composite_plain.h"
-#include "warp_rows_fast.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <vector>
 
+#include "composite_plain.h"
+#include "warp_rows_fast.h"
 
 namespace stereocast {
 namespace {
@@ -20,7 +20,7 @@ inline std::uint8_t round_to_byte(float x) { return std::uint8_t(int(double(x) +
 namespace detail {
 
 void composite_plain(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
-               float next_weight, double same_surface_tolerance) {
+                     float next_weight, double same_surface_tolerance) {
   assert(accumulated.colour.same_size(next.colour) && accumulated.colour.same_size(weight));
   const float nearer = float(1.0 + same_surface_tolerance);
   const int W = accumulated.colour.width();

@@ -56,8 +56,8 @@ void pixel_costs(const BackProjection& a, const BackProjection& b, const DeltaMa
 // The mean of the finite costs in the (2r + 1)² window around each pixel; kNoCost where
 // fewer than half of the window's pixels have one. `column_sum` and `column_count` hold the
 // vertical partial sums (storage reused from call to call).
-void window_means(const Plane<float>& cost, int r, Plane<float>& column_sum, Plane<float>& column_count,
-                  Plane<float>& out) {
+void window_means(const Plane<float>& cost, int r, Plane<float>& column_sum,
+                  Plane<float>& column_count, Plane<float>& out) {
   const int W = cost.width(), H = cost.height();
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -113,14 +113,16 @@ void refine_delta_by_photo_consistency(const Reference& a, const Reference& b, c
     for (int x = 0; x < W; ++x) {
       if (!(step.at(x, y) > 0)) continue;
       const auto total = [&](int k) {
-        return double(mean_cost[std::size_t(k + steps)].at(x, y)) + options.penalty_per_step * std::abs(k);
+        return double(mean_cost[std::size_t(k + steps)].at(x, y)) +
+               options.penalty_per_step * std::abs(k);
       };
       int best = 0;
       for (int k = -steps; k <= steps; ++k)
         if (total(k) < total(best)) best = k;
       if (!std::isfinite(total(best))) continue;
       double offset = 0;
-      if (best > -steps && best < steps) offset = parabola_minimum(total(best - 1), total(best), total(best + 1));
+      if (best > -steps && best < steps)
+        offset = parabola_minimum(total(best - 1), total(best), total(best + 1));
       delta.at(x, y) = std::max(0.0f, float(delta.at(x, y) + (best + offset) * step.at(x, y)));
     }
   }

@@ -13,7 +13,6 @@
 
 namespace stereocast::detail {
 
-
 // Refines `delta` (a desired view's δ', NaN = unknown, left alone) in place from references
 // `a` and `b`: pixels whose back-projection falls outside either reference keep their δ'.
 // `scratch` keeps its storage between calls.

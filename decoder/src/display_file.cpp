@@ -18,7 +18,8 @@ class FieldReader {
   bool has(const char* key) const { return object_.contains(key); }
   Status vec(const char* key, int n, double* out) const {
     const json* v = find(key);
-    if (!v || !v->is_array() || v->size() != std::size_t(n)) return bad(key, std::to_string(n) + " numbers");
+    if (!v || !v->is_array() || v->size() != std::size_t(n))
+      return bad(key, std::to_string(n) + " numbers");
     for (int i = 0; i < n; ++i) {
       if (!(*v)[i].is_number()) return bad(key, std::to_string(n) + " numbers");
       out[i] = (*v)[i].get<double>();
@@ -52,10 +53,11 @@ class FieldReader {
   }
 
  private:
-  const json* find(const char* key) const { return object_.contains(key) ? &object_[key] : nullptr; }
+  const json* find(const char* key) const {
+    return object_.contains(key) ? &object_[key] : nullptr;
+  }
   Status bad(const char* key, const std::string& what) const {
-    return Status(ErrorCode::kParseError,
-                  source_ + ": \"" + prefix_ + key + "\" must be " + what);
+    return Status(ErrorCode::kParseError, source_ + ": \"" + prefix_ + key + "\" must be " + what);
   }
   const json& object_;
   std::string prefix_;

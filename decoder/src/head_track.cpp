@@ -16,9 +16,11 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ',' || std::isspace(static_cast<unsigned char>(line[i])))) ++i;
+    while (i < line.size() && (line[i] == ',' || std::isspace(static_cast<unsigned char>(line[i]))))
+      ++i;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ',' && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    while (i < line.size() && line[i] != ',' && !std::isspace(static_cast<unsigned char>(line[i])))
+      ++i;
     if (i > start) fields.push_back(line.substr(start, i - start));
   }
   return fields;
@@ -57,7 +59,8 @@ const Mat3 kTraceToTracker = Mat3::from_rows({0, -1, 0}, {0, 0, 1}, {-1, 0, 0});
 
 Result<Pose> pose_from_trace_row(const std::array<double, 6>& v, const TrackReadOptions& options) {
   constexpr double kDegree = std::numbers::pi / 180;
-  const Mat3 R_trace = rotation_z(v[3] * kDegree) * rotation_y(-v[4] * kDegree) * rotation_x(v[5] * kDegree);
+  const Mat3 R_trace =
+      rotation_z(v[3] * kDegree) * rotation_y(-v[4] * kDegree) * rotation_x(v[5] * kDegree);
   Pose pose;
   pose.R = kTraceToTracker * R_trace * kTraceToTracker.transposed();
   pose.p = options.trace_origin + kTraceToTracker * Vec3{v[0], v[1], v[2]};
@@ -81,11 +84,13 @@ Result<TrackSample> sample_from_values(TrackFormat format, const std::vector<dou
     }
     case TrackFormat::kQuaternion:
       sample.t = values[0];
-      pose = pose_from_quaternion({values[1], values[2], values[3]}, values[4], values[5], values[6], values[7]);
+      pose = pose_from_quaternion({values[1], values[2], values[3]}, values[4], values[5],
+                                  values[6], values[7]);
       break;
     case TrackFormat::kPoseTrace:
       sample.t = double(row) / options.frame_rate;
-      pose = pose_from_trace_row({values[0], values[1], values[2], values[3], values[4], values[5]}, options);
+      pose = pose_from_trace_row({values[0], values[1], values[2], values[3], values[4], values[5]},
+                                 options);
       break;
   }
   if (!pose.ok()) return pose.status();
@@ -95,9 +100,12 @@ Result<TrackSample> sample_from_values(TrackFormat format, const std::vector<dou
 
 std::size_t columns_of(TrackFormat format) {
   switch (format) {
-    case TrackFormat::kMatrix: return 17;
-    case TrackFormat::kQuaternion: return 8;
-    case TrackFormat::kPoseTrace: return 6;
+    case TrackFormat::kMatrix:
+      return 17;
+    case TrackFormat::kQuaternion:
+      return 8;
+    case TrackFormat::kPoseTrace:
+      return 6;
   }
   return 0;
 }
@@ -120,7 +128,8 @@ Result<HeadTrack> parse_head_track(std::string_view text, const std::string& sou
     const std::vector<std::string_view> fields = split_fields(line);
     if (fields.empty() || fields[0].front() == '#') continue;
     const auto fail = [&](const std::string& what) {
-      return Status(ErrorCode::kParseError, source + ":" + std::to_string(line_number) + ": " + what);
+      return Status(ErrorCode::kParseError,
+                    source + ":" + std::to_string(line_number) + ": " + what);
     };
     if (!format && is_pose_trace_header(fields)) {
       format = TrackFormat::kPoseTrace;
@@ -137,10 +146,13 @@ Result<HeadTrack> parse_head_track(std::string_view text, const std::string& sou
     }
     if (values.empty()) continue;
     if (!format) {
-      if (values.size() == 17) format = TrackFormat::kMatrix;
-      else if (values.size() == 8) format = TrackFormat::kQuaternion;
-      else return fail("expected 17 columns (t + 4x4 matrix) or 8 (t, position, quaternion), got " +
-                       std::to_string(values.size()));
+      if (values.size() == 17)
+        format = TrackFormat::kMatrix;
+      else if (values.size() == 8)
+        format = TrackFormat::kQuaternion;
+      else
+        return fail("expected 17 columns (t + 4x4 matrix) or 8 (t, position, quaternion), got " +
+                    std::to_string(values.size()));
     }
     if (values.size() != columns_of(*format))
       return fail("expected " + std::to_string(columns_of(*format)) + " columns, got " +

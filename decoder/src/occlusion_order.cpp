@@ -53,9 +53,9 @@ std::vector<IndexRun> facet_runs(double e, double w, int n) {
   const bool shared = k >= 0 && k < m;
   std::vector<IndexRun> runs;
   if (w > 0) {
-    add_run(runs, 0, std::max(k, 0), +1);       // cells left of the shared one, toward it
+    add_run(runs, 0, std::max(k, 0), +1);          // cells left of the shared one, toward it
     add_run(runs, m - 1, std::min(k, m - 1), -1);  // cells right of it, toward it
-    if (shared) add_run(runs, k, k + 1, +1);    // the shared cell last
+    if (shared) add_run(runs, k, k + 1, +1);       // the shared cell last
   } else {
     if (shared) add_run(runs, k, k + 1, +1);    // the shared cell first
     add_run(runs, std::min(k, m) - 1, -1, -1);  // then away from it on both sides

@@ -8,8 +8,8 @@
 namespace stereocast {
 
 struct Receiver::State {
-  State(int threads, const SynthesisOptions& o) : pool(std::max(1, threads)), options(o),
-                                             scratch(static_cast<std::size_t>(pool.threads())) {}
+  State(int threads, const SynthesisOptions& o)
+      : pool(std::max(1, threads)), options(o), scratch(static_cast<std::size_t>(pool.threads())) {}
   detail::TaskPool pool;
   SynthesisOptions options;
   std::vector<const Reference*> references;

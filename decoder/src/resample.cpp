@@ -9,8 +9,10 @@ namespace {
 // The four Keys weights for taps at offsets −1, 0, 1, 2 from floor(t), t ∈ [0, 1).
 std::array<float, 4> keys_weights(double t) {
   constexpr double a = -0.5;
-  const auto near = [](double s) { return ((a + 2) * s - (a + 3)) * s * s + 1; };        // |s| ≤ 1
-  const auto far = [](double s) { return ((a * s - 5 * a) * s + 8 * a) * s - 4 * a; };  // 1 < |s| < 2
+  const auto near = [](double s) { return ((a + 2) * s - (a + 3)) * s * s + 1; };  // |s| ≤ 1
+  const auto far = [](double s) {
+    return ((a * s - 5 * a) * s + 8 * a) * s - 4 * a;
+  };  // 1 < |s| < 2
   return {float(far(1 + t)), float(near(t)), float(near(1 - t)), float(far(2 - t))};
 }
 

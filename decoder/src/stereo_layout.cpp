@@ -46,18 +46,22 @@ void copy_into(const Image& src, Image& dst, int x0, int y0) {
 }  // namespace
 
 std::optional<StereoLayout> parse_stereo_layout(std::string_view name) {
-  for (StereoLayout l : {StereoLayout::kSeparate, StereoLayout::kTopBottom, StereoLayout::kSideBySide,
-                         StereoLayout::kAnaglyph})
+  for (StereoLayout l : {StereoLayout::kSeparate, StereoLayout::kTopBottom,
+                         StereoLayout::kSideBySide, StereoLayout::kAnaglyph})
     if (stereo_layout_name(l) == name) return l;
   return std::nullopt;
 }
 
 std::string_view stereo_layout_name(StereoLayout layout) {
   switch (layout) {
-    case StereoLayout::kSeparate: return "separate";
-    case StereoLayout::kTopBottom: return "top-bottom";
-    case StereoLayout::kSideBySide: return "side-by-side";
-    case StereoLayout::kAnaglyph: return "anaglyph";
+    case StereoLayout::kSeparate:
+      return "separate";
+    case StereoLayout::kTopBottom:
+      return "top-bottom";
+    case StereoLayout::kSideBySide:
+      return "side-by-side";
+    case StereoLayout::kAnaglyph:
+      return "anaglyph";
   }
   return "?";
 }
@@ -97,8 +101,10 @@ Image compose_stereo(const Image& left, const Image& right, StereoLayout layout)
       copy_into(right, out, w, 0);
       return out;
     }
-    case StereoLayout::kAnaglyph: return dubois_anaglyph(left, right);
-    case StereoLayout::kSeparate: break;
+    case StereoLayout::kAnaglyph:
+      return dubois_anaglyph(left, right);
+    case StereoLayout::kSeparate:
+      break;
   }
   return {};
 }

@@ -26,7 +26,8 @@ class TaskPool {
   // `thread` in [0, threads()) names the running thread (0: the caller). Not reentrant.
   template <typename Task>
   void run(int count, Task&& task) {
-    run_batch({&task, [](void* t, int index, int thread) { (*static_cast<Task*>(t))(index, thread); },
+    run_batch({&task,
+               [](void* t, int index, int thread) { (*static_cast<Task*>(t))(index, thread); },
                count});
   }
 

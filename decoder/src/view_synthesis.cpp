@@ -53,7 +53,8 @@ void drop_contradicted(const WarpedImage& accumulated, const detail::BackProject
 // The forward part: the nearest reference warped, the others composited by δ', residual holes
 // filled from the background side (their δ' too).
 void composite_forward(const std::vector<const Reference*>& by_distance, const View& desired,
-                       const SynthesisOptions& synthesis, WarpedImage& out, SynthesisScratch& scratch) {
+                       const SynthesisOptions& synthesis, WarpedImage& out,
+                       SynthesisScratch& scratch) {
   const WarpOptions& options = synthesis.warp;
   warp_into(*by_distance.front(), desired, options, out);
   if (!synthesis.blend_references) {
@@ -69,12 +70,14 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
   // Two references need no weight plane: every pixel the first covers weighs the same.
   const bool uniform = by_distance.size() <= 2;
   if (!uniform) {
-    if (!scratch.weight.same_size(out.colour)) scratch.weight = Plane<float>(desired.width(), desired.height());
+    if (!scratch.weight.same_size(out.colour))
+      scratch.weight = Plane<float>(desired.width(), desired.height());
     scratch.weight.fill(nearest_weight);
   }
   for (std::size_t i = 1; i < by_distance.size(); ++i) {
     warp_into(*by_distance[i], desired, options, scratch.warped);
-    if (synthesis.trust_nearest) drop_contradicted(out, nearest, synthesis.visibility_px, scratch.warped);
+    if (synthesis.trust_nearest)
+      drop_contradicted(out, nearest, synthesis.visibility_px, scratch.warped);
     const float weight = float(blend_weight(*by_distance[i], desired));
     if (uniform)
       composite(out, nearest_weight, scratch.warped, weight, kSameSurface);
@@ -92,8 +95,8 @@ struct FetchSource {
 
 // The colour `source` sees at desired pixel (px, py) whose surface has δ' `delta_prime`;
 // false where it does not see that surface (BackProjection::sees).
-bool fetch(const FetchSource& source, int px, int py, float delta_prime, const SynthesisOptions& options,
-           std::array<float, 3>& rgb) {
+bool fetch(const FetchSource& source, int px, int py, float delta_prime,
+           const SynthesisOptions& options, std::array<float, 3>& rgb) {
   double u, v;
   if (!source.projection.locate(px, py, delta_prime, u, v)) return false;
   if (!source.projection.sees(px, py, u, v, options.visibility_px)) return false;
@@ -158,17 +161,19 @@ void synthesize_view(std::span<const Reference* const> references, const View& d
     return;
   }
   std::vector<const Reference*> by_distance(references.begin(), references.end());
-  std::stable_sort(by_distance.begin(), by_distance.end(), [&](const Reference* a, const Reference* b) {
-    return centre_distance(*a, desired) < centre_distance(*b, desired);
-  });
+  std::stable_sort(by_distance.begin(), by_distance.end(),
+                   [&](const Reference* a, const Reference* b) {
+                     return centre_distance(*a, desired) < centre_distance(*b, desired);
+                   });
   composite_forward(by_distance, desired, options, out, scratch);
   if (options.fetch == ColourFetch::kBackwardBicubic && by_distance.size() >= 2)
-    detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired, options.refinement,
-                                              out.delta, scratch);
+    detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired,
+                                              options.refinement, out.delta, scratch);
   if (options.fetch == ColourFetch::kBackwardBicubic) {
     std::vector<FetchSource> sources;
     for (const Reference* r : by_distance)
-      sources.push_back({detail::BackProjection(*r, desired), blend_weight(*r, desired, options.distance_exponent)});
+      sources.push_back({detail::BackProjection(*r, desired),
+                         blend_weight(*r, desired, options.distance_exponent)});
     fetch_backward(sources, desired, options, out);
   }
   if (!options.exposure.empty()) restore_view_exposure(references, desired, options.exposure, out);

@@ -1,6 +1,7 @@
+#include "stereocast/warp.h"
+
 #include <utility>
 
-#include "stereocast/warp.h"
 #include "warp_kernels.h"
 
 namespace stereocast {
@@ -57,8 +58,8 @@ double WarpedImage::hole_fraction() const {
 namespace detail {
 
 const WarpKernels& plain_warp_kernels() {
-  static const WarpKernels kernels{"plain",      plain::paint_points, plain::paint_splats,
-                                   plain::paint_facets, nullptr,         nullptr};
+  static const WarpKernels kernels{
+      "plain", plain::paint_points, plain::paint_splats, plain::paint_facets, nullptr, nullptr};
   return kernels;
 }
 
@@ -90,12 +91,10 @@ void warp_with(const WarpKernels& kernels, const Reference& reference, const Vie
       kernels.points(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), out);
       break;
     case Reconstruction::kSplats:
-      kernels.splats(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), options,
-                     out);
+      kernels.splats(reference, plan, OcclusionOrder::for_pixels(plan.epipole, w, h), options, out);
       break;
     case Reconstruction::kFacets:
-      kernels.facets(reference, plan, OcclusionOrder::for_facets(plan.epipole, w, h), options,
-                     out);
+      kernels.facets(reference, plan, OcclusionOrder::for_facets(plan.epipole, w, h), options, out);
       break;
   }
 }

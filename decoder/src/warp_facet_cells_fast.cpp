@@ -29,7 +29,6 @@ inline Vertex vertex(const VertexArrays& r, int x) {
   return {r.u[x], r.v[x], r.delta_prime[x], r.red[x], r.green[x], r.blue[x]};
 }
 
-
 // plain's edge_function(a, b, p) with the edge in canonical order. Its tie flag is not
 // needed here: a pixel centre exactly on an edge sends its cell to the scalar painter.
 inline float edge_value(const Vertex& a, const Vertex& b, float pu, float pv) {
@@ -106,7 +105,8 @@ inline float max2(float a, float b) { return a < b ? b : a; }
 // The index of pixel centre (cx, cy) (integer-valued) if `inside` and in the image, else
 // kCellPaintsNothing; clamped before the conversion, so that a centre off the image
 // converts in range.
-inline std::int32_t pixel_index(float cx, float cy, bool inside, float W, float H, std::int32_t Wi) {
+inline std::int32_t pixel_index(float cx, float cy, bool inside, float W, float H,
+                                std::int32_t Wi) {
   const bool in_image = (cx >= 0) & (cx <= W - 1) & (cy >= 0) & (cy <= H - 1);
   const std::int32_t px = std::int32_t(max2(0.0f, min2(cx, W - 1)));
   const std::int32_t py = std::int32_t(max2(0.0f, min2(cy, H - 1)));
@@ -120,14 +120,13 @@ inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
   return (d_max - d_min) * (1 + 0x1p-20f) <= relative * d_max;
 }
 
-
 }  // namespace
 
 // Invariant: out.pixel[i] >= 0 only for a cell that plain paints in exactly that one pixel,
 // with exactly out's values; kCellPaintsNothing only for a cell plain paints nowhere.
 STEREOCAST_ROW_LOOP
-void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& bottom_rows,
-                         int cells, const CellLimits& limits, const CellResults& results) {
+void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& bottom_rows, int cells,
+                         const CellLimits& limits, const CellResults& results) {
   // Local copies: the array pointers then live in registers, not behind a reference that a
   // store might alias.
   const VertexArrays top = top_rows, bottom = bottom_rows;
@@ -148,12 +147,12 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
   for (int i = 0; i < cells; ++i) {
     // The pixel-centre box of the four corners (invalid ones do not widen it), before and
     // after clipping to the image.
-    const float u_lo = min2(min2(top.u_ceil[i], top.u_ceil[i + 1]),
-                            min2(bottom.u_ceil[i], bottom.u_ceil[i + 1]));
+    const float u_lo =
+        min2(min2(top.u_ceil[i], top.u_ceil[i + 1]), min2(bottom.u_ceil[i], bottom.u_ceil[i + 1]));
     const float u_hi = max2(max2(top.u_floor[i], top.u_floor[i + 1]),
                             max2(bottom.u_floor[i], bottom.u_floor[i + 1]));
-    const float v_lo = min2(min2(top.v_ceil[i], top.v_ceil[i + 1]),
-                            min2(bottom.v_ceil[i], bottom.v_ceil[i + 1]));
+    const float v_lo =
+        min2(min2(top.v_ceil[i], top.v_ceil[i + 1]), min2(bottom.v_ceil[i], bottom.v_ceil[i + 1]));
     const float v_hi = max2(max2(top.v_floor[i], top.v_floor[i + 1]),
                             max2(bottom.v_floor[i], bottom.v_floor[i + 1]));
     const float x0 = max2(0.0f, u_lo), x1 = min2(W - 1, u_hi);
@@ -163,12 +162,14 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
     const Vertex q01 = vertex(bottom, i), q11 = vertex(bottom, i + 1);
     // One centre, or two side by side (a view that magnifies a little makes many of those).
     const bool one_centre = (u_lo == u_hi) & (v_lo == v_hi);
-    const bool two_centres = ((u_hi == u_lo + 1) & (v_lo == v_hi)) | ((u_lo == u_hi) & (v_hi == v_lo + 1));
-    const bool simple =
-        (top.valid[i] > 0) & (top.valid[i + 1] > 0) & (bottom.valid[i] > 0) &
-        (bottom.valid[i + 1] > 0) & (one_centre | two_centres) & !empty &
-        clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1], limits.relative_delta) &
-        clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i], limits.relative_delta);
+    const bool two_centres =
+        ((u_hi == u_lo + 1) & (v_lo == v_hi)) | ((u_lo == u_hi) & (v_hi == v_lo + 1));
+    const bool simple = (top.valid[i] > 0) & (top.valid[i + 1] > 0) & (bottom.valid[i] > 0) &
+                        (bottom.valid[i + 1] > 0) & (one_centre | two_centres) & !empty &
+                        clearly_one_surface(top.delta[i], top.delta[i + 1], bottom.delta[i + 1],
+                                            limits.relative_delta) &
+                        clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i],
+                                            limits.relative_delta);
     // The quad's halves as plain splits it, (q00, q10, q11) and (q00, q11, q01), lie on
     // either side of the diagonal q00–q11 unless the quad is folded (q10 and q01 on one
     // side); a folded quad goes to the scalar painter.

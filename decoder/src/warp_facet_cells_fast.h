@@ -32,9 +32,9 @@ struct CellResults {
 inline constexpr std::int32_t kCellPaintsNothing = -1, kCellIsComplex = -2;
 
 struct CellLimits {
-  int width, height;      // of the desired image
-  float max_extent;       // WarpOptions::max_facet_extent_px
-  float relative_delta;   // WarpOptions::break_relative_delta
+  int width, height;     // of the desired image
+  float max_extent;      // WarpOptions::max_facet_extent_px
+  float relative_delta;  // WarpOptions::break_relative_delta
 };
 
 // Cells 0 .. cells − 1 between rows `top` and `bottom`.

@@ -12,12 +12,12 @@ namespace stereocast::detail::plain {
 namespace {
 
 struct MeshVertex {
-  double hx, hy, hw;   // x̄' (homogeneous)
-  double u, v;         // desired pixel coordinates
-  float delta;         // reference δ
-  float delta_prime;   // δ / w'
+  double hx, hy, hw;  // x̄' (homogeneous)
+  double u, v;        // desired pixel coordinates
+  float delta;        // reference δ
+  float delta_prime;  // δ / w'
   const std::uint8_t* rgb;
-  bool valid;          // δ known and w' > 0
+  bool valid;  // δ known and w' > 0
 };
 
 // Two warped reference rows: cell row j needs rows j and j + 1, and consecutive cell rows of a
@@ -169,9 +169,9 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   // border (pixel centres on the mesh's outer edge) and those beside broken facets. They
   // only fill what the mesh left empty, in occlusion-compatible order among themselves.
   Mask left_empty = out.holes;
-  paint_points_into_holes(ref, plan, OcclusionOrder::for_pixels(plan.epipole, ref.view().width(),
-                                                                ref.view().height()),
-                          left_empty, out);
+  paint_points_into_holes(
+      ref, plan, OcclusionOrder::for_pixels(plan.epipole, ref.view().width(), ref.view().height()),
+      left_empty, out);
 }
 
 }  // namespace stereocast::detail::plain

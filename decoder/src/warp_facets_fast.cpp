@@ -28,9 +28,9 @@ struct VertexRow;
 
 // A warped sample gathered for the scalar cell painter.
 struct Corner {
-  double u, v;                                   // desired pixel coordinates
-  float delta, delta_prime;                      // reference δ and δ / w'
-  std::int32_t u_ceil, u_floor, v_ceil, v_floor; // see VertexRow
+  double u, v;                                    // desired pixel coordinates
+  float delta, delta_prime;                       // reference δ and δ / w'
+  std::int32_t u_ceil, u_floor, v_ceil, v_floor;  // see VertexRow
   const std::uint8_t* rgb;
   const VertexRow* row;  // where x̄' is kept, for the rare one_surface test that needs it
   int x;
@@ -50,9 +50,9 @@ struct VertexRow {
   std::vector<float> valid;  // 1 when δ is known and w' > 0, else 0
   std::vector<float> red, green, blue;
   VertexArrays arrays() const {
-    return {u.data(),      v.data(),       delta,         delta_prime.data(),
-            valid.data(),  u_ceil.data(),  u_floor.data(), v_ceil.data(),
-            v_floor.data(), red.data(),    green.data(),  blue.data()};
+    return {u.data(),       v.data(),      delta,          delta_prime.data(),
+            valid.data(),   u_ceil.data(), u_floor.data(), v_ceil.data(),
+            v_floor.data(), red.data(),    green.data(),   blue.data()};
   }
   void resize(int n) {
     for (auto* b : {&hx, &hy, &hw, &u, &v, &delta_prime, &u_ceil, &u_floor, &v_ceil, &v_floor,
@@ -72,9 +72,8 @@ void warp_vertex_row(const RowWarp& k, const float* __restrict delta_row, int n,
                      float* __restrict hx_out, float* __restrict hy_out, float* __restrict hw_out,
                      float* __restrict u_out, float* __restrict v_out,
                      float* __restrict delta_prime_out, float* __restrict valid_out,
-                     float* __restrict u_ceil, float* __restrict u_floor,
-                     float* __restrict v_ceil, float* __restrict v_floor,
-                     std::int32_t* __restrict point_targets) {
+                     float* __restrict u_ceil, float* __restrict u_floor, float* __restrict v_ceil,
+                     float* __restrict v_floor, std::int32_t* __restrict point_targets) {
   const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
@@ -173,8 +172,10 @@ void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
   const auto highest = [&](std::int32_t Corner::*bound) {
     return std::max({vtx[0]->*bound, vtx[1]->*bound, vtx[2]->*bound});
   };
-  const int x0 = std::max(0, lowest(&Corner::u_ceil)), x1 = std::min(W - 1, highest(&Corner::u_floor));
-  const int y0 = std::max(0, lowest(&Corner::v_ceil)), y1 = std::min(H - 1, highest(&Corner::v_floor));
+  const int x0 = std::max(0, lowest(&Corner::u_ceil)),
+            x1 = std::min(W - 1, highest(&Corner::u_floor));
+  const int y0 = std::max(0, lowest(&Corner::v_ceil)),
+            y1 = std::min(H - 1, highest(&Corner::v_floor));
   const double inv_area = 1.0 / area;
   // Edge k is opposite vertex k, its value weighs that vertex.
   const CanonicalEdge edge[3] = {{*vtx[1], *vtx[2]}, {*vtx[2], *vtx[0]}, {*vtx[0], *vtx[1]}};
@@ -254,11 +255,11 @@ struct CellRow {
   std::vector<float> red, green, blue, delta_prime;
   std::vector<float> second_red, second_green, second_blue, second_delta_prime;
   CellResults resize(int cells) {
-    return {thread_buffer(pixel, cells),        thread_buffer(red, cells),
-            thread_buffer(green, cells),        thread_buffer(blue, cells),
-            thread_buffer(delta_prime, cells),  thread_buffer(second_pixel, cells),
-            thread_buffer(second_red, cells),   thread_buffer(second_green, cells),
-            thread_buffer(second_blue, cells),  thread_buffer(second_delta_prime, cells)};
+    return {thread_buffer(pixel, cells),       thread_buffer(red, cells),
+            thread_buffer(green, cells),       thread_buffer(blue, cells),
+            thread_buffer(delta_prime, cells), thread_buffer(second_pixel, cells),
+            thread_buffer(second_red, cells),  thread_buffer(second_green, cells),
+            thread_buffer(second_blue, cells), thread_buffer(second_delta_prime, cells)};
   }
 };
 
@@ -282,8 +283,10 @@ void paint_cell_row(const CellResults& results, const OcclusionOrder& order, War
   };
   for (const IndexRun& cols : order.columns)
     for (int i = cols.begin; i != cols.end; i += cols.step) {
-      if (r.pixel[i] >= 0) store(r.pixel[i], r.red[i], r.green[i], r.blue[i], r.delta_prime[i]);
-      else if (r.pixel[i] == kCellIsComplex) paint_complex(i);
+      if (r.pixel[i] >= 0)
+        store(r.pixel[i], r.red[i], r.green[i], r.blue[i], r.delta_prime[i]);
+      else if (r.pixel[i] == kCellIsComplex)
+        paint_complex(i);
       if (r.second_pixel[i] >= 0)
         store(r.second_pixel[i], r.second_red[i], r.second_green[i], r.second_blue[i],
               r.second_delta_prime[i]);
@@ -308,10 +311,10 @@ class VertexRowCache {
     VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
     const int n = ref_.view().width();
     VertexRow& r = slot;
-    warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
-                    r.hy.data(), r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
-                    r.valid.data(), r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(),
-                    r.v_floor.data(), point_targets_ + static_cast<std::size_t>(y) * n);
+    warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(), r.hy.data(),
+                    r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data(),
+                    r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(), r.v_floor.data(),
+                    point_targets_ + static_cast<std::size_t>(y) * n);
     slot.y = y;
     slot.rgb = ref_.colour().row(y);
     slot.delta = ref_.delta().row(y);
@@ -392,9 +395,8 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
       const VertexRow& bottom = cache.row(j + 1, j);
       settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
       // Invariant: cells are painted in the facet order, each exactly as plain paints it.
-      paint_cell_row(results, order, out, [&](int i) {
-        paint_complex_cell(top, bottom, i, plan, options, W, H, out);
-      });
+      paint_cell_row(results, order, out,
+                     [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
     }
   }
   paint_points_into_holes(ref, plan, point_targets, out);

@@ -36,11 +36,10 @@ struct WarpKernels {
   // warp_into_holes() kernels, painting only where `out` is a hole; null where the set has
   // none, and warp_into_holes() warps the whole view and copies it into the holes (its
   // definition).
-  void (*points_into_holes)(const Reference& ref, const WarpPlan& plan,
-                            const OcclusionOrder& order, WarpedImage& out);
-  void (*splats_into_holes)(const Reference& ref, const WarpPlan& plan,
-                            const OcclusionOrder& order, const WarpOptions& options,
+  void (*points_into_holes)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                             WarpedImage& out);
+  void (*splats_into_holes)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                            const WarpOptions& options, WarpedImage& out);
 };
 
 const WarpKernels& plain_warp_kernels();
@@ -120,8 +119,8 @@ inline std::int32_t point_target(const RowWarp& k, int x, float d, int W, int H,
   k.warp(x, d, hx, hy, hw);
   const float inv_w = 1.0f / hw;
   const float tu = hx * inv_w + 0.5f, tv = hy * inv_w + 0.5f;
-  const bool paints = known_delta(d) & (hw > 0) & (tu >= 0) & (tu < float(W)) & (tv >= 0) &
-                      (tv < float(H));
+  const bool paints =
+      known_delta(d) & (hw > 0) & (tu >= 0) & (tu < float(W)) & (tv >= 0) & (tv < float(H));
   const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
   delta_prime = d * inv_w;
   return paints ? pv * W + pu : -1;
@@ -152,7 +151,8 @@ inline void paint_interpolated(WarpedImage& out, int px, int py, const Corners& 
     delta_prime += l * vtx[i]->delta_prime;
   }
   std::uint8_t rgb8[3];
-  for (int c = 0; c < 3; ++c) rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
+  for (int c = 0; c < 3; ++c)
+    rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
   paint_pixel(out, px, py, rgb8, static_cast<float>(delta_prime));
 }
 

@@ -9,9 +9,9 @@ namespace {
 
 // The warped position of one reference sample in the desired image.
 struct WarpedSample {
-  double u, v;       // desired pixel coordinates
-  double inv_w;      // 1 / w'
-  float delta_prime; // δ / w'
+  double u, v;        // desired pixel coordinates
+  double inv_w;       // 1 / w'
+  float delta_prime;  // δ / w'
 };
 
 // Warps sample (x, row) with the row's A·(0, y, 1) precomputed. False when δ is unknown or the
@@ -93,7 +93,8 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
         for (int x = cols.begin; x != cols.end; x += cols.step) {
           float delta_prime;
           const std::int32_t target = point_target(k, x, delta_row[x], W, H, delta_prime);
-          if (target >= 0) paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
+          if (target >= 0)
+            paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
         }
       }
     }
@@ -102,8 +103,8 @@ void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
 
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
                              const OcclusionOrder& order, const Mask& allowed, WarpedImage& out) {
-  paint_point_samples(ref, plan, order, [&](int px, int py) { return allowed.at(px, py) != 0; },
-                      out);
+  paint_point_samples(
+      ref, plan, order, [&](int px, int py) { return allowed.at(px, py) != 0; }, out);
 }
 
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
@@ -116,8 +117,10 @@ void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
     // sample's unit footprint, so neighbouring splats meet without cracks.
     const double du_dx = (a0.x - s.u * a0.z) * s.inv_w, du_dy = (a1.x - s.u * a1.z) * s.inv_w;
     const double dv_dx = (a0.y - s.v * a0.z) * s.inv_w, dv_dy = (a1.y - s.v * a1.z) * s.inv_w;
-    const double half_u = std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
-    const double half_v = std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
+    const double half_u =
+        std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
+    const double half_v =
+        std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
     int x0, x1, y0, y1;
     if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1)) return;
     for (int py = y0; py <= y1; ++py)

@@ -4,8 +4,9 @@
 //
 // Each reference row is done in two passes. The first warps the whole row in memory order
 // with no branches, so the compiler vectorises it, one reciprocal per sample, giving each
-// sample's target in the desired image. The second paints the targets in the row's occlusion-compatible column order, which
-// is all the painter's algorithm needs (the rows are visited in order by the caller's loop).
+// sample's target in the desired image. The second paints the targets in the row's
+// occlusion-compatible column order, which is all the painter's algorithm needs (the rows are
+// visited in order by the caller's loop).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -163,9 +164,10 @@ void paint_point_targets(const Reference& ref, const WarpPlan& plan, const Occlu
 // One run of a row's splat boxes, in its order (inlined: out of line, as paint_point_run,
 // it measured slower).
 template <typename Planes>
-inline void paint_splat_run(const Planes& planes, const IndexRun& cols, int W, const std::int32_t* first,
-                     const std::int32_t* columns, const std::int32_t* box_rows,
-                     const float* delta_prime, const std::uint8_t* colour_row) {
+inline void paint_splat_run(const Planes& planes, const IndexRun& cols, int W,
+                            const std::int32_t* first, const std::int32_t* columns,
+                            const std::int32_t* box_rows, const float* delta_prime,
+                            const std::uint8_t* colour_row) {
   const Planes p = planes;
   const int begin = cols.begin, end = cols.end, step = cols.step;
   for (int x = begin; x != end; x += step) {
@@ -234,7 +236,7 @@ void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
 
 void finish_hole_painting(WarpedImage& out) {
   std::uint8_t* const holes = out.holes.data();
-  const std::size_t count = out.holes.size();  // a local: the byte stores could alias it
+  const std::size_t count = out.holes.size();             // a local: the byte stores could alias it
   for (std::size_t i = 0; i < count; ++i) holes[i] &= 1;  // 2 (painted) -> 0
 }
 

@@ -99,7 +99,8 @@ Status write_outputs(const RenderSettings& s, const std::string& stem, const War
   if (!s.delta_dir.empty())
     STEREOCAST_RETURN_IF_ERROR(write_delta(in_dir(s.delta_dir, stem + ".exr"), image.delta));
   if (!s.holes_dir.empty())
-    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(s.holes_dir, stem + ".png"), hole_picture(image.holes)));
+    STEREOCAST_RETURN_IF_ERROR(
+        write_image(in_dir(s.holes_dir, stem + ".png"), hole_picture(image.holes)));
   return Status::Ok();
 }
 
@@ -113,7 +114,8 @@ void report_progress(long done, long total, bool verbose) {
 }  // namespace
 
 RenderSummary render_cameras(const std::vector<UnitReferences>& units,
-                             const std::vector<RigCamera>& cameras, const RenderSettings& settings) {
+                             const std::vector<RigCamera>& cameras,
+                             const RenderSettings& settings) {
   SummaryCollector summary;
   std::vector<WorkerScratch> scratch(std::max(1, settings.threads));
   const long count = long(units.size() * cameras.size());
@@ -123,16 +125,18 @@ RenderSummary render_cameras(const std::vector<UnitReferences>& units,
     WorkerScratch& w = scratch[worker];
     const double seconds = synthesize(unit, camera.view, settings.synthesis, w);
     summary.add_image(seconds, w.image.hole_fraction());
-    const std::string stem = units.size() == 1 ? camera.name : camera.name + "_" + six_digits(unit.index);
+    const std::string stem =
+        units.size() == 1 ? camera.name : camera.name + "_" + six_digits(unit.index);
     const Status written = write_outputs(settings, stem, w.image);
     if (!written.ok()) summary.add_failure(written);
   });
   return summary.take();
 }
 
-RenderSummary render_track(const std::vector<UnitReferences>& units, const std::vector<double>& unit_seconds,
-                           const Display& display, const Placement& placement,
-                           const HeadTrack& track, const RenderSettings& settings) {
+RenderSummary render_track(const std::vector<UnitReferences>& units,
+                           const std::vector<double>& unit_seconds, const Display& display,
+                           const Placement& placement, const HeadTrack& track,
+                           const RenderSettings& settings) {
   SummaryCollector summary;
   std::vector<WorkerScratch> scratch(std::max(1, settings.threads));
   std::vector<Image> left_eye(scratch.size());
@@ -142,7 +146,8 @@ RenderSummary render_track(const std::vector<UnitReferences>& units, const std::
     const TrackSample& sample = track.samples[std::size_t(job)];
     // The latest unit not after the sample (unit times are non-decreasing in the stream).
     const auto later = std::upper_bound(unit_seconds.begin(), unit_seconds.end(), sample.t);
-    const std::size_t u = later == unit_seconds.begin() ? 0 : std::size_t(later - unit_seconds.begin()) - 1;
+    const std::size_t u =
+        later == unit_seconds.begin() ? 0 : std::size_t(later - unit_seconds.begin()) - 1;
     const Pose pose = settings.predict_s > 0
                           ? predict_pose({track.samples.data(), std::size_t(job) + 1},
                                          sample.t + settings.predict_s)
@@ -154,12 +159,13 @@ RenderSummary render_track(const std::vector<UnitReferences>& units, const std::
       const Result<View> eye_view = display.eye_view(eye);
       if (!eye_view.ok()) {
         summary.add_failure(Status(eye_view.status().code(),
-                                   "track sample " + std::to_string(job) + " (t = " +
-                                       std::to_string(sample.t) + " s), " + side + " eye: " +
-                                       eye_view.status().message() + "; frame skipped"));
+                                   "track sample " + std::to_string(job) +
+                                       " (t = " + std::to_string(sample.t) + " s), " + side +
+                                       " eye: " + eye_view.status().message() + "; frame skipped"));
         return;
       }
-      const double seconds = synthesize(units[u], placement.view_to_scene(*eye_view), settings.synthesis, w);
+      const double seconds =
+          synthesize(units[u], placement.view_to_scene(*eye_view), settings.synthesis, w);
       summary.add_image(seconds, w.image.hole_fraction());
       const bool separate = settings.layout == StereoLayout::kSeparate;
       Status written = write_outputs(settings, frame + "_" + side, w.image, separate);

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "stereocast/composite.h"
 #include "stereocast/display_file.h"
 #include "stereocast/head_track.h"
 #include "stereocast/rig_file.h"
-#include "stereocast/composite.h"
 #include "stereocast/stereo_layout.h"
 #include "stereocast/unit_references.h"
 
@@ -15,8 +15,8 @@ namespace stereocast::dec {
 
 struct RenderSettings {
   std::string output_dir;
-  std::string delta_dir;  // empty: no δ' files
-  std::string holes_dir;  // empty: no hole masks
+  std::string delta_dir;       // empty: no δ' files
+  std::string holes_dir;       // empty: no hole masks
   SynthesisOptions synthesis;  // its `exposure` is taken from each unit
   StereoLayout layout = StereoLayout::kSeparate;
   int threads = 1;
@@ -27,11 +27,11 @@ struct RenderSettings {
 };
 
 struct RenderSummary {
-  long images = 0;          // eye or camera images synthesised
-  long skipped = 0;         // samples or cameras that could not be rendered (reported)
-  double seconds = 0;       // synthesis only (not decoding or file writing)
-  double hole_fraction = 0; // mean over images, before hole filling
-  Status first_error;       // the first rendering or output error, if any
+  long images = 0;           // eye or camera images synthesised
+  long skipped = 0;          // samples or cameras that could not be rendered (reported)
+  double seconds = 0;        // synthesis only (not decoding or file writing)
+  double hole_fraction = 0;  // mean over images, before hole filling
+  Status first_error;        // the first rendering or output error, if any
 };
 
 // Renders every camera for every unit: DIR/<name>.png for one unit, else
@@ -41,8 +41,9 @@ RenderSummary render_cameras(const std::vector<UnitReferences>& units,
 
 // One stereo frame per track sample, from the latest unit whose time is not after the
 // sample's (the first unit for samples before it), seen through `placement`.
-RenderSummary render_track(const std::vector<UnitReferences>& units, const std::vector<double>& unit_seconds,
-                           const Display& display, const Placement& placement,
-                           const HeadTrack& track, const RenderSettings& settings);
+RenderSummary render_track(const std::vector<UnitReferences>& units,
+                           const std::vector<double>& unit_seconds, const Display& display,
+                           const Placement& placement, const HeadTrack& track,
+                           const RenderSettings& settings);
 
 }  // namespace stereocast::dec

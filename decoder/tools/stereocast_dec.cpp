@@ -23,7 +23,14 @@
 namespace stereocast::dec {
 namespace {
 
-enum ExitCode { kSuccess = 0, kUsage = 1, kUnreadable = 2, kDamaged = 3, kBadPose = 4, kOutput = 5 };
+enum ExitCode {
+  kSuccess = 0,
+  kUsage = 1,
+  kUnreadable = 2,
+  kDamaged = 3,
+  kBadPose = 4,
+  kOutput = 5
+};
 
 struct Options {
   std::string input, output_dir, cameras, display, track, delta_dir, holes_dir;
@@ -50,7 +57,8 @@ Result<DecodedInput> decode_input(const Options& o) {
   Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
   if (!bytes.ok()) return bytes.status();
   Result<DecodedStream> stream = read_stream(*bytes);
-  if (!stream.ok()) return Status(stream.status().code(), o.input + ": " + stream.status().message());
+  if (!stream.ok())
+    return Status(stream.status().code(), o.input + ": " + stream.status().message());
   DecodedInput in;
   for (const StreamError& e : stream->errors)
     std::cerr << "stereocast-dec: " << o.input << ": " << e.id << " at byte " << e.offset << ": "
@@ -76,7 +84,8 @@ Status make_directory(const std::string& dir) {
   if (dir.empty()) return Status::Ok();
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) return Status(ErrorCode::kIoError, "cannot create directory '" + dir + "': " + error.message());
+  if (error)
+    return Status(ErrorCode::kIoError, "cannot create directory '" + dir + "': " + error.message());
   return Status::Ok();
 }
 
@@ -92,7 +101,8 @@ Result<RenderSettings> settings_from(const Options& o) {
   s.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
                                     : o.reconstruction == "splats" ? Reconstruction::kSplats
                                                                    : Reconstruction::kFacets;
-  s.synthesis.fetch = o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
+  s.synthesis.fetch =
+      o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
   if (o.real_time) s.synthesis = real_time_synthesis();
   for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
     STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
@@ -121,7 +131,8 @@ int report(const RenderSummary& summary, bool damaged, const std::string& what) 
 
 int run(const Options& o) {
   if (o.cameras.empty() == o.display.empty())
-    return fail(kUsage, Status(ErrorCode::kInvalidArgument, "give either --cameras or --display with --track"));
+    return fail(kUsage, Status(ErrorCode::kInvalidArgument,
+                               "give either --cameras or --display with --track"));
   if (!o.display.empty() && o.track.empty())
     return fail(kUsage, Status(ErrorCode::kInvalidArgument, "--display needs --track"));
   Result<DecodedInput> in = decode_input(o);
@@ -142,8 +153,9 @@ int run(const Options& o) {
   if (!track.ok()) return fail(kUnreadable, track.status());
   Result<Placement> placement = choose_placement(*display, *in);
   if (!placement.ok()) return fail(kUnreadable, placement.status());
-  return report(render_track(in->units, in->unit_seconds, display->display, *placement, *track, *settings),
-                in->damaged, "eye images");
+  return report(
+      render_track(in->units, in->unit_seconds, display->display, *placement, *track, *settings),
+      in->damaged, "eye images");
 }
 
 }  // namespace
@@ -158,26 +170,32 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output_dir, "Output directory (created if needed)")->required();
   app.add_option("--cameras", o.cameras, "Camera file (rig schema): render each camera");
   app.add_option("--display", o.display, "Display file (JSON): render tracked eyes");
-  app.add_option("--track", o.track, "Head track: t + 4x4, t + position + quaternion, or MPEG pose trace");
+  app.add_option("--track", o.track,
+                 "Head track: t + 4x4, t + position + quaternion, or MPEG pose trace");
   app.add_option("--layout", o.layout, "Stereo output layout")
       ->check(CLI::IsMember({"separate", "top-bottom", "side-by-side", "anaglyph"}))
       ->capture_default_str();
-  CLI::Option* reconstruction = app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
-      ->check(CLI::IsMember({"facets", "splats", "points"}))
-      ->capture_default_str();
-  CLI::Option* colour = app.add_option("--colour", o.colour,
-                 "bicubic: read colour back from the references (best quality); forward: the "
-                 "forward warp's own colours (about twice as fast)")
-      ->check(CLI::IsMember({"bicubic", "forward"}))
-      ->capture_default_str();
+  CLI::Option* reconstruction =
+      app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
+          ->check(CLI::IsMember({"facets", "splats", "points"}))
+          ->capture_default_str();
+  CLI::Option* colour =
+      app.add_option("--colour", o.colour,
+                     "bicubic: read colour back from the references (best quality); forward: the "
+                     "forward warp's own colours (about twice as fast)")
+          ->check(CLI::IsMember({"bicubic", "forward"}))
+          ->capture_default_str();
   app.add_flag("--real-time", o.real_time,
                "The real-time configuration: splats, forward colours, the other references only "
                "filling what the nearest cannot see (with point samples)")
       ->excludes(reconstruction)
       ->excludes(colour);
-  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--predict-ms", o.predict_ms,
-                 "Predict each head pose this far ahead (the tracker-to-display latency), constant velocity")
+                 "Predict each head pose this far ahead (the tracker-to-display latency), constant "
+                 "velocity")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   app.add_option("--delta", o.delta_dir, "Also write each output's δ' (float EXR) here");

@@ -57,23 +57,37 @@ Result<Viewer> load(const Options& o) {
   Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
   if (!bytes.ok()) return bytes.status();
   Result<DecodedStream> stream = read_stream(*bytes);
-  if (!stream.ok()) return Status(stream.status().code(), o.input + ": " + stream.status().message());
+  if (!stream.ok())
+    return Status(stream.status().code(), o.input + ": " + stream.status().message());
   for (const StreamError& e : stream->errors)
-    std::cerr << "stereocast-view: " << o.input << ": " << e.id << " at byte " << e.offset << " (skipped)\n";
+    std::cerr << "stereocast-view: " << o.input << ": " << e.id << " at byte " << e.offset
+              << " (skipped)\n";
   Result<UnitReferences> refs = prepare_references(std::move(stream->units.front()));
   if (!refs.ok()) return refs.status();
   Result<DisplaySetup> setup = o.display.empty()
-                                   ? Result<DisplaySetup>(DisplaySetup{centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
+                                   ? Result<DisplaySetup>(DisplaySetup{
+                                         centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
                                    : read_display_file(o.display);
   if (!setup.ok()) return setup.status();
-  Viewer v{*setup, Placement{}, std::move(*refs), std::nullopt, *parse_stereo_layout(o.layout), {}, {}, {}, {}, {}};
+  Viewer v{*setup,
+           Placement{},
+           std::move(*refs),
+           std::nullopt,
+           *parse_stereo_layout(o.layout),
+           {},
+           {},
+           {},
+           {},
+           {}};
   // Live rendering favours speed: the real-time configuration (splats, forward colours, the
   // other references only filling; stereocast-dec defaults to facets with colours read back
   // bicubically, for the best stills).
   v.synthesis = real_time_synthesis();
   v.synthesis.exposure = v.references.exposure;
-  if (v.setup.placement) v.placement = *v.setup.placement;
-  else if (v.references.placement) v.placement = *v.references.placement;
+  if (v.setup.placement)
+    v.placement = *v.setup.placement;
+  else if (v.references.placement)
+    v.placement = *v.references.placement;
   else {
     const Reference& r0 = v.references.references.front();
     Result<Placement> p = default_placement(v.setup.display, r0.view(), r0.delta());
@@ -125,9 +139,11 @@ Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
     if (e == 0) v.left = v.eye.colour;
   }
   if (!eye_ok) return {};
-  frame = v.layout == StereoLayout::kSeparate ? v.left : compose_stereo(v.left, v.eye.colour, v.layout);
+  frame =
+      v.layout == StereoLayout::kSeparate ? v.left : compose_stereo(v.left, v.eye.colour, v.layout);
   char text[64];
-  std::snprintf(text, sizeof text, "%.1f MS %s", last_ms, std::string(stereo_layout_name(v.layout)).c_str());
+  std::snprintf(text, sizeof text, "%.1f MS %s", last_ms,
+                std::string(stereo_layout_name(v.layout)).c_str());
   draw_text(frame, 8, 8, text, 3);
   return frame;
 }
@@ -135,21 +151,38 @@ Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
 void handle_key(Viewer& v, SDL_Keycode key, bool& quit) {
   constexpr double kStep = 0.01;
   switch (key) {
-    case SDLK_LEFT: v.head.right -= kStep; break;
-    case SDLK_RIGHT: v.head.right += kStep; break;
-    case SDLK_UP: v.head.up += kStep; break;
-    case SDLK_DOWN: v.head.up -= kStep; break;
-    case SDLK_w: v.head.toward += kStep; break;
-    case SDLK_s: v.head.toward -= kStep; break;
-    case SDLK_r: v.head = {}; break;
+    case SDLK_LEFT:
+      v.head.right -= kStep;
+      break;
+    case SDLK_RIGHT:
+      v.head.right += kStep;
+      break;
+    case SDLK_UP:
+      v.head.up += kStep;
+      break;
+    case SDLK_DOWN:
+      v.head.up -= kStep;
+      break;
+    case SDLK_w:
+      v.head.toward += kStep;
+      break;
+    case SDLK_s:
+      v.head.toward -= kStep;
+      break;
+    case SDLK_r:
+      v.head = {};
+      break;
     case SDLK_l:
-      v.layout = v.layout == StereoLayout::kAnaglyph    ? StereoLayout::kSideBySide
+      v.layout = v.layout == StereoLayout::kAnaglyph     ? StereoLayout::kSideBySide
                  : v.layout == StereoLayout::kSideBySide ? StereoLayout::kTopBottom
-                                                          : StereoLayout::kAnaglyph;
+                                                         : StereoLayout::kAnaglyph;
       break;
     case SDLK_q:
-    case SDLK_ESCAPE: quit = true; break;
-    default: break;
+    case SDLK_ESCAPE:
+      quit = true;
+      break;
+    default:
+      break;
   }
 }
 
@@ -171,8 +204,8 @@ int run(const Options& o) {
     return 3;
   }
   const int W = v.setup.display.screen().width_px, H = v.setup.display.screen().height_px;
-  SDL_Window* window = SDL_CreateWindow("stereocast-view", SDL_WINDOWPOS_CENTERED,
-                                        SDL_WINDOWPOS_CENTERED, W, H, 0);
+  SDL_Window* window =
+      SDL_CreateWindow("stereocast-view", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, W, H, 0);
   SDL_Renderer* renderer = window ? SDL_CreateRenderer(window, -1, 0) : nullptr;
   if (window && !renderer) renderer = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
   if (!renderer) {
@@ -189,11 +222,13 @@ int run(const Options& o) {
     while (SDL_PollEvent(&event)) {
       if (event.type == SDL_QUIT) quit = true;
       if (event.type == SDL_KEYDOWN) handle_key(v, event.key.keysym.sym, quit);
-      if (event.type == SDL_MOUSEMOTION && !v.track) handle_mouse(v, event.motion.x, event.motion.y, W, H);
+      if (event.type == SDL_MOUSEMOTION && !v.track)
+        handle_mouse(v, event.motion.x, event.motion.y, W, H);
     }
     const auto t0 = std::chrono::steady_clock::now();
     bool eye_ok = true;
-    const Image image = render_frame(v, std::chrono::duration<double>(t0 - start).count(), last_ms, eye_ok);
+    const Image image =
+        render_frame(v, std::chrono::duration<double>(t0 - start).count(), last_ms, eye_ok);
     last_ms = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!eye_ok) continue;  // an eye on or behind the screen: keep the last frame
     if (!texture || texture_w != image.width() || texture_h != image.height()) {
@@ -205,7 +240,8 @@ int run(const Options& o) {
     }
     SDL_UpdateTexture(texture, nullptr, image.data(), image.width() * 3);
     SDL_RenderClear(renderer);
-    SDL_RenderCopy(renderer, texture, nullptr, nullptr);  // side-by-side / top-bottom: scaled to fit
+    SDL_RenderCopy(renderer, texture, nullptr,
+                   nullptr);  // side-by-side / top-bottom: scaled to fit
     SDL_RenderPresent(renderer);
   }
   if (texture) SDL_DestroyTexture(texture);
@@ -223,7 +259,8 @@ int main(int argc, char** argv) {
   CLI::App app{"stereocast-view: look at a stream with a simulated, or replayed, head"};
   app.set_version_flag("--version", std::string("stereocast-view ") + STEREOCAST_VERSION);
   app.add_option("input", o.input, "Stream (.scast), '-' for standard input")->required();
-  app.add_option("--display", o.display, "Display file (default: a 24\" monitor at 960x540, 0.6 m)");
+  app.add_option("--display", o.display,
+                 "Display file (default: a 24\" monitor at 960x540, 0.6 m)");
   app.add_option("--layout", o.layout, "Start layout (L switches)")
       ->check(CLI::IsMember({"anaglyph", "side-by-side", "top-bottom"}))
       ->capture_default_str();

@@ -22,9 +22,12 @@ bool fill_line(float* line, int count, int stride) {
     if (i - previous_known > 1) {
       if (previous_known < 0 && i == count) return false;
       float fill;
-      if (previous_known < 0) fill = value(i);
-      else if (i == count) fill = value(previous_known);
-      else fill = std::min(value(previous_known), value(i));
+      if (previous_known < 0)
+        fill = value(i);
+      else if (i == count)
+        fill = value(previous_known);
+      else
+        fill = std::min(value(previous_known), value(i));
       for (int j = previous_known + 1; j < i; ++j) value(j) = fill;
     }
     previous_known = i;

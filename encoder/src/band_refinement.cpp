@@ -43,8 +43,8 @@ std::vector<Plane<std::uint16_t>> band_costs(const CensusImage& self, const Cens
       std::vector<int> raw(w);
       for (int x = 0; x < w; ++x) {
         const int xo = x + static_cast<int>(sign) * (base.at(x, y) + k);
-        raw[x] = (xo >= 0 && xo < w) ? census_distance(self.at(x, y), other.at(xo, y))
-                                     : kOutsideCost;
+        raw[x] =
+            (xo >= 0 && xo < w) ? census_distance(self.at(x, y), other.at(xo, y)) : kOutsideCost;
       }
       for (int x = 0; x < w; ++x) {
         int total = 0;
@@ -68,8 +68,8 @@ Plane<int> rounded(const DisparityMap& prior) {
 }  // namespace
 
 DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage& other,
-                                      const DisparityMap& prior, float sign, int band,
-                                      int window, int threads) {
+                                      const DisparityMap& prior, float sign, int band, int window,
+                                      int threads) {
   const int w = self.width(), h = self.height();
   const Plane<int> base = rounded(prior);
   const auto costs = band_costs(self, other, base, sign, band, window, threads);
@@ -85,8 +85,8 @@ DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage
           total += costs[k].at(x, q);
         column[k] = total;
       }
-      const int best = static_cast<int>(std::min_element(column.begin(), column.end()) -
-                                        column.begin());
+      const int best =
+          static_cast<int>(std::min_element(column.begin(), column.end()) - column.begin());
       float offset = 0.0f;
       if (best > 0 && best + 1 < n)
         offset = parabola_offset(column[best - 1], column[best], column[best + 1]);
@@ -112,8 +112,8 @@ DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
     for (int k = 0; k < n; ++k) {
       for (int x = 0; x < w; ++x) {
         const int xo = x + step * (prior_row[x] + k - band);
-        prefix[x + 1] = prefix[x] + ((xo >= 0 && xo < w) ? census_distance(own[x], match[xo])
-                                                          : kOutsideCost);
+        prefix[x + 1] =
+            prefix[x] + ((xo >= 0 && xo < w) ? census_distance(own[x], match[xo]) : kOutsideCost);
       }
       std::uint16_t* out = costs[k].row(y);
       for (int x = 0; x < w; ++x)

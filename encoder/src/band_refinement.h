@@ -22,7 +22,7 @@ DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
 // takes them from prefix sums along rows and adds whole rows for the vertical half (loops
 // the compiler vectorizes). Integer sums, so the two are equal (the tests check it).
 DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage& other,
-                                      const DisparityMap& prior, float sign, int band,
-                                      int window, int threads);
+                                      const DisparityMap& prior, float sign, int band, int window,
+                                      int threads);
 
 }  // namespace stereocast::encoder_internal

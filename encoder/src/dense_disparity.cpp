@@ -20,8 +20,8 @@ Image half_size(const Image& image) {
     for (int x = 0; x < w; ++x) {
       const int x0 = 2 * x, x1 = std::min(2 * x + 1, image.width() - 1);
       for (int c = 0; c < 3; ++c) {
-        const int sum = image.at(x0, y0, c) + image.at(x1, y0, c) + image.at(x0, y1, c) +
-                        image.at(x1, y1, c);
+        const int sum =
+            image.at(x0, y0, c) + image.at(x1, y0, c) + image.at(x0, y1, c) + image.at(x1, y1, c);
         half.at(x, y, c) = static_cast<std::uint8_t>((sum + 2) / 4);
       }
     }
@@ -59,8 +59,8 @@ long finish_pair(PairDisparities& pair, const Image& left, const Image& right, b
          fill_inconsistent(pair.right, right, radius, parameters.threads);
 }
 
-PairDisparities match_full_resolution(const Image& left, const Image& right,
-                                      DisparityRange range, const DenseParameters& parameters) {
+PairDisparities match_full_resolution(const Image& left, const Image& right, DisparityRange range,
+                                      const DenseParameters& parameters) {
   const GreyImage left_grey = to_grey(left), right_grey = to_grey(right);
   const CensusImage left_census = census_transform(left_grey, parameters.threads);
   const CensusImage right_census = census_transform(right_grey, parameters.threads);
@@ -78,29 +78,28 @@ PairDisparities refine_from_coarse(const Image& left, const Image& right,
   const CensusImage left_census = census_transform(to_grey(left), parameters.threads);
   const CensusImage right_census = census_transform(to_grey(right), parameters.threads);
   PairDisparities fine;
-  fine.left = refine_in_band(left_census, right_census, upsample_twice(coarse.left, w, h),
-                             -1.0f, parameters.refinement_band, parameters.refinement_window,
-                             parameters.threads);
-  fine.right = refine_in_band(right_census, left_census, upsample_twice(coarse.right, w, h),
-                              +1.0f, parameters.refinement_band, parameters.refinement_window,
-                              parameters.threads);
+  fine.left =
+      refine_in_band(left_census, right_census, upsample_twice(coarse.left, w, h), -1.0f,
+                     parameters.refinement_band, parameters.refinement_window, parameters.threads);
+  fine.right =
+      refine_in_band(right_census, left_census, upsample_twice(coarse.right, w, h), +1.0f,
+                     parameters.refinement_band, parameters.refinement_window, parameters.threads);
   return fine;
 }
 
 }  // namespace
 
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
-                                  const DenseParameters& parameters,
-                                  DenseStatistics* statistics) {
+                                  const DenseParameters& parameters, DenseStatistics* statistics) {
   const double volume = double(left.width()) * left.height() * range.count();
-  const bool coarse_first = volume > parameters.max_volume && left.width() >= 64 &&
-                            left.height() >= 64;
+  const bool coarse_first =
+      volume > parameters.max_volume && left.width() >= 64 && left.height() >= 64;
   PairDisparities pair;
   if (coarse_first) {
     const DisparityRange half_range{static_cast<int>(std::floor(range.min / 2.0)) - 1,
                                     static_cast<int>(std::ceil(range.max / 2.0)) + 1};
-    const PairDisparities coarse = dense_disparities(half_size(left), half_size(right),
-                                                     half_range, parameters, statistics);
+    const PairDisparities coarse =
+        dense_disparities(half_size(left), half_size(right), half_range, parameters, statistics);
     pair = refine_from_coarse(left, right, coarse, parameters);
   } else {
     pair = match_full_resolution(left, right, range, parameters);
@@ -131,8 +130,10 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
     repair_segment_planes(pair, left, right, range, segments);
   }
   if (statistics) {
-    if (coarse_first) ++statistics->levels;
-    else statistics->levels = 1;
+    if (coarse_first)
+      ++statistics->levels;
+    else
+      statistics->levels = 1;
     statistics->inconsistent_fraction = double(inconsistent) / (2.0 * double(left.size() / 3));
   }
   return pair;

@@ -13,8 +13,8 @@ struct DenseParameters {
   float consistency_tolerance = 1.0f;  // px, left-right check
   // Pixels x candidates above which the pair is matched at half resolution first.
   double max_volume = 48e6;
-  int refinement_band = 2;   // ±px searched around the upsampled coarse disparity
-  int refinement_window = 2; // box radius of the refinement cost
+  int refinement_band = 2;    // ±px searched around the upsampled coarse disparity
+  int refinement_window = 2;  // box radius of the refinement cost
   // Final joint bilateral mean of every disparity over the colour image, among the window's
   // disparities within `smoothing_within` px of the centre's (sub-pixel noise on surfaces,
   // never across a depth step); radius 0 = off.
@@ -36,7 +36,7 @@ struct DenseParameters {
 
 // What the stages found, for reports and tests.
 struct DenseStatistics {
-  int levels = 1;              // 1 = matched at full resolution
+  int levels = 1;                    // 1 = matched at full resolution
   double inconsistent_fraction = 0;  // of both views' pixels at full resolution
 };
 

@@ -1,7 +1,7 @@
-// Types (and the colour difference) the dense stages share. Disparities follow one convention for both views of a
-// rectified pair whose second camera is to the right of the first: a point at column x of
-// the left image is at x − d_left of the right image, and a point at column x of the right
-// image is at x + d_right of the left image (both ≥ 0 for scenes in front of the rig).
+// Types (and the colour difference) the dense stages share. Disparities follow one convention for
+// both views of a rectified pair whose second camera is to the right of the first: a point at
+// column x of the left image is at x − d_left of the right image, and a point at column x of the
+// right image is at x + d_right of the left image (both ≥ 0 for scenes in front of the rig).
 #pragma once
 
 #include <cstdint>

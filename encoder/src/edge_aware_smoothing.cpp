@@ -41,9 +41,8 @@ float weighted_median(std::vector<std::pair<float, float>>& samples, float total
 
 }  // namespace
 
-void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets,
-                                  const Image& guide, const WeightedMedianParameters& parameters,
-                                  int threads) {
+void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                                  const WeightedMedianParameters& parameters, int threads) {
   const DisparityMap source = disparity;
   const WeightTables tables = make_tables(parameters);
   const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
@@ -58,8 +57,8 @@ void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets,
         for (int qx = std::max(0, x - r); qx <= std::min(w - 1, x + r); ++qx) {
           if (targets.at(qx, qy)) continue;
           const std::uint8_t* q = &guide.at(qx, qy);
-          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
-                             std::abs(q[2] - centre[2]);
+          const int colour =
+              std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) + std::abs(q[2] - centre[2]);
           const int r2 = (qx - x) * (qx - x) + (qy - y) * (qy - y);
           const float weight = tables.colour[colour] * tables.spatial[r2];
           samples.emplace_back(source.at(qx, qy), weight);
@@ -94,8 +93,8 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
         for (int qx = x0; qx <= x1; ++qx) {
           if (mask[qx]) continue;
           const std::uint8_t* q = colours + 3 * qx;
-          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
-                             std::abs(q[2] - centre[2]);
+          const int colour =
+              std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) + std::abs(q[2] - centre[2]);
           const float weight = tables.colour[colour] * tables.spatial[(qx - x) * (qx - x) + dy2];
           const std::pair<float, float> sample{values[qx], weight};
           int i = count++;
@@ -119,8 +118,7 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
 }
 
 void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
-                           const WeightedMedianParameters& parameters, float within,
-                           int threads) {
+                           const WeightedMedianParameters& parameters, float within, int threads) {
   const DisparityMap source = disparity;
   const WeightTables tables = make_tables(parameters);
   const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
@@ -135,8 +133,8 @@ void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const I
           const float d = source.at(qx, qy);
           if (std::abs(d - d0) > within) continue;
           const std::uint8_t* q = &guide.at(qx, qy);
-          const int colour = std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) +
-                             std::abs(q[2] - centre[2]);
+          const int colour =
+              std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) + std::abs(q[2] - centre[2]);
           const int r2 = (qx - x) * (qx - x) + (qy - y) * (qy - y);
           const double weight = tables.colour[colour] * tables.spatial[r2];
           sum += weight * d;

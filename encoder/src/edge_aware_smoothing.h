@@ -7,9 +7,9 @@
 namespace stereocast::encoder_internal {
 
 struct WeightedMedianParameters {
-  int radius = 7;             // window (2r + 1)²
-  double colour_sigma = 12;   // per-channel mean absolute difference, grey levels
-  double spatial_sigma = 5;   // pixels
+  int radius = 7;            // window (2r + 1)²
+  double colour_sigma = 12;  // per-channel mean absolute difference, grey levels
+  double spatial_sigma = 5;  // pixels
 };
 
 // Replaces each disparity where `targets` is 1 by the weighted median of the disparities in
@@ -22,14 +22,12 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
 // keeps them sorted as it gathers them (insertion into a fixed array, cheaper for the ≤ 225
 // samples of a window) and reads rows by pointer; the tests compare the two (equal: both
 // order the samples by (value, weight) and sum the weights in the same order).
-void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets,
-                                  const Image& guide, const WeightedMedianParameters& parameters,
-                                  int threads);
+void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                                  const WeightedMedianParameters& parameters, int threads);
 
 // Joint bilateral mean at each target over the window's disparities within `within` px of
 // the centre's (so it smooths sub-pixel noise on a surface, never across a depth step).
 void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
-                           const WeightedMedianParameters& parameters, float within,
-                           int threads);
+                           const WeightedMedianParameters& parameters, float within, int threads);
 
 }  // namespace stereocast::encoder_internal

@@ -78,10 +78,9 @@ Result<RectifiedPair> rectified_pair(const View& first, const View& second) {
   const Vec3 offset = second.C() - first.C();
   const double baseline = norm(offset);
   const bool same_p = max_abs_difference(second.P(), first.P() * scale) <= 1e-6 * scale * largest;
-  const bool along_u = baseline > 0 &&
-                       norm(cross(offset, first.U())) <= 1e-6 * baseline * norm(first.U());
-  if (!same_p || !along_u || first.width() != second.width() ||
-      first.height() != second.height())
+  const bool along_u =
+      baseline > 0 && norm(cross(offset, first.U())) <= 1e-6 * baseline * norm(first.U());
+  if (!same_p || !along_u || first.width() != second.width() || first.height() != second.height())
     return Status(ErrorCode::kInvalidArgument,
                   "the rig's cameras are not a rectified pair (equal K and R, centres apart "
                   "along the image x-axis)");
@@ -134,23 +133,23 @@ Result<DisparityRange> support_range(const std::vector<PointPair>& original,
     report.inlier_pairs.push_back({p.left_x, p.left_y, 1, p.right_x, p.right_y});
   }
   if (static_cast<int>(aligned.size()) < options.min_inliers)
-    return fail(diagnostics, EncodeFailure::kTooFewMatches,
-                Status(ErrorCode::kInvalidArgument,
-                       "too few matches: " + std::to_string(report.keypoints_left) + " and " +
-                           std::to_string(report.keypoints_right) + " keypoints, " +
-                           std::to_string(report.matches) + " matches, " +
-                           std::to_string(aligned.size()) + " row-aligned inliers (need " +
-                           std::to_string(options.min_inliers) +
-                           "): a textureless pair, or two images of different scenes"));
+    return fail(
+        diagnostics, EncodeFailure::kTooFewMatches,
+        Status(ErrorCode::kInvalidArgument,
+               "too few matches: " + std::to_string(report.keypoints_left) + " and " +
+                   std::to_string(report.keypoints_right) + " keypoints, " +
+                   std::to_string(report.matches) + " matches, " + std::to_string(aligned.size()) +
+                   " row-aligned inliers (need " + std::to_string(options.min_inliers) +
+                   "): a textureless pair, or two images of different scenes"));
   const DisparityRange range = disparity_range_from(aligned, width);
   report.disparity_min = static_cast<float>(range.min);
   report.disparity_max = static_cast<float>(range.max);
   return range;
 }
 
-Result<PairDisparities> dense_stage(const Image& first, const Image& second,
-                                    DisparityRange range, const EncoderOptions& options,
-                                    int threads, EncodeDiagnostics& diagnostics) {
+Result<PairDisparities> dense_stage(const Image& first, const Image& second, DisparityRange range,
+                                    const EncoderOptions& options, int threads,
+                                    EncodeDiagnostics& diagnostics) {
   StageClock clock;
   DenseParameters parameters;
   parameters.max_volume = options.max_full_resolution_volume;
@@ -165,16 +164,16 @@ using DeltaPair = std::pair<DeltaMap, DeltaMap>;
 // δ for both original views of a pair that `rectification` turns into a rectified one:
 // the dense stage runs on the resampled images, its δ goes back to the original pixels.
 Result<DeltaPair> estimate_rectified(const ViewInput& first, const ViewInput& second,
-                                     const PairRectification& rectification,
-                                     const EpipolarFit& fit, const EncoderOptions& options,
-                                     int threads, EncodeDiagnostics& diagnostics) {
+                                     const PairRectification& rectification, const EpipolarFit& fit,
+                                     const EncoderOptions& options, int threads,
+                                     EncodeDiagnostics& diagnostics) {
   StageClock clock;
   const int w = rectification.width, h = rectification.height;
   const Image a = resample_rectified(first.texture, rectification.to_rectified_first, w, h);
   const Image b = resample_rectified(second.texture, rectification.to_rectified_second, w, h);
   diagnostics.times.densification += clock.lap();
-  Result<DisparityRange> range = support_range(fit.inliers, to_rectified(fit.inliers, rectification),
-                                               a.width(), options, diagnostics);
+  Result<DisparityRange> range = support_range(
+      fit.inliers, to_rectified(fit.inliers, rectification), a.width(), options, diagnostics);
   if (!range.ok()) return range.status();
   Result<PairDisparities> d = dense_stage(a, b, *range, options, threads, diagnostics);
   if (!d.ok()) return d.status();
@@ -216,8 +215,7 @@ Result<DeltaPair> estimate_pair(const ViewInput& first, const ViewInput& second,
         " px): they were rectified with homographies from the matches "
         "(uncalibrated), and δ is the rectified disparity expressed for the cameras given, "
         "so it is only as metric as those cameras' model");
-    return estimate_rectified(first, second, *rectification, *fit, options, threads,
-                              diagnostics);
+    return estimate_rectified(first, second, *rectification, *fit, options, threads, diagnostics);
   }
   Result<DisparityRange> range =
       support_range(fit->inliers, fit->inliers, first.texture.width(), options, diagnostics);
@@ -332,8 +330,10 @@ Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
     for (const SparseCorrespondence& c : diagnostics.matches.inlier_pairs) {
       ReferenceView& first = views[swapped ? 1 : 0];
       ReferenceView& second = views[swapped ? 0 : 1];
-      first.correspondences.push_back({c.x, c.y, std::uint16_t(swapped ? 0 : 1), c.other_x, c.other_y});
-      second.correspondences.push_back({c.other_x, c.other_y, std::uint16_t(swapped ? 1 : 0), c.x, c.y});
+      first.correspondences.push_back(
+          {c.x, c.y, std::uint16_t(swapped ? 0 : 1), c.other_x, c.other_y});
+      second.correspondences.push_back(
+          {c.other_x, c.other_y, std::uint16_t(swapped ? 1 : 0), c.x, c.y});
     }
   }
   return views;

@@ -1,9 +1,8 @@
 // RANSAC on the epipolar geometry and what the inliers say about the pair.
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
 
 #include "sparse_matching.h"
 

@@ -1,12 +1,11 @@
 // Feature detection, description and mutual ratio-tested FLANN matching.
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/flann.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <algorithm>
-#include <cstdlib>
-#include <exception>
 #include <thread>
 #include <tuple>
 
@@ -22,9 +21,12 @@ constexpr int kMaxKeypoints = 5000;
 
 cv::Ptr<cv::Feature2D> make_detector(FeatureKind kind) {
   switch (kind) {
-    case FeatureKind::kOrb: return cv::ORB::create(kMaxKeypoints);
-    case FeatureKind::kAkaze: return cv::AKAZE::create();
-    case FeatureKind::kSift: break;
+    case FeatureKind::kOrb:
+      return cv::ORB::create(kMaxKeypoints);
+    case FeatureKind::kAkaze:
+      return cv::AKAZE::create();
+    case FeatureKind::kSift:
+      break;
   }
   return cv::SIFT::create(0, 3, 0.02);
 }
@@ -49,8 +51,10 @@ Described describe(const Image& image, cv::Feature2D& detector, double scale) {
   const GreyImage grey = to_grey(image);
   cv::Mat full(grey.height(), grey.width(), CV_8UC1, const_cast<std::uint8_t*>(grey.data()));
   cv::Mat scaled;
-  if (scale < 1.0) cv::resize(full, scaled, cv::Size(), scale, scale, cv::INTER_AREA);
-  else scaled = full;
+  if (scale < 1.0)
+    cv::resize(full, scaled, cv::Size(), scale, scale, cv::INTER_AREA);
+  else
+    scaled = full;
   Described d;
   detector.detect(scaled, d.keypoints);
   canonical_order(d.keypoints);
@@ -93,8 +97,7 @@ Result<FeatureMatches> match_features(const Image& left, const Image& right, Fea
     // removed after a partial sort), so each image is described single-threaded and the two
     // images run concurrently instead.
     cv::setNumThreads(1);
-    const double scale =
-        std::min(1.0, double(max_side) / std::max(left.width(), left.height()));
+    const double scale = std::min(1.0, double(max_side) / std::max(left.width(), left.height()));
     Described l, r;
     std::exception_ptr failure;
     std::thread right_worker;
@@ -107,8 +110,10 @@ Result<FeatureMatches> match_features(const Image& left, const Image& right, Fea
         }
       });
     l = describe(left, *make_detector(kind), scale);
-    if (right_worker.joinable()) right_worker.join();
-    else r = describe(right, *make_detector(kind), scale);
+    if (right_worker.joinable())
+      right_worker.join();
+    else
+      r = describe(right, *make_detector(kind), scale);
     if (failure) std::rethrow_exception(failure);
     FeatureMatches result;
     result.keypoints_left = static_cast<int>(l.keypoints.size());

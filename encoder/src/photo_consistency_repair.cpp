@@ -55,7 +55,8 @@ double support_cost(const Side& side, int x, int y, int d, const std::vector<flo
 }
 
 // New disparities for the mismatching pixels of one view (NaN: keep the old one).
-DisparityMap rematch(const Side& side, DisparityRange range, const PhotoConsistencyRepairParameters& p) {
+DisparityMap rematch(const Side& side, DisparityRange range,
+                     const PhotoConsistencyRepairParameters& p) {
   const int w = side.self.width(), h = side.self.height();
   std::vector<float> weight_of(256);
   for (int s = 0; s < 256; ++s) weight_of[s] = float(std::exp(-s / p.colour_sigma));
@@ -75,9 +76,12 @@ DisparityMap rematch(const Side& side, DisparityRange range, const PhotoConsiste
       const double current_cost = support_cost(side, x, y, current, weight_of, p);
       if (!(cost[best] < p.improvement * current_cost)) continue;
       float offset = 0;
-      if (best > 0 && best + 1 < range.count() && std::isfinite(cost[best - 1]) && std::isfinite(cost[best + 1])) {
+      if (best > 0 && best + 1 < range.count() && std::isfinite(cost[best - 1]) &&
+          std::isfinite(cost[best + 1])) {
         const double curvature = cost[best - 1] - 2 * cost[best] + cost[best + 1];
-        if (curvature > 0) offset = float(std::clamp(0.5 * (cost[best - 1] - cost[best + 1]) / curvature, -0.5, 0.5));
+        if (curvature > 0)
+          offset =
+              float(std::clamp(0.5 * (cost[best - 1] - cost[best + 1]) / curvature, -0.5, 0.5));
       }
       result.at(x, y) = float(range.min + best) + offset;
     }
@@ -88,7 +92,8 @@ DisparityMap rematch(const Side& side, DisparityRange range, const PhotoConsiste
 }  // namespace
 
 long repair_photo_inconsistent(PairDisparities& pair, const Image& left, const Image& right,
-                               DisparityRange range, const PhotoConsistencyRepairParameters& parameters) {
+                               DisparityRange range,
+                               const PhotoConsistencyRepairParameters& parameters) {
   const DisparityMap new_left = rematch({left, right, pair.left, -1.0f}, range, parameters);
   const DisparityMap new_right = rematch({right, left, pair.right, +1.0f}, range, parameters);
   const int w = left.width(), h = left.height();
@@ -102,12 +107,16 @@ long repair_photo_inconsistent(PairDisparities& pair, const Image& left, const I
     for (int x = 0; x < w; ++x) {
       if (const float d = new_left.at(x, y); !std::isnan(d)) {
         const long xr = std::lround(float(x) - d);
-        if (xr >= 0 && xr < w && std::abs(after(new_right, pair.right, int(xr), y) - d) <= parameters.consistency_tolerance)
+        if (xr >= 0 && xr < w &&
+            std::abs(after(new_right, pair.right, int(xr), y) - d) <=
+                parameters.consistency_tolerance)
           left_out.at(x, y) = d, ++changed;
       }
       if (const float d = new_right.at(x, y); !std::isnan(d)) {
         const long xl = std::lround(float(x) + d);
-        if (xl >= 0 && xl < w && std::abs(after(new_left, pair.left, int(xl), y) - d) <= parameters.consistency_tolerance)
+        if (xl >= 0 && xl < w &&
+            std::abs(after(new_left, pair.left, int(xl), y) - d) <=
+                parameters.consistency_tolerance)
           right_out.at(x, y) = d, ++changed;
       }
     }

@@ -17,9 +17,9 @@ struct PhotoConsistencyRepairParameters {
   // A pixel is re-matched when the mean absolute RGB difference to the other view at its
   // disparity (nearest pixel) exceeds this many grey levels.
   double mismatch = 24;
-  int radius = 4;                // support window (2·radius + 1)²
-  double colour_sigma = 10;      // support weight exp(−(mean |ΔRGB|) / colour_sigma) in each view
-  double truncation = 40;        // per-pixel mean |ΔRGB| is truncated here
+  int radius = 4;            // support window (2·radius + 1)²
+  double colour_sigma = 10;  // support weight exp(−(mean |ΔRGB|) / colour_sigma) in each view
+  double truncation = 40;    // per-pixel mean |ΔRGB| is truncated here
   // A new disparity is taken only when its cost is below this share of the current one's.
   double improvement = 0.5;
   float consistency_tolerance = 1.0f;  // px: the views' new disparities must confirm each other
@@ -30,6 +30,7 @@ struct PhotoConsistencyRepairParameters {
 // only where the other view's (possibly new) disparity confirms it. Returns how many pixels
 // of the two views changed.
 long repair_photo_inconsistent(PairDisparities& pair, const Image& left, const Image& right,
-                               DisparityRange range, const PhotoConsistencyRepairParameters& parameters);
+                               DisparityRange range,
+                               const PhotoConsistencyRepairParameters& parameters);
 
 }  // namespace stereocast::encoder_internal

@@ -1,11 +1,10 @@
 // Rectifying homographies (calibrated and not), resampling, and δ back in the original views.
 #include "rectification.h"
 
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <cmath>
 
 #include "stereocast/encoder.h"
 
@@ -94,8 +93,14 @@ Result<PairRectification> rectify_calibrated(const View& first, const View& seco
   if (!a.ok()) return a.status();
   if (!b.ok()) return b.status();
   // A pixel and its rectified position see along one ray: P_rect·x_rect ∝ P·x.
-  PairRectification r{a->P_inverse() * first.P(), b->P_inverse() * second.P(),
-                      std::move(a).value(), std::move(b).value(), baseline, true, 0, 0};
+  PairRectification r{a->P_inverse() * first.P(),
+                      b->P_inverse() * second.P(),
+                      std::move(a).value(),
+                      std::move(b).value(),
+                      baseline,
+                      true,
+                      0,
+                      0};
   const Mat3 unshifted = r.to_rectified_first;
   fit_field(r, w, h);
   // The rectified views follow the shift: P_rect·T⁻¹ (same U and V, so still δ = 1/Z).
@@ -124,8 +129,8 @@ Result<PairRectification> rectify_uncalibrated(const std::vector<PointPair>& inl
     // The inliers already passed RANSAC: the linear fit on all of them is the least-squares F.
     const cv::Mat F = cv::findFundamentalMat(left, right, cv::FM_8POINT);
     if (F.rows != 3 || F.cols != 3) return failed;
-    if (!cv::stereoRectifyUncalibrated(left, right, F, cv::Size(first.width(), first.height()),
-                                       H1, H2, 3.0))
+    if (!cv::stereoRectifyUncalibrated(left, right, F, cv::Size(first.width(), first.height()), H1,
+                                       H2, 3.0))
       return failed;
   } catch (const cv::Exception&) {
     return failed;
@@ -171,9 +176,8 @@ Image resample_rectified(const Image& image, const Mat3& to_rectified, int w, in
   return out;
 }
 
-DeltaMap delta_for_original(const View& original, const Mat3& to_rectified,
-                            const View& rectified, const DeltaMap& rectified_delta,
-                            bool calibrated) {
+DeltaMap delta_for_original(const View& original, const Mat3& to_rectified, const View& rectified,
+                            const DeltaMap& rectified_delta, bool calibrated) {
   const int w = original.width(), h = original.height();
   DeltaMap delta(w, h, 1, kUnknownDelta);
   for (int y = 0; y < h; ++y)

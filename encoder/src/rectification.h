@@ -29,9 +29,9 @@ struct PairRectification {
 
 // Fusiello-style rectification of a calibrated pair whose `second` camera lies to the
 // right of `first`: both rotated to x along C_second − C_first, z as close as possible to
-// the mean optical axis, one K (the mean focal length). kInvalidArgument when the centres coincide, the
-// sizes differ, or the baseline runs within 45° of an optical axis (the rectified images
-// would not cover the originals).
+// the mean optical axis, one K (the mean focal length). kInvalidArgument when the centres coincide,
+// the sizes differ, or the baseline runs within 45° of an optical axis (the rectified images would
+// not cover the originals).
 Result<PairRectification> rectify_calibrated(const View& first, const View& second);
 
 // Homographies from the RANSAC inliers (left -> right) and their fundamental matrix
@@ -55,8 +55,7 @@ Image resample_rectified(const Image& image, const Mat3& to_rectified, int width
 // pixel's rectified position (nearest, not interpolated, so that depth edges stay sharp);
 // calibrated, the scene point it describes is projected into `original`. Pixels outside the
 // rectified field are filled from the background side.
-DeltaMap delta_for_original(const View& original, const Mat3& to_rectified,
-                            const View& rectified, const DeltaMap& rectified_delta,
-                            bool calibrated);
+DeltaMap delta_for_original(const View& original, const Mat3& to_rectified, const View& rectified,
+                            const DeltaMap& rectified_delta, bool calibrated);
 
 }  // namespace stereocast::encoder_internal

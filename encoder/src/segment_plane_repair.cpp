@@ -4,13 +4,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <random>
-#include <utility>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/segmentation.hpp>
+#include <random>
+#include <utility>
+#include <vector>
 
 #include "parallel_rows.h"
 
@@ -37,7 +36,8 @@ struct Segmentation {
 
 Segmentation segment(const Image& image, const SegmentPlaneRepairParameters::Segmentation& how,
                      const SegmentPlaneRepairParameters& p) {
-  const cv::Mat rgb(image.height(), image.width(), CV_8UC3, const_cast<std::uint8_t*>(image.data()));
+  const cv::Mat rgb(image.height(), image.width(), CV_8UC3,
+                    const_cast<std::uint8_t*>(image.data()));
   cv::Mat view = rgb;
   if (how.chroma_gain > 0) {
     cv::Mat lab;
@@ -163,7 +163,8 @@ bool reliable(const Side& side, int x, int y, const SegmentPlaneRepairParameters
   const long xo = std::lround(float(x) + side.sign * d);
   if (xo < 0 || xo >= side.other.width()) return false;
   return std::abs(side.other_disparity.at(int(xo), y) - d) <= p.consistency_tolerance &&
-         mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <= p.reliable_colour;
+         mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <=
+             p.reliable_colour;
 }
 
 // The cost of disparity d at (x, y): colour disagreement with the other view (linearly
@@ -192,7 +193,8 @@ const DisparityPlane* best_plane(const Side& side, const std::vector<int>& membe
                                  DisparityRange range, const SegmentPlaneRepairParameters& p) {
   const int w = side.self.width();
   double current = 0;
-  for (const int i : members) current += pixel_cost(side, i % w, i / w, side.disparity.data()[i], p);
+  for (const int i : members)
+    current += pixel_cost(side, i % w, i / w, side.disparity.data()[i], p);
   const DisparityPlane* best = nullptr;
   double best_cost = p.improvement * current;
   for (const DisparityPlane* plane : candidates) {
@@ -212,7 +214,8 @@ const DisparityPlane* best_plane(const Side& side, const std::vector<int>& membe
 // new disparities: those more than planar_tolerance off it, when at least planar_share of the
 // segment lies within it and the plane explains the pixels to move, in colour, at least as
 // well as their current disparities. Empty otherwise.
-std::vector<std::pair<int, float>> off_plane_pixels(const Side& side, const std::vector<int>& members,
+std::vector<std::pair<int, float>> off_plane_pixels(const Side& side,
+                                                    const std::vector<int>& members,
                                                     std::uint32_t seed, DisparityRange range,
                                                     const SegmentPlaneRepairParameters& p) {
   const int w = side.self.width();
@@ -238,8 +241,9 @@ std::vector<std::pair<int, float>> off_plane_pixels(const Side& side, const std:
 
 // One pass over one view's segments; segments are independent (they read the disparities
 // as they were before the pass), so they are spread over threads.
-long repair_side(Side side, const Segmentation& segments, const std::vector<std::vector<int>>& adjacent,
-                 DisparityRange range, const SegmentPlaneRepairParameters& p) {
+long repair_side(Side side, const Segmentation& segments,
+                 const std::vector<std::vector<int>>& adjacent, DisparityRange range,
+                 const SegmentPlaneRepairParameters& p) {
   const int w = side.self.width(), h = side.self.height();
   std::vector<std::vector<int>> pixels(segments.count);
   for (int i = 0; i < w * h; ++i) pixels[segments.label[i]].push_back(i);
@@ -264,7 +268,8 @@ long repair_side(Side side, const Segmentation& segments, const std::vector<std:
   parallel_rows(p.threads, segments.count, [&](int s) {
     long unreliable = 0;
     for (const int i : pixels[s]) unreliable += !is_reliable[i];
-    if (pixels[s].empty() || double(unreliable) < p.unreliable_share * double(pixels[s].size())) return;
+    if (pixels[s].empty() || double(unreliable) < p.unreliable_share * double(pixels[s].size()))
+      return;
     std::vector<const DisparityPlane*> candidates{&planes[s]};
     for (const int n : adjacent[s]) candidates.push_back(&planes[n]);
     // Occlusion is cheap, so a plane far behind everything around would explain any segment
@@ -321,9 +326,11 @@ long repair_segment_planes(PairDisparities& pair, const Image& left, const Image
     for (int pass = 0; pass < parameters.passes; ++pass) {
       const int i = 2 * scale + pass % 2;
       if (pass % 2 == 0)
-        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, segments[i], adjacent[i], range, parameters);
+        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, segments[i],
+                               adjacent[i], range, parameters);
       else
-        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, segments[i], adjacent[i], range, parameters);
+        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, segments[i],
+                               adjacent[i], range, parameters);
     }
   }
   return changed;

@@ -1,8 +1,8 @@
+#include "sgm.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <thread>
-
-#include "sgm.h"
 
 namespace stereocast::encoder_internal {
 
@@ -33,8 +33,8 @@ inline std::int16_t path_step(const std::uint8_t* __restrict cost,
 }
 
 // The first step of a path (p − r outside the image): L = C.
-inline std::int16_t path_start(const std::uint8_t* cost, std::int16_t* out,
-                               std::uint16_t* sum, int count) {
+inline std::int16_t path_start(const std::uint8_t* cost, std::int16_t* out, std::uint16_t* sum,
+                               int count) {
   std::int16_t out_min = kGuard;
   for (int k = 0; k < count; ++k) {
     out[k] = cost[k];
@@ -50,7 +50,8 @@ struct PathRow {
   std::vector<std::int16_t> values;
   std::vector<std::int16_t> minimum;
   PathRow(int width, int count)
-      : stride(count + 2), values(static_cast<std::size_t>(width) * (count + 2), kGuard),
+      : stride(count + 2),
+        values(static_cast<std::size_t>(width) * (count + 2), kGuard),
         minimum(width, 0) {}
   std::int16_t* at(int x) { return values.data() + static_cast<std::size_t>(x) * stride + 1; }
 };
@@ -85,9 +86,9 @@ void aggregate_half(const CostVolume& volume, const GreyImage& grey,
         along_next.minimum[0] = path_start(cost, along_next.at(0), s, n);
       } else {
         const int px = x - direction;
-        along_next.minimum[0] = path_step(cost, along.at(0), along.minimum[0], p1,
-                                          p2_at(std::abs(g - grey.at(px, y))),
-                                          along_next.at(0), s, n);
+        along_next.minimum[0] =
+            path_step(cost, along.at(0), along.minimum[0], p1, p2_at(std::abs(g - grey.at(px, y))),
+                      along_next.at(0), s, n);
       }
       std::swap(along, along_next);
       // From the previous row: diagonal (x − direction), vertical (x), diagonal (x + direction).
@@ -99,9 +100,8 @@ void aggregate_half(const CostVolume& volume, const GreyImage& grey,
           out_row.minimum[x] = path_start(cost, out_row.at(x), s, n);
         } else {
           PathRow& in_row = previous[path];
-          out_row.minimum[x] =
-              path_step(cost, in_row.at(px), in_row.minimum[px], p1,
-                        p2_at(std::abs(g - grey.at(px, py))), out_row.at(x), s, n);
+          out_row.minimum[x] = path_step(cost, in_row.at(px), in_row.minimum[px], p1,
+                                         p2_at(std::abs(g - grey.at(px, py))), out_row.at(x), s, n);
         }
       }
     }
@@ -115,8 +115,7 @@ AggregatedCost aggregate_sgm(const CostVolume& volume, const GreyImage& grey,
                              const SgmParameters& parameters, int threads) {
   AggregatedCost result = AggregatedCost::zeros_for(volume);
   if (threads >= 2) {
-    std::thread upward(
-        [&] { aggregate_half(volume, grey, parameters, -1, result.second); });
+    std::thread upward([&] { aggregate_half(volume, grey, parameters, -1, result.second); });
     aggregate_half(volume, grey, parameters, +1, result.first);
     upward.join();
   } else {

@@ -29,8 +29,8 @@ Result<FeatureMatches> match_features(const Image& left, const Image& right, Fea
 
 struct EpipolarFit {
   std::vector<PointPair> inliers;
-  double residual_px = 0;          // RMS distance of inliers to their epipolar lines
-  double median_row_offset_px = 0; // median |left_y − right_y| of the inliers
+  double residual_px = 0;           // RMS distance of inliers to their epipolar lines
+  double median_row_offset_px = 0;  // median |left_y − right_y| of the inliers
 };
 
 // RANSAC fundamental matrix (1 px threshold, 0.999 confidence). Fewer than 8 pairs, or a

@@ -34,20 +34,24 @@ Result<std::optional<DeltaMap>> read_known(const InputSpec& spec, const KnownMap
     delta = read_delta(path);
   } else {
     Result<Plane<float>> raw = read_scalar_map(path);
-    if (!raw.ok()) delta = raw.status();
-    else if (source.kind == Kind::kDepth) delta = delta_from_depth_map(view, *raw);
-    else delta = delta_from_disparity_map(view, *raw, baseline, spec.disparity_scale,
-                                          spec.disparity_unknown);
+    if (!raw.ok())
+      delta = raw.status();
+    else if (source.kind == Kind::kDepth)
+      delta = delta_from_depth_map(view, *raw);
+    else
+      delta = delta_from_disparity_map(view, *raw, baseline, spec.disparity_scale,
+                                       spec.disparity_unknown);
   }
   if (!delta.ok()) {
     const ErrorCode code = delta.status().code();
     failure = (code == ErrorCode::kIoError || code == ErrorCode::kUnsupportedFormat)
-                  ? LoadFailure::kUnreadable : LoadFailure::kInconsistent;
+                  ? LoadFailure::kUnreadable
+                  : LoadFailure::kInconsistent;
     return Status(code, path + ": " + delta.status().message());
   }
   if (!delta->same_size(Plane<float>(view.width(), view.height())))
-    return inconsistent(failure, Status(ErrorCode::kSizeMismatch,
-                                        path + " does not have its view's size"));
+    return inconsistent(failure,
+                        Status(ErrorCode::kSizeMismatch, path + " does not have its view's size"));
   return std::optional<DeltaMap>(std::move(delta).value());
 }
 
@@ -124,7 +128,8 @@ Status dump_deltas(const std::string& directory, const std::vector<ReferenceView
                    std::optional<int> frame) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
-  if (error) return Status(ErrorCode::kIoError, "cannot create " + directory + ": " + error.message());
+  if (error)
+    return Status(ErrorCode::kIoError, "cannot create " + directory + ": " + error.message());
   for (const ReferenceView& view : views) {
     std::string name = view.name;
     if (frame) name += "_" + format_number("%06d", *frame);

@@ -9,7 +9,6 @@
 //   4  too few matches (a textureless pair, or two images of different scenes)
 //   5  output failure (the stream or a --dump-* file cannot be written)
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,8 +17,8 @@
 #include <string>
 
 #include "enc_inputs.h"
-#include "stereocast/image_io.h"
 #include "stereocast/encoder.h"
+#include "stereocast/image_io.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
 #include "stereocast/bitstream.h"
 #endif
@@ -29,8 +28,14 @@ namespace {
 using namespace stereocast;
 using namespace stereocast::enc_tool;
 
-enum ExitCode { kOk = 0, kUsage = 1, kUnreadable = 2, kInconsistent = 3, kTooFewMatches = 4,
-                kOutputFailure = 5 };
+enum ExitCode {
+  kOk = 0,
+  kUsage = 1,
+  kUnreadable = 2,
+  kInconsistent = 3,
+  kTooFewMatches = 4,
+  kOutputFailure = 5
+};
 
 constexpr const char* kExitCodeTable =
     "Exit codes: 0 success, 1 usage error, 2 unreadable input, 3 inconsistent input, "
@@ -51,10 +56,12 @@ int report(int code, const Status& status) {
 
 int exit_code_of(EncodeFailure failure) {
   switch (failure) {
-    case EncodeFailure::kTooFewMatches: return kTooFewMatches;
+    case EncodeFailure::kTooFewMatches:
+      return kTooFewMatches;
     case EncodeFailure::kNone:
     case EncodeFailure::kInconsistentInput:
-    case EncodeFailure::kUnsupported: break;
+    case EncodeFailure::kUnsupported:
+      break;
   }
   return kInconsistent;
 }
@@ -67,13 +74,22 @@ void add_known_map_options(CLI::App& app, const char* side, KnownMapSource& sour
   using Kind = KnownMapSource::Kind;
   const std::string s = side;
   auto* disparity = app.add_option_function<std::string>(
-      "--disparity-" + s, [&source](const std::string& p) { source = {Kind::kDisparity, p}; },
+      "--disparity-" + s,
+      [&source](const std::string& p) {
+        source = {Kind::kDisparity, p};
+      },
       "classic disparity (px) of the " + s + " view for the pair (EXR, PFM, PNG, PGM)");
   auto* depth = app.add_option_function<std::string>(
-      "--depth-" + s, [&source](const std::string& p) { source = {Kind::kDepth, p}; },
+      "--depth-" + s,
+      [&source](const std::string& p) {
+        source = {Kind::kDepth, p};
+      },
       "depth along the optical axis of the " + s + " view");
   auto* delta = app.add_option_function<std::string>(
-      "--delta-" + s, [&source](const std::string& p) { source = {Kind::kDelta, p}; },
+      "--delta-" + s,
+      [&source](const std::string& p) {
+        source = {Kind::kDelta, p};
+      },
       "generalized disparity of the " + s + " view, relative to its rig camera's P");
   disparity->excludes(depth)->excludes(delta);
   depth->excludes(delta);
@@ -103,10 +119,14 @@ bool parse_texture(const std::string& text, TextureChoice& choice) {
 }
 
 bool parse_features(const std::string& text, FeatureKind& kind) {
-  if (text == "sift") kind = FeatureKind::kSift;
-  else if (text == "orb") kind = FeatureKind::kOrb;
-  else if (text == "akaze") kind = FeatureKind::kAkaze;
-  else return false;
+  if (text == "sift")
+    kind = FeatureKind::kSift;
+  else if (text == "orb")
+    kind = FeatureKind::kOrb;
+  else if (text == "akaze")
+    kind = FeatureKind::kAkaze;
+  else
+    return false;
   return true;
 }
 
@@ -141,7 +161,6 @@ int write_text_file(const std::string& path, const std::string& text) {
   return kOk;
 }
 
-
 // Encodes every frame and writes the outputs; returns the exit code.
 int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features) {
   const auto start = std::chrono::steady_clock::now();
@@ -171,8 +190,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       // The cameras come from the first frame's size (or the rig).
       Result<Image> probe = read_image(left_frames[0]);
       if (!probe.ok()) return report(kUnreadable, probe.status());
-      cameras = load_cameras(o.input, probe->width(), probe->height(), !o.input.right.empty(),
-                             failure);
+      cameras =
+          load_cameras(o.input, probe->width(), probe->height(), !o.input.right.empty(), failure);
       if (!cameras.ok()) return report(exit_code_of(failure), cameras.status());
 #ifdef STEREOCAST_HAVE_BITSTREAM
       // δ is quantised so that its error, as disparity between the pair, stays within the
@@ -183,9 +202,10 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       writer.emplace(stream_options);
 #endif
       if (!cameras->from_rig)
-        std::fprintf(stderr, "stereocast-enc: no rig: the pair is taken as rectified, f = image "
-                             "width, principal point at the centre, right camera 1 unit to the "
-                             "right (rectified from its matches if their rows do not line up)\n");
+        std::fprintf(stderr,
+                     "stereocast-enc: no rig: the pair is taken as rectified, f = image "
+                     "width, principal point at the centre, right camera 1 unit to the "
+                     "right (rectified from its matches if their rows do not line up)\n");
     }
     Result<LoadedFrame> frame = load_frame(o.input, *cameras, first, index, failure);
     if (!frame.ok()) return report(exit_code_of(failure), frame.status());
@@ -202,7 +222,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                    diagnostics.matches.disparity_max);
     append_matches(matches_csv, index, diagnostics.matches);
     if (!o.dump_delta.empty()) {
-      const Status dumped = dump_deltas(o.dump_delta, *views, sequence ? std::optional(index) : std::nullopt);
+      const Status dumped =
+          dump_deltas(o.dump_delta, *views, sequence ? std::optional(index) : std::nullopt);
       if (!dumped.ok()) return report(kOutputFailure, dumped);
     }
     size_text = std::to_string(views->front().texture.width()) + "x" +
@@ -215,7 +236,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     unit.views = std::move(views).value();
     const auto coding_start = std::chrono::steady_clock::now();
     const Status added = writer->add(unit);
-    totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
+    totals.coding +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     if (!added.ok()) return report(kInconsistent, added);
 #endif
     ++totals.units;
@@ -227,7 +249,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
 #ifdef STEREOCAST_HAVE_BITSTREAM
     const auto coding_start = std::chrono::steady_clock::now();
     const std::vector<std::uint8_t> bytes = writer->finish();
-    totals.coding += std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
+    totals.coding +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     totals.bytes = bytes.size();
     if (const Status written = write_stream_file(o.output, bytes); !written.ok())
       return report(kOutputFailure, written);
@@ -238,11 +261,11 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("stereocast-enc: %d unit(s), %d view(s) %s, %zu bytes, %.2f s (features %.2f, "
-              "matching %.2f, densification %.2f, conversion %.2f, coding %.2f)\n",
-              totals.units, view_count, size_text.c_str(), totals.bytes, seconds,
-              totals.times.features, totals.times.matching, totals.times.densification,
-              totals.times.conversion, totals.coding);
+  std::printf(
+      "stereocast-enc: %d unit(s), %d view(s) %s, %zu bytes, %.2f s (features %.2f, "
+      "matching %.2f, densification %.2f, conversion %.2f, coding %.2f)\n",
+      totals.units, view_count, size_text.c_str(), totals.bytes, seconds, totals.times.features,
+      totals.times.matching, totals.times.densification, totals.times.conversion, totals.coding);
   return kOk;
 }
 
@@ -250,13 +273,15 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
 
 int main(int argc, char** argv) {
   CLI::App app{"stereocast-enc: a stereo pair (or one view with its δ) to a .scast stream"};
-  app.footer(std::string("Examples:\n"
-                         "  stereocast-enc --left im2.png --right im6.png -o cones.scast\n"
-                         "  stereocast-enc --left im2.png --right im6.png --disparity-left disp2.pgm \\\n"
-                         "      --disparity-right disp6.pgm --disparity-scale 4 -o cones_gt.scast\n"
-                         "  stereocast-enc --left left.png --right right.png --rig rig.json \\\n"
-                         "      --delta-left left_delta.exr --delta-right right_delta.exr -o scene.scast\n") +
-             kExitCodeTable);
+  app.footer(
+      std::string(
+          "Examples:\n"
+          "  stereocast-enc --left im2.png --right im6.png -o cones.scast\n"
+          "  stereocast-enc --left im2.png --right im6.png --disparity-left disp2.pgm \\\n"
+          "      --disparity-right disp6.pgm --disparity-scale 4 -o cones_gt.scast\n"
+          "  stereocast-enc --left left.png --right right.png --rig rig.json \\\n"
+          "      --delta-left left_delta.exr --delta-right right_delta.exr -o scene.scast\n") +
+      kExitCodeTable);
   app.set_version_flag("--version", std::string("stereocast-enc ") + STEREOCAST_VERSION);
   ToolOptions o;
   app.add_option("--left", o.input.left, "left image, or a numbered sequence (left_%04d.png)")
@@ -279,8 +304,9 @@ int main(int argc, char** argv) {
                  "write the inlier matches as CSV: frame,left_x,left_y,right_x,right_y");
   app.add_option("--threads", o.threads, "worker threads (0 = all); output identical for any N")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--delta-precision", o.delta_precision_px,
-                 "largest δ quantisation error, as disparity in pixels between the pair (0: finest)")
+  app.add_option(
+         "--delta-precision", o.delta_precision_px,
+         "largest δ quantisation error, as disparity in pixels between the pair (0: finest)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   try {
@@ -296,6 +322,7 @@ int main(int argc, char** argv) {
                                  "--texture takes lossless or jpeg:1..100, --features "
                                  "sift, orb or akaze"));
   if (o.output.empty() && o.dump_delta.empty())
-    return report(kUsage, Status(ErrorCode::kInvalidArgument, "give -o FILE (or --dump-delta DIR)"));
+    return report(kUsage,
+                  Status(ErrorCode::kInvalidArgument, "give -o FILE (or --dump-delta DIR)"));
   return run(o, texture, features);
 }

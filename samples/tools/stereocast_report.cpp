@@ -31,22 +31,29 @@ namespace stereocast::report {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // δ as a picture: near is bright yellow, far dark blue (a perceptually ordered ramp).
 Image delta_picture(const DeltaMap& delta) {
   float lo = INFINITY, hi = 0;
   for (std::size_t i = 0; i < delta.size(); ++i)
-    if (is_known_delta(delta.data()[i])) lo = std::min(lo, delta.data()[i]), hi = std::max(hi, delta.data()[i]);
-  static constexpr float kRamp[5][3] = {{0.27f, 0.00f, 0.33f}, {0.23f, 0.32f, 0.55f}, {0.13f, 0.57f, 0.55f},
-                                        {0.37f, 0.79f, 0.38f}, {0.99f, 0.91f, 0.14f}};
+    if (is_known_delta(delta.data()[i]))
+      lo = std::min(lo, delta.data()[i]), hi = std::max(hi, delta.data()[i]);
+  static constexpr float kRamp[5][3] = {{0.27f, 0.00f, 0.33f},
+                                        {0.23f, 0.32f, 0.55f},
+                                        {0.13f, 0.57f, 0.55f},
+                                        {0.37f, 0.79f, 0.38f},
+                                        {0.99f, 0.91f, 0.14f}};
   Image out(delta.width(), delta.height(), 3);
   for (std::size_t i = 0; i < delta.size(); ++i) {
     const float d = delta.data()[i];
     const float t = is_known_delta(d) && hi > lo ? (d - lo) / (hi - lo) * 4 : 0;
     const int k = std::min(3, int(t));
     for (int c = 0; c < 3; ++c)
-      out.data()[3 * i + c] = std::uint8_t(255 * (kRamp[k][c] + (t - float(k)) * (kRamp[k + 1][c] - kRamp[k][c])));
+      out.data()[3 * i + c] =
+          std::uint8_t(255 * (kRamp[k][c] + (t - float(k)) * (kRamp[k + 1][c] - kRamp[k][c])));
   }
   return out;
 }
@@ -54,7 +61,8 @@ Image delta_picture(const DeltaMap& delta) {
 Image hole_picture(const WarpedImage& w) {
   Image out = w.colour;
   for (std::size_t p = 0; p < w.holes.size(); ++p)
-    if (w.holes.data()[p]) out.data()[3 * p] = 255, out.data()[3 * p + 1] = 0, out.data()[3 * p + 2] = 255;
+    if (w.holes.data()[p])
+      out.data()[3 * p] = 255, out.data()[3 * p + 1] = 0, out.data()[3 * p + 2] = 255;
   return out;
 }
 
@@ -67,33 +75,42 @@ struct Curve {
 std::string svg_plot(const std::vector<Curve>& curves) {
   const double x0 = -4, x1 = 4, y0 = 15, y1 = 45, W = 560, H = 300, L = 50, B = 40;
   const auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - 10); };
-  const auto py = [&](double y) { return H - B - (std::clamp(y, y0, y1) - y0) / (y1 - y0) * (H - B - 10); };
-  std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='560' height='300' font-size='12' "
-                  "font-family='sans-serif'><rect width='560' height='300' fill='white'/>";
+  const auto py = [&](double y) {
+    return H - B - (std::clamp(y, y0, y1) - y0) / (y1 - y0) * (H - B - 10);
+  };
+  std::string s =
+      "<svg xmlns='http://www.w3.org/2000/svg' width='560' height='300' font-size='12' "
+      "font-family='sans-serif'><rect width='560' height='300' fill='white'/>";
   for (double y = y0; y <= y1; y += 5)
-    s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" + std::to_string(py(y)) +
-         "' y2='" + std::to_string(py(y)) + "' stroke='#ddd'/><text x='8' y='" + std::to_string(py(y) + 4) + "'>" +
+    s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" +
+         std::to_string(py(y)) + "' y2='" + std::to_string(py(y)) +
+         "' stroke='#ddd'/><text x='8' y='" + std::to_string(py(y) + 4) + "'>" +
          std::to_string(int(y)) + " dB</text>";
   for (double x = x0; x <= x1; x += 1)
-    s += "<text x='" + std::to_string(px(x) - 6) + "' y='" + std::to_string(H - B + 16) + "'>" + std::to_string(int(x)) + "</text>";
+    s += "<text x='" + std::to_string(px(x) - 6) + "' y='" + std::to_string(H - B + 16) + "'>" +
+         std::to_string(int(x)) + "</text>";
   s += "<text x='" + std::to_string(W / 2 - 90) + "' y='" + std::to_string(H - 6) +
        "'>head displacement sideways (IPDs)</text>";
-  s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" + std::to_string(py(30)) +
-       "' y2='" + std::to_string(py(30)) + "' stroke='#888' stroke-dasharray='4 3'/>";
+  s += "<line x1='" + std::to_string(L) + "' x2='" + std::to_string(W - 10) + "' y1='" +
+       std::to_string(py(30)) + "' y2='" + std::to_string(py(30)) +
+       "' stroke='#888' stroke-dasharray='4 3'/>";
   int legend = 0;
   for (const Curve& c : curves) {
     std::string pts;
-    for (const auto& [x, y] : c.points) pts += std::to_string(px(x)) + "," + std::to_string(py(y)) + " ";
+    for (const auto& [x, y] : c.points)
+      pts += std::to_string(px(x)) + "," + std::to_string(py(y)) + " ";
     s += "<polyline fill='none' stroke-width='2' stroke='" + c.colour + "' points='" + pts + "'/>";
-    s += "<text x='" + std::to_string(L + 10) + "' y='" + std::to_string(20 + 16 * legend++) + "' fill='" + c.colour +
-         "'>" + c.label + "</text>";
+    s += "<text x='" + std::to_string(L + 10) + "' y='" + std::to_string(20 + 16 * legend++) +
+         "' fill='" + c.colour + "'>" + c.label + "</text>";
   }
   return s + "</svg>";
 }
 
 Status run(const std::string& scene_name, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const auto in_dir = [&](const std::string& f) { return (std::filesystem::path(dir) / f).string(); };
+  const auto in_dir = [&](const std::string& f) {
+    return (std::filesystem::path(dir) / f).string();
+  };
   Result<synth::Scene> scene = synth::make_scene(scene_name);
   if (!scene.ok()) return scene.status();
   const synth::Rig rig = synth::default_rig(*scene, 480, 360);
@@ -103,7 +120,8 @@ Status run(const std::string& scene_name, const std::string& dir) {
   ViewInput left{RigCamera{"left", rig.left, {}, {}}, l.colour, l.delta};
   ViewInput right{RigCamera{"right", rig.right, {}, {}}, r.colour, r.delta};
   auto t = Clock::now();
-  Result<std::vector<ReferenceView>> views = encode_frame(left, right, EncoderOptions{}, &diagnostics);
+  Result<std::vector<ReferenceView>> views =
+      encode_frame(left, right, EncoderOptions{}, &diagnostics);
   if (!views.ok()) return views.status();
   AccessUnit unit;
   unit.views = std::move(*views);
@@ -124,8 +142,10 @@ Status run(const std::string& scene_name, const std::string& dir) {
   if (!encode_frame(left, right, EncoderOptions{}, &estimated).ok()) estimated = {};
   for (int i = 0; i < 2; ++i) {
     const char* side = i == 0 ? "left" : "right";
-    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("reference_") + side + ".png"), refs->references[i].colour()));
-    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("delta_") + side + ".png"), delta_picture(refs->references[i].delta())));
+    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("reference_") + side + ".png"),
+                                           refs->references[i].colour()));
+    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("delta_") + side + ".png"),
+                                           delta_picture(refs->references[i].delta())));
   }
   const Display display = centred_display(0.531, 0.299, 480, 270, 0.6).value();
   const Placement placement = default_placement(display, rig.left, l.delta).value();
@@ -143,7 +163,8 @@ Status run(const std::string& scene_name, const std::string& dir) {
     for (int refs_used = 1; refs_used <= 2; ++refs_used) {
       double worst = 99;
       for (int e = 0; e < 2; ++e) {
-        const View desired = placement.view_to_scene(display.eye_view(e ? eyes.right : eyes.left).value());
+        const View desired =
+            placement.view_to_scene(display.eye_view(e ? eyes.right : eyes.left).value());
         const Reference* ptrs[] = {&refs->references[0], &refs->references[1]};
         t = Clock::now();
         synthesize_view({ptrs, std::size_t(refs_used)}, desired, WarpOptions{}, eye, scratch);
@@ -161,24 +182,37 @@ Status run(const std::string& scene_name, const std::string& dir) {
       }
       curves[refs_used - 1].points.emplace_back(k, worst);
     }
-    if (k == 0) STEREOCAST_RETURN_IF_ERROR(write_image(in_dir("anaglyph.png"), dubois_anaglyph(eye_images[0], eye_images[1])));
+    if (k == 0)
+      STEREOCAST_RETURN_IF_ERROR(
+          write_image(in_dir("anaglyph.png"), dubois_anaglyph(eye_images[0], eye_images[1])));
   }
   std::ofstream(in_dir("psnr_vs_head.svg")) << svg_plot(curves) << '\n';
   std::ofstream html(in_dir("index.html"));
   const StageTimes& st = estimated.times;
-  html << "<!doctype html><meta charset='utf-8'><title>stereocast report: " << scene_name << "</title>"
-       << "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{margin:2px}td,th{padding:2px 8px}</style>"
+  html << "<!doctype html><meta charset='utf-8'><title>stereocast report: " << scene_name
+       << "</title>"
+       << "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}img{margin:2px}td,th{"
+          "padding:2px 8px}</style>"
        << "<h1>stereocast report: scene '" << scene_name << "'</h1>"
-       << "<h2>References and their generalized disparity</h2><img src='reference_left.png'><img src='reference_right.png'><br>"
-       << "<img src='delta_left.png'><img src='delta_right.png'><p>δ: near is yellow, far is dark blue.</p>"
-       << "<h2>The stream</h2><p>" << bytes.size() << " bytes for two 480x360 views (lossless texture, 16-bit δ).</p>"
+       << "<h2>References and their generalized disparity</h2><img src='reference_left.png'><img "
+          "src='reference_right.png'><br>"
+       << "<img src='delta_left.png'><img src='delta_right.png'><p>δ: near is yellow, far is dark "
+          "blue.</p>"
+       << "<h2>The stream</h2><p>" << bytes.size()
+       << " bytes for two 480x360 views (lossless texture, 16-bit δ).</p>"
        << "<h2>Synthesised eyes (two references, desktop monitor at 0.6 m)</h2>"
-       << "<p>Head at the nominal position: left and right eye, and the anaglyph.</p><img src='eye_0_left.png'><img src='eye_0_right.png'><br><img src='anaglyph.png'>"
-       << "<p>Head two IPDs to the right, with what no reference saw (holes, filled from the background side) in magenta:</p>"
+       << "<p>Head at the nominal position: left and right eye, and the anaglyph.</p><img "
+          "src='eye_0_left.png'><img src='eye_0_right.png'><br><img src='anaglyph.png'>"
+       << "<p>Head two IPDs to the right, with what no reference saw (holes, filled from the "
+          "background side) in magenta:</p>"
        << "<img src='eye_2_left.png'><img src='eye_2_left_holes.png'>"
-       << "<h2>Quality against head displacement</h2><p>PSNR of the worse eye against the rendered truth.</p>"
-       << "<img src='psnr_vs_head.svg'><h2>Time per stage</h2><table><tr><th>stage</th><th>ms</th></tr>";
-  const auto row = [&](const char* name, double s) { html << "<tr><td>" << name << "</td><td>" << 1000 * s << "</td></tr>"; };
+       << "<h2>Quality against head displacement</h2><p>PSNR of the worse eye against the rendered "
+          "truth.</p>"
+       << "<img src='psnr_vs_head.svg'><h2>Time per "
+          "stage</h2><table><tr><th>stage</th><th>ms</th></tr>";
+  const auto row = [&](const char* name, double s) {
+    html << "<tr><td>" << name << "</td><td>" << 1000 * s << "</td></tr>";
+  };
   html << "<tr><td colspan=2><i>encoder with δ estimated from the images</i></td></tr>";
   row("encode: features", st.features);
   row("encode: matching", st.matching);
@@ -205,7 +239,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("stereocast-report ") + STEREOCAST_VERSION);
   app.add_option("--scene", scene, "Synthetic scene")->capture_default_str();
   app.add_option("-o,--output", out, "Output directory (index.html and pictures)")->required();
-  app.footer("Example: stereocast-report --scene occluders -o out/report && xdg-open out/report/index.html");
+  app.footer(
+      "Example: stereocast-report --scene occluders -o out/report && xdg-open "
+      "out/report/index.html");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -38,17 +38,16 @@ using stereocast::synth_tool::parse_size;
 using stereocast::synth_tool::Subcommand;
 
 using stereocast::ErrorCode;
-using stereocast::RigCamera;
 using stereocast::Mat3;
 using stereocast::Result;
+using stereocast::RigCamera;
 using stereocast::Status;
 using stereocast::Vec3;
 using stereocast::View;
 namespace synth = stereocast::synth;
 
 // Renders `camera` and writes DIR/<name>.png and DIR/<name>_delta.exr.
-Status render_to_files(const synth::Scene& scene, const RigCamera& camera,
-                       const std::string& dir) {
+Status render_to_files(const synth::Scene& scene, const RigCamera& camera, const std::string& dir) {
   const synth::Rendering rendering = synth::render(scene, camera.view);
   const std::string stem = (std::filesystem::path(dir) / camera.name).string();
   STEREOCAST_RETURN_IF_ERROR(stereocast::write_image(stem + ".png", rendering.colour));

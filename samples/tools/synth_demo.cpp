@@ -70,7 +70,8 @@ Status run_demo(const DemoOptions& options) {
     Pose head;
     head.p = display->nominal_eye() + display->screen().right * (options.sway_m * std::sin(phase));
     const EyePair eyes = eyes_for_pose(*display, head);
-    for (const auto& [eye, suffix] : {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
+    for (const auto& [eye, suffix] :
+         {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
       const Result<View> eye_view = display->eye_view(eye);
       if (!eye_view.ok()) return eye_view.status();
       const View desired = placement->view_to_scene(*eye_view);
@@ -82,8 +83,8 @@ Status run_demo(const DemoOptions& options) {
       if (options.truth) {
         const synth::Rendering truth = synth::render(*scene, desired);
         psnr_sum += psnr(eye_image.colour, truth.colour);
-        STEREOCAST_RETURN_IF_ERROR(
-            write_image(frame_path(dir, frame, (std::string(suffix) + "_truth").c_str()), truth.colour));
+        STEREOCAST_RETURN_IF_ERROR(write_image(
+            frame_path(dir, frame, (std::string(suffix) + "_truth").c_str()), truth.colour));
       }
     }
   }
@@ -113,7 +114,8 @@ Subcommand add_demo_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--size", options->size, "Reference image size WIDTHxHEIGHT")
       ->capture_default_str();
-  command->add_option("--frames", options->frames, "Frames in one sway cycle")->capture_default_str();
+  command->add_option("--frames", options->frames, "Frames in one sway cycle")
+      ->capture_default_str();
   command->add_option("--sway", options->sway_m, "Sideways head amplitude, metres")
       ->capture_default_str();
   command->add_flag("--truth", options->truth,

@@ -22,8 +22,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
       if (!run.error_occurred && (median || single))
-        medians_.push_back({run.run_name.function_name, run.GetAdjustedRealTime(),
-                            run.GetAdjustedCPUTime()});
+        medians_.push_back(
+            {run.run_name.function_name, run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()});
     }
   }
 
@@ -35,9 +35,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
 
   void print_table() const {
-    std::printf("\n| benchmark | median wall ms | median CPU ms | x memory floor "
-                "| speed-up vs Z-buffer reference | speed-up vs plain twin |\n"
-                "|---|---:|---:|---:|---:|---:|\n");
+    std::printf(
+        "\n| benchmark | median wall ms | median CPU ms | x memory floor "
+        "| speed-up vs Z-buffer reference | speed-up vs plain twin |\n"
+        "|---|---:|---:|---:|---:|---:|\n");
     for (const Median& m : medians_) {
       const std::string& name = m.name;
       const double ms = m.wall_ms;
@@ -46,8 +47,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const double zbuffer_ms = median_of(size + "/zbuffer_reference");
       const double plain_ms = name.ends_with("_plain") ? -1 : median_of(name + "_plain");
       std::printf("| %s | %.2f | %.2f | %s | %s | %s |\n", name.c_str(), ms, m.cpu_ms,
-                  ratio(ms, floor_ms).c_str(),
-                  ratio(zbuffer_ms, ms).c_str(), ratio(plain_ms, ms).c_str());
+                  ratio(ms, floor_ms).c_str(), ratio(zbuffer_ms, ms).c_str(),
+                  ratio(plain_ms, ms).c_str());
     }
   }
 

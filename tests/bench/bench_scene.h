@@ -23,7 +23,8 @@ inline BenchScene make_bench_scene(int width, int height) {
   const synth::Rig rig = synth::default_rig(scene, width, height);
   synth::Rendering l = synth::render(scene, rig.left);
   synth::Rendering r = synth::render(scene, rig.right);
-  BenchScene s{width, height,
+  BenchScene s{width,
+               height,
                std::make_unique<Reference>(
                    Reference::create(rig.left, std::move(l.colour), std::move(l.delta)).value()),
                std::make_unique<Reference>(

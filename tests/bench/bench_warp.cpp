@@ -6,7 +6,6 @@
 // otherwise); the table printed at the end sets each one beside the memory floor and the
 // Z-buffer reference measured in the same run, so the ratios hold on a noisy machine.
 #include <benchmark/benchmark.h>
-
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,7 +34,8 @@ namespace {
 const BenchScene& scene_of_size(int width, int height) {
   static std::map<std::pair<int, int>, BenchScene> scenes;
   auto it = scenes.find({width, height});
-  if (it == scenes.end()) it = scenes.emplace(std::pair{width, height}, make_bench_scene(width, height)).first;
+  if (it == scenes.end())
+    it = scenes.emplace(std::pair{width, height}, make_bench_scene(width, height)).first;
   return it->second;
 }
 
@@ -87,8 +87,7 @@ SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction
 SynthesisOptions real_time() { return real_time_synthesis(); }
 
 // One eye from both references.
-void two_references(benchmark::State& state, const BenchScene& s,
-                    const SynthesisOptions& options) {
+void two_references(benchmark::State& state, const BenchScene& s, const SynthesisOptions& options) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
   WarpedImage out;
   SynthesisScratch scratch;
@@ -122,16 +121,16 @@ void register_all() {
     const std::string p = std::string(size.label) + "/";
     const int w = size.width, h = size.height;
     const auto add = [&](const std::string& name, auto&& body) {
-      benchmark::RegisterBenchmark((p + name).c_str(),
-                                   [w, h, body](benchmark::State& st) { body(st, scene_of_size(w, h)); })
+      benchmark::RegisterBenchmark(
+          (p + name).c_str(), [w, h, body](benchmark::State& st) { body(st, scene_of_size(w, h)); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     };
     add("memory_floor", memory_floor);
     add("zbuffer_reference", zbuffer_reference);
-    const std::pair<const char*, Reconstruction> methods[] = {
-        {"points", Reconstruction::kPoints}, {"splats", Reconstruction::kSplats},
-        {"facets", Reconstruction::kFacets}};
+    const std::pair<const char*, Reconstruction> methods[] = {{"points", Reconstruction::kPoints},
+                                                              {"splats", Reconstruction::kSplats},
+                                                              {"facets", Reconstruction::kFacets}};
     for (const auto& [name, method] : methods) {
       const Reconstruction m = method;
       add(std::string(name), [m](benchmark::State& st, const BenchScene& s) {
@@ -154,7 +153,9 @@ void register_all() {
           [o](benchmark::State& st, const BenchScene& s) { two_references(st, s, o); });
       for (int threads : {1, 2})
         add("stereo_frame" + suffix + "_threads_" + std::to_string(threads),
-            [threads, o](benchmark::State& st, const BenchScene& s) { stereo_frame(st, s, threads, o); });
+            [threads, o](benchmark::State& st, const BenchScene& s) {
+              stereo_frame(st, s, threads, o);
+            });
     }
   }
 }
@@ -237,7 +238,9 @@ ReceiverFigures measure_receiver_here(const BenchScene& s, int threads) {
         View::pinhole(s.width, s.height, s.width, pose.p - half_ipd).value(),
         View::pinhole(s.width, s.height, s.width, pose.p + half_ipd).value()};
     receiver.render(tracked, out);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
   }
   std::sort(times.begin(), times.end());
   f.pose_to_frame_ms = times[times.size() / 2];
@@ -266,26 +269,36 @@ ReceiverFigures measure_receiver(const BenchScene& s, int threads) {
   return read_all ? f : ReceiverFigures{};
 }
 
-void print_receiver_figures(const std::vector<ReceiverFigures>& figures, const RatioReporter& reporter) {
+void print_receiver_figures(const std::vector<ReceiverFigures>& figures,
+                            const RatioReporter& reporter) {
   const double frame_1 = reporter.median_of("1920x1080/stereo_frame_real_time_threads_1");
   const double frame_2 = reporter.median_of("1920x1080/stereo_frame_real_time_threads_2");
-  std::printf("\n| receiver, 1920x1080 per eye, two references, real-time configuration | value |\n"
-              "|---|---:|\n");
+  std::printf(
+      "\n| receiver, 1920x1080 per eye, two references, real-time configuration | value |\n"
+      "|---|---:|\n");
   for (const ReceiverFigures& f : figures) {
     if (!f.measured) continue;
-    std::printf("| %d thread(s): peak memory of one receiver (one viewer) beyond the decoded references "
-                "(ru_maxrss delta%s) | %.1f MiB |\n", f.threads,
-                f.peak_reset ? "" : ", peak not reset: lower bound", f.receiver_mib);
-    std::printf("| %d thread(s): memory per further viewer | %.1f MiB |\n", f.threads, f.per_viewer_mib);
-    std::printf("| %d thread(s): pose-to-frame (pose in -> both eye images), median / max | %.1f / %.1f ms |\n",
-                f.threads, f.pose_to_frame_ms, f.pose_to_frame_max_ms);
+    std::printf(
+        "| %d thread(s): peak memory of one receiver (one viewer) beyond the decoded references "
+        "(ru_maxrss delta%s) | %.1f MiB |\n",
+        f.threads, f.peak_reset ? "" : ", peak not reset: lower bound", f.receiver_mib);
+    std::printf("| %d thread(s): memory per further viewer | %.1f MiB |\n", f.threads,
+                f.per_viewer_mib);
+    std::printf(
+        "| %d thread(s): pose-to-frame (pose in -> both eye images), median / max | %.1f / %.1f ms "
+        "|\n",
+        f.threads, f.pose_to_frame_ms, f.pose_to_frame_max_ms);
   }
   if (frame_1 > 0)
-    std::printf("| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_real_time_threads_1) | %.2f |\n",
-                (1000.0 / 60.0) / frame_1);
+    std::printf(
+        "| viewers per core at 60 Hz stereo (16.7 ms / stereo_frame_real_time_threads_1) | %.2f "
+        "|\n",
+        (1000.0 / 60.0) / frame_1);
   if (frame_2 > 0)
-    std::printf("| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_real_time_threads_2) | %.2f |\n",
-                (1000.0 / 60.0) / frame_2);
+    std::printf(
+        "| viewers per receiver on 2 threads at 60 Hz (16.7 ms / stereo_frame_real_time_threads_2) "
+        "| %.2f |\n",
+        (1000.0 / 60.0) / frame_2);
 }
 
 }  // namespace
@@ -301,8 +314,10 @@ int main(int argc, char** argv) {
   // --receiver_figures=false skips the receiver figures (about two seconds, the 1080p scene).
   bool figures = true;
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--receiver_figures=false") figures = false;
-    else args.push_back(argv[i]);
+    if (std::string(argv[i]) == "--receiver_figures=false")
+      figures = false;
+    else
+      args.push_back(argv[i]);
   }
   int count = static_cast<int>(args.size());
   benchmark::Initialize(&count, args.data());
@@ -310,8 +325,8 @@ int main(int argc, char** argv) {
   std::vector<stereocast::bench::ReceiverFigures> receiver_figures;
   if (figures)
     for (int threads : {1, 2})
-      receiver_figures.push_back(
-          stereocast::bench::measure_receiver(stereocast::bench::scene_of_size(1920, 1080), threads));
+      receiver_figures.push_back(stereocast::bench::measure_receiver(
+          stereocast::bench::scene_of_size(1920, 1080), threads));
   stereocast::bench::register_all();
   stereocast::bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -25,7 +25,8 @@ inline std::vector<RenderCase> render_cases() {
   const std::array<Vec3, 3> poses{Vec3{0.05, 0, 0}, Vec3{-0.04, 0.02, 0}, Vec3{0.02, 0, -0.1}};
   for (const char* s : {"v01_one_view", "v02_two_views", "v03_units_header_repeat"})
     for (std::size_t p = 0; p < poses.size(); ++p)
-      out.push_back({std::string(s) + ".scast", std::string(s) + "_pose" + std::to_string(p), poses[p]});
+      out.push_back(
+          {std::string(s) + ".scast", std::string(s) + "_pose" + std::to_string(p), poses[p]});
   return out;
 }
 

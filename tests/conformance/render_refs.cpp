@@ -25,17 +25,20 @@ int main(int argc, char** argv) {
     Result<DecodedStream> s = read_stream(*bytes);
     if (!s.ok()) return 2;
     ReferenceView& rv = s->units[0].views[0];
-    const View desired = *View::from_p(rv.view.C() + c.offset, rv.view.P(), rv.view.width(),
-                                       rv.view.height());
+    const View desired =
+        *View::from_p(rv.view.C() + c.offset, rv.view.P(), rv.view.width(), rv.view.height());
     Result<Reference> ref = Reference::create(rv.view, rv.texture, rv.delta);
     if (!ref.ok()) return 2;
     const WarpedImage w = warp(*ref, desired);
     std::vector<std::uint8_t> covered(w.holes.size());
     for (std::size_t i = 0; i < covered.size(); ++i) covered[i] = w.holes.data()[i] ? 0 : 1;
-    if (!write_stream_file(out + "/" + c.name + ".rgb", {w.colour.data(), w.colour.data() + w.colour.size()}).ok() ||
+    if (!write_stream_file(out + "/" + c.name + ".rgb",
+                           {w.colour.data(), w.colour.data() + w.colour.size()})
+             .ok() ||
         !write_stream_file(out + "/" + c.name + ".covered", covered).ok())
       return 2;
   }
-  std::cout << "conformance-render: " << conformance::render_cases().size() << " renders in " << out << "\n";
+  std::cout << "conformance-render: " << conformance::render_cases().size() << " renders in " << out
+            << "\n";
   return 0;
 }

@@ -8,13 +8,12 @@
 // DATA_DIR holds middlebury2003/{cones,teddy}/{im2.png,im6.png,disp2.pgm,disp6.pgm}
 // (ground truth: grey / 4 px, 0 unknown). With --require-better the exit status is 1 unless
 // stereocast beats SGBM in both measures on every view.
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -51,8 +50,8 @@ cv::Mat as_mat(const Image& image) {
 
 // SGBM with the parameters; the right view's map comes from the mirrored pair.
 Plane<float> sgbm_disparity(const Image& left, const Image& right, bool for_right_view) {
-  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(
-      0, 64, 5, 8 * 3 * 25, 32 * 3 * 25, 0, 0, 10, 100, 2, cv::StereoSGBM::MODE_HH);
+  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(0, 64, 5, 8 * 3 * 25, 32 * 3 * 25, 0, 0, 10,
+                                                        100, 2, cv::StereoSGBM::MODE_HH);
   cv::Mat a = as_mat(left), b = as_mat(right), raw;
   if (for_right_view) {
     cv::Mat fa, fb;
@@ -104,7 +103,8 @@ bool evaluate_scene(const std::filesystem::path& dir, const std::string& scene,
   const Image& left = *left_r;
   const Image& right = *right_r;
   stereocast::ViewInput l{stereocast::default_left_camera(left.width(), left.height()), left, {}};
-  stereocast::ViewInput r{stereocast::default_right_camera(right.width(), right.height()), right, {}};
+  stereocast::ViewInput r{
+      stereocast::default_right_camera(right.width(), right.height()), right, {}};
   const auto start = std::chrono::steady_clock::now();
   stereocast::EncodeDiagnostics diagnostics;
   auto views = stereocast::encode_frame(l, r, stereocast::EncoderOptions{}, &diagnostics);
@@ -117,7 +117,8 @@ bool evaluate_scene(const std::filesystem::path& dir, const std::string& scene,
                diagnostics.matches.inliers, diagnostics.matches.disparity_min,
                diagnostics.matches.disparity_max);
   for (int view = 0; view < 2; ++view) {
-    const Plane<float> truth = ground_truth((dir / (view == 0 ? "disp2.pgm" : "disp6.pgm")).string());
+    const Plane<float> truth =
+        ground_truth((dir / (view == 0 ? "disp2.pgm" : "disp6.pgm")).string());
     rows.push_back({scene + (view == 0 ? " im2" : " im6"),
                     errors_against(disparity_from_delta((*views)[view]), truth),
                     errors_against(sgbm_disparity(left, right, view == 1), truth)});
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
   double seconds = 0;
   for (const char* scene : {"cones", "teddy"})
     if (!evaluate_scene(root / scene, scene, rows, seconds)) return 1;
-  std::printf("%-10s | %-21s | %-21s\n", "view", "stereocast bad-1 bad-2", "SGBM       bad-1 bad-2");
+  std::printf("%-10s | %-21s | %-21s\n", "view", "stereocast bad-1 bad-2",
+              "SGBM       bad-1 bad-2");
   bool better = true;
   for (const Row& row : rows) {
     std::printf("%-10s | %10.2f%% %8.2f%% | %10.2f%% %8.2f%%\n", row.name.c_str(), row.ours.bad1,

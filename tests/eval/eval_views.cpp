@@ -11,19 +11,18 @@
 // both.
 //   Cones:   im2 + im6 -> im4 (α = 0.5)         cameras f = 450, centres (0,0,0), (1,0,0)
 //   Tsukuba: view1 + view5 -> view2, 3, 4       cameras f = 384, centres (0,0,0), (1,0,0)
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <tuple>
 #include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "stereocast/bitstream.h"
@@ -84,7 +83,8 @@ struct Pair {
 Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
   ViewInput left{pair.left_camera, pair.left, pair.delta_left};
   ViewInput right{pair.right_camera, pair.right, pair.delta_right};
-  Result<std::vector<ReferenceView>> views = encode_frame(left, right, EncoderOptions{}, &diagnostics);
+  Result<std::vector<ReferenceView>> views =
+      encode_frame(left, right, EncoderOptions{}, &diagnostics);
   if (!views.ok()) return views.status();
   AccessUnit unit;
   unit.views = std::move(*views);
@@ -140,7 +140,8 @@ void dump(const std::string& stem, const WarpedImage& out, const UnitReferences&
     Image picture(r.delta().width(), r.delta().height(), 3);
     for (std::size_t k = 0; k < r.delta().size(); ++k)
       for (std::size_t c = 0; c < 3; ++c)
-        picture.data()[3 * k + c] = std::uint8_t(std::clamp(255.0f * r.delta().data()[k] / top, 0.0f, 255.0f));
+        picture.data()[3 * k + c] =
+            std::uint8_t(std::clamp(255.0f * r.delta().data()[k] / top, 0.0f, 255.0f));
     (void)write_image(name + "_delta.png", picture);
   }
 }
@@ -161,15 +162,19 @@ void diagnose(const char* scene, const std::string& file, const UnitReferences& 
   no_exposure.exposure.clear();
   refined.refinement.range_px = 2;
   no_trust.trust_nearest = false;
-  std::fprintf(stderr, "%s %s: default %.2f; forward colours %.2f; without exposure %.2f; without trusting the "
-               "nearest %.2f; with δ' refinement %.2f\n", scene, file.c_str(), interior(full), interior(forward),
-               interior(no_exposure), interior(no_trust), interior(refined));
+  std::fprintf(
+      stderr,
+      "%s %s: default %.2f; forward colours %.2f; without exposure %.2f; without trusting the "
+      "nearest %.2f; with δ' refinement %.2f\n",
+      scene, file.c_str(), interior(full), interior(forward), interior(no_exposure),
+      interior(no_trust), interior(refined));
   for (const ExposureCorrection& e : refs.exposure)
-    std::fprintf(stderr, "  exposure (%ld samples): gain %.3f %.3f %.3f, offset %.2f %.2f %.2f\n", e.samples,
-                 e.gain[0], e.gain[1], e.gain[2], e.offset[0], e.offset[1], e.offset[2]);
+    std::fprintf(stderr, "  exposure (%ld samples): gain %.3f %.3f %.3f, offset %.2f %.2f %.2f\n",
+                 e.samples, e.gain[0], e.gain[1], e.gain[2], e.offset[0], e.offset[1], e.offset[2]);
   const WarpedImage out = synthesized(refs, desired, full);
   report_holes(out, truth);
-  if (const char* dir = std::getenv("STEREOCAST_EVAL_DUMP")) dump(std::string(dir) + "/" + scene + "_" + file, out, refs);
+  if (const char* dir = std::getenv("STEREOCAST_EVAL_DUMP"))
+    dump(std::string(dir) + "/" + scene + "_" + file, out, refs);
 }
 
 // Nearest-pixel splats with a Z-buffer from every reference, then inpainting.
@@ -179,7 +184,8 @@ Image naive_view(const UnitReferences& refs, const View& desired) {
     const WarpedImage next = warp_reference_zbuffer(refs.references[i], desired);
     for (int y = 0; y < desired.height(); ++y)
       for (int x = 0; x < desired.width(); ++x)
-        if (!next.holes.at(x, y) && (out.holes.at(x, y) || next.delta.at(x, y) > out.delta.at(x, y))) {
+        if (!next.holes.at(x, y) &&
+            (out.holes.at(x, y) || next.delta.at(x, y) > out.delta.at(x, y))) {
           for (int c = 0; c < 3; ++c) out.colour.at(x, y, c) = next.colour.at(x, y, c);
           out.delta.at(x, y) = next.delta.at(x, y);
           out.holes.at(x, y) = 0;
@@ -200,24 +206,27 @@ RigCamera camera_at(const std::string& name, int w, int h, double x) {
 }
 
 void print_row(const char* scene, const char* target, const char* method, const Quality& q) {
-  std::printf("| %s | %s | %s | %.2f | %.4f | %.2f | %.4f |\n", scene, target, method, q.psnr, q.ssim,
-              q.psnr_interior, q.ssim_interior);
+  std::printf("| %s | %s | %s | %.2f | %.4f | %.2f | %.4f |\n", scene, target, method, q.psnr,
+              q.ssim, q.psnr_interior, q.ssim_interior);
 }
 
 // Evaluates one pair at the held-out views, by stereocast and by the naive decoder; `label`
 // names the stream in the table.
 Status evaluate(const char* scene, const char* label, const Pair& pair,
-                const std::vector<std::pair<std::string, double>>& targets, const std::string& dir) {
+                const std::vector<std::pair<std::string, double>>& targets,
+                const std::string& dir) {
   EncodeDiagnostics diagnostics;
   Result<UnitReferences> refs = broadcast(pair, diagnostics);
   if (!refs.ok()) return refs.status();
   for (const auto& [file, alpha] : targets) {
     const Result<Image> truth = read_image(dir + "/" + file);
     if (!truth.ok()) return truth.status();
-    const View desired = View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
+    const View desired =
+        View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
     print_row(scene, file.c_str(), label, measure(stereocast_view(*refs, desired), *truth));
     diagnose(scene, file, *refs, desired, *truth);
-    print_row(scene, file.c_str(), "naive decoder, same stream", measure(naive_view(*refs, desired), *truth));
+    print_row(scene, file.c_str(), "naive decoder, same stream",
+              measure(naive_view(*refs, desired), *truth));
   }
   return Status::Ok();
 }
@@ -227,12 +236,14 @@ Result<Pair> load_pair(const std::string& dir, const std::string& left, const st
   if (!l.ok()) return l.status();
   if (!r.ok()) return r.status();
   const int w = l->width(), h = l->height();
-  return Pair{*l, *r, std::nullopt, std::nullopt, camera_at("left", w, h, 0), camera_at("right", w, h, 1)};
+  return Pair{
+      *l, *r, std::nullopt, std::nullopt, camera_at("left", w, h, 0), camera_at("right", w, h, 1)};
 }
 
 Status with_ground_truth(Pair& pair, const std::string& dir) {
-  for (auto [file, camera, out] : {std::tuple{"disp2.pgm", &pair.left_camera, &pair.delta_left},
-                                   std::tuple{"disp6.pgm", &pair.right_camera, &pair.delta_right}}) {
+  for (auto [file, camera, out] :
+       {std::tuple{"disp2.pgm", &pair.left_camera, &pair.delta_left},
+        std::tuple{"disp6.pgm", &pair.right_camera, &pair.delta_right}}) {
     Result<Plane<float>> raw = read_scalar_map(dir + "/" + file);
     if (!raw.ok()) return raw.status();
     Result<DeltaMap> delta = delta_from_disparity_map(camera->view, *raw, 1.0, 4.0, 0.0f);
@@ -257,18 +268,21 @@ int main(int argc, char** argv) {
     std::printf("stereocast-eval-views: no data in %s: skipped\n", data.c_str());
     return 0;
   }
-  std::printf("| scene | held-out view | method | PSNR | SSIM | PSNR interior | SSIM interior |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| scene | held-out view | method | PSNR | SSIM | PSNR interior | SSIM interior |\n"
+      "|---|---|---|---|---|---|---|\n");
   const std::string cones = data + "/middlebury2003/cones", tsukuba = data + "/tsukuba";
   Result<Pair> pair = load_pair(cones, "im2.png", "im6.png");
-  Status s = pair.ok() ? evaluate("Cones", "stereocast", *pair, {{"im4.png", 0.5}}, cones) : pair.status();
+  Status s =
+      pair.ok() ? evaluate("Cones", "stereocast", *pair, {{"im4.png", 0.5}}, cones) : pair.status();
   if (s.ok()) s = with_ground_truth(*pair, cones);
-  if (s.ok()) s = evaluate("Cones", "stereocast, ground-truth disparity", *pair, {{"im4.png", 0.5}}, cones);
+  if (s.ok())
+    s = evaluate("Cones", "stereocast, ground-truth disparity", *pair, {{"im4.png", 0.5}}, cones);
   Result<Pair> tsu = load_pair(tsukuba, "view1.png", "view5.png");
-  if (s.ok()) s = tsu.ok() ? evaluate("Tsukuba", "stereocast", *tsu,
-                                      {{"view2.png", 0.25}, {"view3.png", 0.5}, {"view4.png", 0.75}},
-                                      tsukuba)
-                           : tsu.status();
+  if (s.ok())
+    s = tsu.ok() ? evaluate("Tsukuba", "stereocast", *tsu,
+                            {{"view2.png", 0.25}, {"view3.png", 0.5}, {"view4.png", 0.75}}, tsukuba)
+                 : tsu.status();
   if (!s.ok()) {
     std::fprintf(stderr, "stereocast-eval-views: %s\n", s.to_string().c_str());
     return 1;

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "stereocast/composite.h"
-#include "stereocast/image_metrics.h"
 #include "stereocast/display.h"
+#include "stereocast/image_metrics.h"
 #include "stereocast/synth.h"
 
 namespace stereocast {

@@ -7,9 +7,9 @@
 namespace stereocast::testing {
 
 struct MaskedError {
-  double psnr_db = 0;   // over the counted pixels, 8-bit peak (99 dB when identical)
-  long counted = 0;     // pixels in the mask that were compared
-  long uncovered = 0;   // pixels in the mask that the warp left as holes
+  double psnr_db = 0;  // over the counted pixels, 8-bit peak (99 dB when identical)
+  long counted = 0;    // pixels in the mask that were compared
+  long uncovered = 0;  // pixels in the mask that the warp left as holes
 };
 
 // PSNR of `test` against `truth` over the pixels where `mask` is 1 and `holes` is 0; the

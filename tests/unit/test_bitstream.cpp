@@ -57,7 +57,8 @@ TEST(Bitstream, LosslessRoundTripIsExactForTexturesAndCameras) {
     EXPECT_EQ(got.views[v].name, unit.views[v].name);
     expect_same_camera(got.views[v].view, unit.views[v].view);
     EXPECT_EQ(got.views[v].texture, unit.views[v].texture);
-    expect_delta_close(unit.views[v].delta, got.views[v].delta, s->unit_info[0].views[v].delta_step);
+    expect_delta_close(unit.views[v].delta, got.views[v].delta,
+                       s->unit_info[0].views[v].delta_step);
     ASSERT_EQ(got.views[v].correspondences.size(), unit.views[v].correspondences.size());
   }
   EXPECT_EQ(got.views[1].correspondences[2].other_x, unit.views[1].correspondences[2].other_x);

@@ -7,9 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "stereocast/bitstream.h"
 #include "stereocast/plane_digest.h"
@@ -69,9 +68,11 @@ TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
     EXPECT_TRUE(s->errors.empty()) << file;
     ASSERT_EQ(s->units.size(), e["units"].get<std::size_t>()) << file;
     std::string log;
-    for (std::size_t u = 0; u < s->units.size(); ++u) log += unit_log_lines(s->units[u], s->unit_info[u]);
+    for (std::size_t u = 0; u < s->units.size(); ++u)
+      log += unit_log_lines(s->units[u], s->unit_info[u]);
     const auto expected_log = load(e["log"]);
-    EXPECT_EQ(mask_jpeg_crcs(log), mask_jpeg_crcs({expected_log.begin(), expected_log.end()})) << file;
+    EXPECT_EQ(mask_jpeg_crcs(log), mask_jpeg_crcs({expected_log.begin(), expected_log.end()}))
+        << file;
     for (const auto& p : e["planes"]) {
       const ReferenceView& rv = s->units.at(p["unit"]).views.at(p["view"]);
       EXPECT_EQ(md5_hex(delta_plane_bytes(rv.delta)), p["delta_md5"]) << file;

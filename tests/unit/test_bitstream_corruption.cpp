@@ -64,7 +64,9 @@ void check(const std::vector<std::uint8_t>& damaged, const std::set<std::uint64_
       for (std::size_t v = 0; v < r.views.size(); ++v) {
         ASSERT_EQ(u.views[v].texture, r.views[v].texture) << what;
         ASSERT_EQ(std::memcmp(u.views[v].delta.data(), r.views[v].delta.data(),
-                              r.views[v].delta.size() * 4), 0) << what;
+                              r.views[v].delta.size() * 4),
+                  0)
+            << what;
       }
       got.insert(u.index);
     }

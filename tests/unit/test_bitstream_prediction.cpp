@@ -46,7 +46,8 @@ void check_reconstruction(std::size_t w, std::size_t h, Predictor p, std::mt1993
 TEST(BitstreamPrediction, FastReconstructionEqualsPredictionPlusResidual) {
   std::mt19937 rng(7);
   for (Predictor p : {Predictor::kNone, Predictor::kLeft, Predictor::kMed})
-    for (auto [w, h] : {std::pair<std::size_t, std::size_t>{1, 1}, {1, 9}, {9, 1}, {17, 13}, {64, 3}}) {
+    for (auto [w, h] :
+         {std::pair<std::size_t, std::size_t>{1, 1}, {1, 9}, {9, 1}, {17, 13}, {64, 3}}) {
       check_reconstruction<std::uint8_t, 3>(w, h, p, rng);
       check_reconstruction<std::uint16_t, 1>(w, h, p, rng);
     }

@@ -30,14 +30,16 @@ TEST(Composite, TheSecondReferenceFillsWhatTheFirstCouldNotSee) {
   EXPECT_LT(both, single / 4);
 
   const Mask everywhere(320, 240, 1, 1);
-  const testing::MaskedError covered = testing::masked_psnr(eye.colour, truth.colour, everywhere, eye.holes);
+  const testing::MaskedError covered =
+      testing::masked_psnr(eye.colour, truth.colour, everywhere, eye.holes);
   EXPECT_GT(covered.psnr_db, 30);
   fill_holes_from_background(eye);
   const testing::MaskedError filled =
       testing::masked_psnr(eye.colour, truth.colour, everywhere, Mask(320, 240, 1, 0));
   EXPECT_GT(filled.psnr_db, 28);
-  std::printf("two references: holes %.2f%% -> %.3f%%; PSNR %.2f dB covered, %.2f dB after filling\n",
-              100 * single, 100 * both, covered.psnr_db, filled.psnr_db);
+  std::printf(
+      "two references: holes %.2f%% -> %.3f%%; PSNR %.2f dB covered, %.2f dB after filling\n",
+      100 * single, 100 * both, covered.psnr_db, filled.psnr_db);
 }
 
 // The real-time configuration (Jacobian splats, the second reference only filling what the
@@ -52,8 +54,9 @@ TEST(Composite, FillingOnlyFromTheSecondReferenceComesCloseToBlending) {
     const synth::Scene& scene = pair.scene;
     const synth::Rig& rig = pair.rig;
     const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
-    const View eye = View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 +
-                                                      Vec3{0, 0.04, 0.1}).value();
+    const View eye =
+        View::pinhole(320, 240, 320, rig.left.C() * 0.7 + rig.right.C() * 0.3 + Vec3{0, 0.04, 0.1})
+            .value();
     const synth::Rendering truth = synth::render(scene, eye);
     const Mask everywhere(320, 240, 1, 1), none(320, 240, 1, 0);
     const auto psnr_of = [&](bool blend, Reconstruction filling = Reconstruction::kPoints) {
@@ -69,8 +72,10 @@ TEST(Composite, FillingOnlyFromTheSecondReferenceComesCloseToBlending) {
     };
     const double blended = psnr_of(true), filled = psnr_of(false);
     const double filled_by_splats = psnr_of(false, Reconstruction::kSplats);
-    std::printf("%s, splats, two references: blended %.2f dB; second only filling, with points "
-                "%.2f dB, with splats %.2f dB\n", name.c_str(), blended, filled, filled_by_splats);
+    std::printf(
+        "%s, splats, two references: blended %.2f dB; second only filling, with points "
+        "%.2f dB, with splats %.2f dB\n",
+        name.c_str(), blended, filled, filled_by_splats);
     EXPECT_GT(filled, 28) << name;
     EXPECT_GT(filled, blended - 1.0) << name;
     EXPECT_GT(filled, filled_by_splats - 0.5) << name;
@@ -97,8 +102,8 @@ TEST(Composite, NearerSampleWinsSameSurfaceBlendsAndHolesFillFromTheBackgroundSi
   b.delta.at(2, 0) = 0.101f;
   Plane<float> weight(8, 1, 1, 3.0f);
   composite(a, weight, b, 1.0f);
-  EXPECT_EQ(a.colour.at(1, 0), 99);               // nearer wins
-  EXPECT_EQ(a.colour.at(2, 0), 62);               // 50 + (99 − 50)·1/(3 + 1), rounded
+  EXPECT_EQ(a.colour.at(1, 0), 99);  // nearer wins
+  EXPECT_EQ(a.colour.at(2, 0), 62);  // 50 + (99 − 50)·1/(3 + 1), rounded
   EXPECT_FLOAT_EQ(weight.at(2, 0), 4.0f);
   fill_holes_from_background(a);
   for (int x = 3; x <= 5; ++x) {
@@ -125,11 +130,14 @@ TEST(Exposure, FitBetweenReferencesUndoesAGainAndOffset) {
   const Reference corrected = apply_exposure(right, c);
   const Mask everywhere(320, 240, 1, 1);
   const WarpedImage before = warp(right, rig.left), after = warp(corrected, rig.left);
-  const double psnr_before = testing::masked_psnr(before.colour, left.colour(), everywhere, before.holes).psnr_db;
-  const double psnr_after = testing::masked_psnr(after.colour, left.colour(), everywhere, after.holes).psnr_db;
+  const double psnr_before =
+      testing::masked_psnr(before.colour, left.colour(), everywhere, before.holes).psnr_db;
+  const double psnr_after =
+      testing::masked_psnr(after.colour, left.colour(), everywhere, after.holes).psnr_db;
   EXPECT_GT(psnr_after, psnr_before + 3);
   // Identical exposures fit the identity.
-  const ExposureCorrection same = fit_exposure(left, Reference::create(rig.right, synth::render(scene, rig.right).colour, r.delta).value());
+  const ExposureCorrection same = fit_exposure(
+      left, Reference::create(rig.right, synth::render(scene, rig.right).colour, r.delta).value());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(same.gain[k], 1.0, 0.02);
 }
 

@@ -30,7 +30,9 @@ TEST(DisplayFile, ReadsScreenAndViewer) {
 
 TEST(DisplayFile, ReadsAPlacementOverride) {
   std::string text = kDesktop;
-  text.insert(text.rfind('}'), R"(, "placement": {"scale": 0.1, "R": [[1,0,0],[0,-1,0],[0,0,-1]], "t": [0, 0, 0.65]})");
+  text.insert(
+      text.rfind('}'),
+      R"(, "placement": {"scale": 0.1, "R": [[1,0,0],[0,-1,0],[0,0,-1]], "t": [0, 0, 0.65]})");
   const Result<DisplaySetup> setup = parse_display(text, "d.json");
   ASSERT_TRUE(setup.ok()) << setup.status().to_string();
   ASSERT_TRUE(setup->placement.has_value());
@@ -41,14 +43,21 @@ TEST(DisplayFile, ErrorsNameTheFileAndTheField) {
   const Status missing = parse_display(R"({"viewer": {}})", "d.json").status();
   EXPECT_EQ(missing.code(), ErrorCode::kParseError);
   const Status bad_size =
-      parse_display(R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0,1,0], "size_m": [0.5], "resolution": [10, 10]}})", "d.json").status();
+      parse_display(
+          R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0,1,0], "size_m": [0.5], "resolution": [10, 10]}})",
+          "d.json")
+          .status();
   EXPECT_NE(bad_size.message().find("screen.size_m"), std::string::npos) << bad_size.message();
   const Status skewed =
-      parse_display(R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0.5,0.8660254,0], "size_m": [0.5, 0.3], "resolution": [10, 10]}})", "d.json").status();
+      parse_display(
+          R"({"screen": {"origin": [0,0,0], "right": [1,0,0], "down": [0.5,0.8660254,0], "size_m": [0.5, 0.3], "resolution": [10, 10]}})",
+          "d.json")
+          .status();
   EXPECT_EQ(skewed.code(), ErrorCode::kInvalidArgument);
   EXPECT_NE(skewed.message().find("d.json"), std::string::npos);
   std::string text = kDesktop;
-  text.insert(text.rfind('}'), R"(, "placement": {"scale": -1, "R": [[1,0,0],[0,1,0],[0,0,1]], "t": [0, 0, 0]})");
+  text.insert(text.rfind('}'),
+              R"(, "placement": {"scale": -1, "R": [[1,0,0],[0,1,0],[0,0,1]], "t": [0, 0, 0]})");
   EXPECT_EQ(parse_display(text, "d.json").status().code(), ErrorCode::kInvalidArgument);
   EXPECT_EQ(read_display_file("/nonexistent.json").status().code(), ErrorCode::kIoError);
 }
@@ -68,10 +77,10 @@ TEST(HeadTrack, ReadsMatrixRows) {
 
 TEST(HeadTrack, ReadsQuaternionRowsWithAHeader) {
   const double s = std::sqrt(0.5);
-  const Result<HeadTrack> track = parse_head_track(
-      "t,px,py,pz,qw,qx,qy,qz\n0,0,0,0.6,1,0,0,0\n0.1,0,0,0.6," + std::to_string(s) + ",0," +
-          std::to_string(s) + ",0\n",
-      "q.csv");
+  const Result<HeadTrack> track =
+      parse_head_track("t,px,py,pz,qw,qx,qy,qz\n0,0,0,0.6,1,0,0,0\n0.1,0,0,0.6," +
+                           std::to_string(s) + ",0," + std::to_string(s) + ",0\n",
+                       "q.csv");
   ASSERT_TRUE(track.ok()) << track.status().to_string();
   EXPECT_EQ(track->format, TrackFormat::kQuaternion);
   // 90 degrees about y: x goes to −z.
@@ -83,8 +92,8 @@ TEST(HeadTrack, ReadsMpegPoseTracesInTrackerAxes) {
   TrackReadOptions options;
   options.trace_origin = {0, 0, 0.6};
   options.frame_rate = 25;
-  const Result<HeadTrack> track =
-      parse_head_track("X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0.1,0.2,0.05,90,0,0\n", "trace.csv", options);
+  const Result<HeadTrack> track = parse_head_track(
+      "X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0.1,0.2,0.05,90,0,0\n", "trace.csv", options);
   ASSERT_TRUE(track.ok()) << track.status().to_string();
   EXPECT_EQ(track->format, TrackFormat::kPoseTrace);
   EXPECT_EQ(track->samples[1].t, 1.0 / 25);
@@ -104,7 +113,8 @@ TEST(HeadTrack, MalformedLinesAreErrorsNamingTheLine) {
   EXPECT_NE(bad.message().find("q.csv:2"), std::string::npos) << bad.message();
   const Status columns = parse_head_track("0,0,0,0.6,1,0,0,0\n0.1,0,0\n", "q.csv").status();
   EXPECT_NE(columns.message().find("q.csv:2"), std::string::npos);
-  const Status backwards = parse_head_track("1,0,0,0.6,1,0,0,0\n0.5,0,0,0.6,1,0,0,0\n", "q.csv").status();
+  const Status backwards =
+      parse_head_track("1,0,0,0.6,1,0,0,0\n0.5,0,0,0.6,1,0,0,0\n", "q.csv").status();
   EXPECT_NE(backwards.message().find("backwards"), std::string::npos);
   const Status nan_pose = parse_head_track("0,nan,0,0.6,1,0,0,0\n", "q.csv").status();
   EXPECT_EQ(nan_pose.code(), ErrorCode::kParseError);
@@ -126,7 +136,8 @@ TEST(SampleFiles, DisplaysAndTracksParseAndKeepEyesInFrontOfTheScreen) {
     const Result<DisplaySetup> setup = read_display_file(samples + display_file);
     ASSERT_TRUE(setup.ok()) << setup.status().to_string();
     const Display& d = setup->display;
-    EXPECT_LT(norm(d.centre()), 1e-4) << display_file << ": the screen is centred on the tracker origin";
+    EXPECT_LT(norm(d.centre()), 1e-4)
+        << display_file << ": the screen is centred on the tracker origin";
     TrackReadOptions options;
     options.trace_origin = d.nominal_eye();
     for (const char* track_file : {"tracks/sway.csv", "tracks/lean.csv", "tracks/walk_past.csv"}) {

@@ -57,8 +57,7 @@ TEST(FastWeightedMedian, EqualsTheReference) {
         DisparityMap fast = disparity, reference = disparity;
         weighted_median_at(fast, targets, guide, parameters, 2);
         weighted_median_at_reference(reference, targets, guide, parameters, 1);
-        ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius << " share "
-                                   << target_share;
+        ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius << " share " << target_share;
       }
 }
 
@@ -74,9 +73,10 @@ TEST(FastBandRefinement, EqualsTheReference) {
       for (int band : {1, 2})
         for (int window : {0, 2}) {
           const DisparityMap fast = refine_in_band(a, b, prior, sign, band, window, 3);
-          const DisparityMap reference = refine_in_band_reference(a, b, prior, sign, band, window, 1);
-          ASSERT_EQ(fast, reference) << w << "x" << h << " sign " << sign << " band " << band
-                                     << " window " << window;
+          const DisparityMap reference =
+              refine_in_band_reference(a, b, prior, sign, band, window, 1);
+          ASSERT_EQ(fast, reference)
+              << w << "x" << h << " sign " << sign << " band " << band << " window " << window;
         }
   }
 }

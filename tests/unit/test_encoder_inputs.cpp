@@ -15,9 +15,9 @@ TEST(EncoderInputs, MiddleburyStyleDisparityReadsWithScaleAndUnknown) {
   const DeltaMap delta = delta_from_disparity_map(camera.view, raw, 1.0, 4.0, 0.0f).value();
   EXPECT_NEAR(delta.at(10, 20), 50.0 / 450.0, 1e-7);  // δ = D / (f·b)
   EXPECT_TRUE(std::isnan(delta.at(0, 0)));
-  EXPECT_EQ(delta_from_disparity_map(camera.view, Plane<float>(10, 10), 1.0, 4.0, 0.0f)
-                .status().code(),
-            ErrorCode::kSizeMismatch);
+  EXPECT_EQ(
+      delta_from_disparity_map(camera.view, Plane<float>(10, 10), 1.0, 4.0, 0.0f).status().code(),
+      ErrorCode::kSizeMismatch);
   EXPECT_EQ(delta_from_disparity_map(camera.view, raw, 0.0, 4.0, 0.0f).status().code(),
             ErrorCode::kInvalidArgument);
 }

@@ -60,9 +60,9 @@ TEST_P(EncoderOnScene, RecoversTheExactDisparityOfBothViews) {
   const SceneBound bound = GetParam();
   const SyntheticPair p = render_pair(bound.name);
   EncodeDiagnostics diagnostics;
-  auto views = encode_frame(input_of("left", p.rig.left, p.left.colour),
-                            input_of("right", p.rig.right, p.right.colour), EncoderOptions{},
-                            &diagnostics);
+  auto views =
+      encode_frame(input_of("left", p.rig.left, p.left.colour),
+                   input_of("right", p.rig.right, p.right.colour), EncoderOptions{}, &diagnostics);
   ASSERT_TRUE(views.ok()) << views.status().to_string();
   ASSERT_EQ(views->size(), 2u);
   EXPECT_GE(diagnostics.matches.inliers, 100);
@@ -102,7 +102,8 @@ TEST(Encoder, OutputDoesNotDependOnTheThreadCount) {
   for (std::size_t i = 1; i < results.size(); ++i)
     for (int v = 0; v < 2; ++v) {
       EXPECT_EQ(std::memcmp(results[i][v].delta.data(), results[0][v].delta.data(),
-                            results[0][v].delta.size() * sizeof(float)), 0);
+                            results[0][v].delta.size() * sizeof(float)),
+                0);
       EXPECT_EQ(results[i][v].correspondences.size(), results[0][v].correspondences.size());
     }
 }

@@ -113,8 +113,7 @@ TEST_P(ToedInRig, RecoversTheExactDeltaOfBothOriginalViews) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ToedInRig,
-                         testing::Values(SceneBound{"boxes", 22, 16},
-                                         SceneBound{"slanted", 5, 3.5},
+                         testing::Values(SceneBound{"boxes", 22, 16}, SceneBound{"slanted", 5, 3.5},
                                          SceneBound{"occluders", 20, 13}));
 
 TEST(ToedInRigSwapped, GivesTheSameMaps) {
@@ -131,20 +130,20 @@ TEST(ToedInRigSwapped, GivesTheSameMaps) {
 TEST(ToedInImages, WithoutTheirRigAreRectifiedFromTheMatches) {
   const ToedInPair p = toed_in_pair("slanted", kToeIn);
   EncodeDiagnostics diagnostics;
-  auto views = encode_frame({default_left_camera(kWidth, kHeight), p.left_image.colour, {}},
-                            ViewInput{default_right_camera(kWidth, kHeight),
-                                      p.right_image.colour, {}},
-                            EncoderOptions{}, &diagnostics);
+  auto views =
+      encode_frame({default_left_camera(kWidth, kHeight), p.left_image.colour, {}},
+                   ViewInput{default_right_camera(kWidth, kHeight), p.right_image.colour, {}},
+                   EncoderOptions{}, &diagnostics);
   ASSERT_TRUE(views.ok()) << views.status().to_string();
   ASSERT_FALSE(diagnostics.notes.empty());
   EXPECT_NE(diagnostics.notes.back().find("homographies"), std::string::npos);
   // Without calibration δ is the rectified disparity in the default cameras' model: it
   // orders the scene as the exact δ does (measured: 0.86 and 0.89), not more.
   for (int v = 0; v < 2; ++v) {
-    const Mask seen = synth::visible_from(p.scene, v == 0 ? p.left : p.right,
-                                          v == 0 ? p.right : p.left);
-    const double r = correlation((*views)[v].delta,
-                                 v == 0 ? p.left_image.delta : p.right_image.delta, seen);
+    const Mask seen =
+        synth::visible_from(p.scene, v == 0 ? p.left : p.right, v == 0 ? p.right : p.left);
+    const double r =
+        correlation((*views)[v].delta, v == 0 ? p.left_image.delta : p.right_image.delta, seen);
     std::printf("uncalibrated view %d: correlation with the exact δ %.3f\n", v, r);
     EXPECT_GT(r, 0.8) << "view " << v;
   }

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vector>
 #include <random>
+#include <vector>
 
 #include "disparity_selection.h"
 #include "photo_consistency_repair.h"
@@ -60,7 +60,7 @@ TEST(Sgm, SelectsTheMinimumWithASubPixelParabola) {
   EXPECT_FLOAT_EQ(parabola_offset(10, 5, 10), 0.0f);
   EXPECT_FLOAT_EQ(parabola_offset(10, 5, 5), 0.5f);  // flat between k and k+1
   EXPECT_FLOAT_EQ(parabola_offset(9, 5, 7), 1.0f / 6.0f);
-  EXPECT_FLOAT_EQ(parabola_offset(5, 5, 5), 0.0f);   // no curvature: no offset
+  EXPECT_FLOAT_EQ(parabola_offset(5, 5, 5), 0.0f);  // no curvature: no offset
 }
 
 TEST(Sgm, LeftRightCheckKeepsOnlyMutualDisparities) {
@@ -84,17 +84,21 @@ struct BarScene {
   int w, h, left, width, top, bottom, d_bar, d_back;
   std::array<std::uint8_t, 3> bar_colour;
   unsigned seed;
-  bool in_bar(int x, int y) const { return y >= top && y < bottom && x >= left && x < left + width; }
+  bool in_bar(int x, int y) const {
+    return y >= top && y < bottom && x >= left && x < left + width;
+  }
   Image render(int shift_back, int shift_bar) const {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> level(50, 205);
     std::vector<std::array<std::uint8_t, 3>> texture(std::size_t(2 * w) * h);
-    for (auto& t : texture) t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
+    for (auto& t : texture)
+      t = {std::uint8_t(level(rng)), std::uint8_t(level(rng)), std::uint8_t(level(rng))};
     Image image(w, h, 3);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const auto& t = texture[std::size_t(y) * 2 * w + x + shift_back];
-        for (int c = 0; c < 3; ++c) image.at(x, y, c) = in_bar(x + shift_bar, y) ? bar_colour[c] : t[c];
+        for (int c = 0; c < 3; ++c)
+          image.at(x, y, c) = in_bar(x + shift_bar, y) ? bar_colour[c] : t[c];
       }
     return image;
   }
@@ -109,7 +113,8 @@ struct BarScene {
   }
   // The bar's rows [from, to) have d_bar in both views, and the columns [x0, x1) of those
   // rows still d_back in the left view.
-  void expect_bar_and_background(const PairDisparities& pair, int from, int to, int x0, int x1) const {
+  void expect_bar_and_background(const PairDisparities& pair, int from, int to, int x0,
+                                 int x1) const {
     for (int y = from; y < to; ++y) {
       for (int x = left; x < left + width; ++x) {
         EXPECT_NEAR(pair.left.at(x, y), d_bar, 0.5) << x << "," << y;
@@ -174,12 +179,14 @@ TEST(SegmentPlaneRepair, ThePixelsOffASegmentsPlaneTakeItWhenItExplainsThemBette
 // Degenerate inputs: a single column, a single pixel and a uniform image leave the stage with
 // nothing to repair, and it returns without touching the disparities.
 TEST(SegmentPlaneRepair, TinyAndUniformImagesAreLeftAlone) {
-  for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 1}, std::pair{40, 30}}) {
+  for (const auto& [w, h] :
+       {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 1}, std::pair{40, 30}}) {
     Image image(w, h, 3, std::uint8_t(128));
     PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
     pair.left.fill(0.0f);  // at infinity: every match is in the other image
     pair.right.fill(0.0f);
-    EXPECT_EQ(repair_segment_planes(pair, image, image, DisparityRange{0, 8}, {}), 0) << w << "x" << h;
+    EXPECT_EQ(repair_segment_planes(pair, image, image, DisparityRange{0, 8}, {}), 0)
+        << w << "x" << h;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) EXPECT_EQ(pair.left.at(x, y), 0.0f) << w << "x" << h;
   }

@@ -43,7 +43,8 @@ Receiver make_receiver() {
   viewer.nominal_distance_m = 0.6;
   Display display = Display::create(screen, viewer).value();
   Placement placement = default_placement(display, rig.left, r.delta).value();
-  Reference reference = Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
+  Reference reference =
+      Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
   return {rig, std::move(reference), std::move(display), placement};
 }
 
@@ -82,7 +83,8 @@ TEST(HeadTracking, SidewaysHeadMotionMovesPointsByTheirDistanceFromTheScreen) {
       for (int x = 3; x < kWidth; x += 13) {
         const double delta = rx.reference.delta().at(x, y);
         // The sample's signed distance behind the screen, in metres.
-        const double depth_m = rx.placement.scale * dot(view0.ray(x, y), view0.optical_axis()) / delta;
+        const double depth_m =
+            rx.placement.scale * dot(view0.ray(x, y), view0.optical_axis()) / delta;
         const double z = depth_m - D;
         const auto [u0, v0] = on_screen(rx, nominal, x, y);
         const auto [u1, v1] = on_screen(rx, moved, x, y);

@@ -1,6 +1,5 @@
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -17,7 +16,8 @@ class ImageIo : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("stereocast_io_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("stereocast_io_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -29,7 +29,8 @@ Image gradient(int w, int h) {
   Image img(w, h, 3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) img.at(x, y, c) = static_cast<std::uint8_t>((x * 7 + y * 3 + c * 50) % 256);
+      for (int c = 0; c < 3; ++c)
+        img.at(x, y, c) = static_cast<std::uint8_t>((x * 7 + y * 3 + c * 50) % 256);
   return img;
 }
 
@@ -71,8 +72,10 @@ TEST_F(ImageIo, DeltaMapsAreFloatExrWithADeltaChannelAndKeepNaN) {
   ASSERT_TRUE(back.ok());
   for (int y = 0; y < 7; ++y)
     for (int x = 0; x < 13; ++x) {
-      if (x == 3 && y == 3) EXPECT_TRUE(std::isnan(back->at(x, y)));
-      else EXPECT_EQ(back->at(x, y), d.at(x, y));  // bit-exact
+      if (x == 3 && y == 3)
+        EXPECT_TRUE(std::isnan(back->at(x, y)));
+      else
+        EXPECT_EQ(back->at(x, y), d.at(x, y));  // bit-exact
     }
 }
 
@@ -107,7 +110,8 @@ TEST_F(ImageIo, ScalarMapsKeepRawIntegerValues) {
   disp.at(2, 1) = 65535;
   auto out = OIIO::ImageOutput::create(path("disp.png"));
   OIIO::ImageSpec spec(6, 3, 1, OIIO::TypeDesc::UINT16);
-  ASSERT_TRUE(out->open(path("disp.png"), spec) && out->write_image(OIIO::TypeDesc::UINT16, disp.data()));
+  ASSERT_TRUE(out->open(path("disp.png"), spec) &&
+              out->write_image(OIIO::TypeDesc::UINT16, disp.data()));
   out->close();
   const Result<Plane<float>> back = read_scalar_map(path("disp.png"));
   ASSERT_TRUE(back.ok());
@@ -125,7 +129,11 @@ TEST_F(ImageIo, ErrorsNameTheFileAndTheProblem) {
   const Result<DeltaMap> not_float = read_delta(path("colour.png"));
   EXPECT_EQ(not_float.status().code(), ErrorCode::kUnsupportedFormat);
 
-  { std::FILE* f = std::fopen(path("broken.png").c_str(), "wb"); std::fputs("\x89PNG garbage", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(path("broken.png").c_str(), "wb");
+    std::fputs("\x89PNG garbage", f);
+    std::fclose(f);
+  }
   EXPECT_FALSE(read_image(path("broken.png")).ok());
   EXPECT_FALSE(write_image(path("no_such_dir/x.png"), gradient(2, 2)).ok());
 }

@@ -27,7 +27,8 @@ struct OrderedSample {
 DeltaMap random_scene(std::mt19937& rng, int w, int h) {
   std::uniform_real_distribution<double> uni(0, 1);
   DeltaMap delta(w, h);
-  const double base = 0.05 + 0.2 * uni(rng), gx = 0.002 * (uni(rng) - 0.5), gy = 0.002 * (uni(rng) - 0.5);
+  const double base = 0.05 + 0.2 * uni(rng), gx = 0.002 * (uni(rng) - 0.5),
+               gy = 0.002 * (uni(rng) - 0.5);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) delta.at(x, y) = static_cast<float>(base + gx * x + gy * y);
   const int blobs = 3 + static_cast<int>(uni(rng) * 6);
@@ -36,7 +37,8 @@ DeltaMap random_scene(std::mt19937& rng, int w, int h) {
     const double near = 0.4 + 2.0 * uni(rng);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        if (std::hypot(x - cx, y - cy) < r) delta.at(x, y) = static_cast<float>(near + 0.01 * (x - cx));
+        if (std::hypot(x - cx, y - cy) < r)
+          delta.at(x, y) = static_cast<float>(near + 0.01 * (x - cx));
   }
   for (int i = 0; i < w * h / 50; ++i)
     delta.at(static_cast<int>(uni(rng) * w), static_cast<int>(uni(rng) * h)) = 0.0f;
@@ -48,11 +50,16 @@ Vec3 random_desired_centre(std::mt19937& rng, int trial) {
   std::uniform_real_distribution<double> uni(-1, 1);
   const Vec3 lateral{uni(rng) * 2, uni(rng) * 2, 0};
   switch (trial % 5) {
-    case 0: return lateral + Vec3{0, 0, 0.5 + std::abs(uni(rng))};   // in front, epipole in view
-    case 1: return lateral + Vec3{0, 0, -0.5 - std::abs(uni(rng))};  // behind the reference
-    case 2: return lateral;                                           // beside: ew = 0 exactly
-    case 3: return Vec3{uni(rng) * 4, uni(rng) * 4, 0.05 * uni(rng)}; // epipole far outside
-    default: return Vec3{uni(rng) * 0.3, uni(rng) * 0.3, uni(rng) * 0.3};
+    case 0:
+      return lateral + Vec3{0, 0, 0.5 + std::abs(uni(rng))};  // in front, epipole in view
+    case 1:
+      return lateral + Vec3{0, 0, -0.5 - std::abs(uni(rng))};  // behind the reference
+    case 2:
+      return lateral;  // beside: ew = 0 exactly
+    case 3:
+      return Vec3{uni(rng) * 4, uni(rng) * 4, 0.05 * uni(rng)};  // epipole far outside
+    default:
+      return Vec3{uni(rng) * 0.3, uni(rng) * 0.3, uni(rng) * 0.3};
   }
 }
 
@@ -108,8 +115,8 @@ std::vector<OrderedSample> pixel_samples(const OcclusionOrder& order, const Delt
 std::vector<OrderedSample> facet_samples(const OcclusionOrder& order, const DeltaMap& delta) {
   std::vector<OrderedSample> samples;
   order.for_each([&](int i, int j) {
-    const double d = (delta.at(i, j) + delta.at(i + 1, j) + delta.at(i, j + 1) +
-                      delta.at(i + 1, j + 1)) / 4.0;
+    const double d =
+        (delta.at(i, j) + delta.at(i + 1, j) + delta.at(i, j + 1) + delta.at(i + 1, j + 1)) / 4.0;
     samples.push_back({i + 0.5, j + 0.5, d, long(samples.size())});
   });
   return samples;
@@ -155,7 +162,8 @@ void check_orders(bool facets) {
         << "trial " << trial << " epipole (" << plan.epipole.x << ", " << plan.epipole.y << ", "
         << plan.epipole.z << ")";
     total_pairs += pairs;
-    reversed_violations += count_order_violations(samples_of(reversed(order)), plan, t.desired, unused);
+    reversed_violations +=
+        count_order_violations(samples_of(reversed(order)), plan, t.desired, unused);
   }
   // The check has teeth: it saw many true occlusions, and the reversed order fails it.
   EXPECT_GT(total_pairs, 1000);

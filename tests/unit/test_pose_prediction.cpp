@@ -37,7 +37,7 @@ TEST(PosePrediction, ConstantMotionIsPredictedExactly) {
   std::vector<TrackSample> track;
   for (int i = 0; i < 10; ++i) {
     const double t = i / 120.0;
-    track.push_back({t, {rotation_y(0.5 * t) , Vec3{0.1 * t, -0.02 * t, 0.6}}});
+    track.push_back({t, {rotation_y(0.5 * t), Vec3{0.1 * t, -0.02 * t, 0.6}}});
   }
   const double at = track.back().t + 0.05;
   const Pose p = predict_pose(track, at, {PoseModel::kConstantVelocity, 0});
@@ -46,7 +46,8 @@ TEST(PosePrediction, ConstantMotionIsPredictedExactly) {
   EXPECT_LT(max_abs_difference(p.R, truth.R), 1e-9);
   const Pose held = predict_pose(track, at, {PoseModel::kHold, 0});
   EXPECT_EQ(held.p, track.back().pose.p);
-  EXPECT_EQ(predict_pose(std::span<const TrackSample>(track.data(), 1), at).p, track.front().pose.p);
+  EXPECT_EQ(predict_pose(std::span<const TrackSample>(track.data(), 1), at).p,
+            track.front().pose.p);
 }
 
 // A seated viewer swaying (about ±8 cm side to side, ±3 cm up and down, ±4 cm in depth at
@@ -93,8 +94,9 @@ TEST(PosePrediction, SwayAt120HzWithTrackerNoise) {
     p.R = rotation_y(angle_noise(rng)) * rotation_x(angle_noise(rng)) * p.R;
     track.push_back({t, p});
   }
-  std::printf("| horizon | held (mm) | constant velocity, last two samples (mm) "
-              "| constant velocity, 25 ms window (mm) |\n");
+  std::printf(
+      "| horizon | held (mm) | constant velocity, last two samples (mm) "
+      "| constant velocity, 25 ms window (mm) |\n");
   const auto exact = [](double t, Pose& p) {
     p = sway(t);
     return true;
@@ -112,7 +114,8 @@ TEST(PosePrediction, SwayAt120HzWithTrackerNoise) {
 
 TEST(PosePrediction, SampleTracks) {
   for (const char* name : {"sway", "lean", "walk_past"}) {
-    const std::string path = std::string(STEREOCAST_SOURCE_DIR) + "/samples/tracks/" + name + ".csv";
+    const std::string path =
+        std::string(STEREOCAST_SOURCE_DIR) + "/samples/tracks/" + name + ".csv";
     TrackReadOptions options;
     options.trace_origin = display().nominal_eye();
     const HeadTrack track = read_head_track(path, options).value();
@@ -129,7 +132,8 @@ TEST(PosePrediction, SampleTracks) {
       return true;
     };
     for (double horizon_ms : {20.0, 40.0, 60.0}) {
-      const ErrorRow e = mean_errors(s, horizon_ms / 1000, truth, {PoseModel::kConstantVelocity, 0});
+      const ErrorRow e =
+          mean_errors(s, horizon_ms / 1000, truth, {PoseModel::kConstantVelocity, 0});
       std::printf("%-10s %2.0f ms: held %.2f mm, constant velocity %.2f mm\n", name, horizon_ms,
                   e.hold_mm, e.predicted_mm);
       EXPECT_LT(e.predicted_mm, e.hold_mm) << name << ", " << horizon_ms << " ms";

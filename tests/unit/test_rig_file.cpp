@@ -42,7 +42,8 @@ TEST(RigFile, ErrorsNameTheFileTheCameraAndTheProblem) {
   const Status bad_name = parse_error(
       R"({"cameras": [{"name": "a b", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]}]})");
   EXPECT_NE(bad_name.message().find("cameras[0]"), std::string::npos);
-  const std::string cam = R"({"name": "a", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]})";
+  const std::string cam =
+      R"({"name": "a", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]})";
   EXPECT_NE(parse_error("{\"cameras\": [" + cam + "," + cam + "]}").message().find("duplicate"),
             std::string::npos);
   const Status singular = parse_error(
@@ -52,9 +53,16 @@ TEST(RigFile, ErrorsNameTheFileTheCameraAndTheProblem) {
   const Status distorted = parse_error(
       R"({"cameras": [{"name": "d", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0.1, 0, 0, 0]}]})");
   EXPECT_EQ(distorted.code(), ErrorCode::kUnsupportedFormat);
-  EXPECT_TRUE(parse_rig(R"({"cameras": [{"name": "z", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0, 0, 0, 0]}]})", "ok").ok());
-  EXPECT_EQ(parse_error(R"({"cameras": [{"name": "w", "width": 0, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]}]})").code(),
-            ErrorCode::kParseError);
+  EXPECT_TRUE(
+      parse_rig(
+          R"({"cameras": [{"name": "z", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0, 0, 0, 0]}]})",
+          "ok")
+          .ok());
+  EXPECT_EQ(
+      parse_error(
+          R"({"cameras": [{"name": "w", "width": 0, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1]}]})")
+          .code(),
+      ErrorCode::kParseError);
   EXPECT_EQ(read_rig_file("/nonexistent/rig.json").status().code(), ErrorCode::kIoError);
 }
 

@@ -17,7 +17,8 @@ Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
 }
 
 TEST(StereoLayout, TopBottomPutsTheLeftEyeAbove) {
-  const Image out = compose_stereo(solid(5, 3, 10, 0, 0), solid(5, 3, 20, 0, 0), StereoLayout::kTopBottom);
+  const Image out =
+      compose_stereo(solid(5, 3, 10, 0, 0), solid(5, 3, 20, 0, 0), StereoLayout::kTopBottom);
   EXPECT_EQ(out.width(), 5);
   EXPECT_EQ(out.height(), 6);
   EXPECT_EQ(out.at(4, 2, 0), 10);
@@ -25,7 +26,8 @@ TEST(StereoLayout, TopBottomPutsTheLeftEyeAbove) {
 }
 
 TEST(StereoLayout, SideBySidePutsTheLeftEyeOnTheLeftAtFullResolution) {
-  const Image out = compose_stereo(solid(5, 3, 10, 0, 0), solid(5, 3, 20, 0, 0), StereoLayout::kSideBySide);
+  const Image out =
+      compose_stereo(solid(5, 3, 10, 0, 0), solid(5, 3, 20, 0, 0), StereoLayout::kSideBySide);
   EXPECT_EQ(out.width(), 10);
   EXPECT_EQ(out.height(), 3);
   EXPECT_EQ(out.at(4, 2, 0), 10);

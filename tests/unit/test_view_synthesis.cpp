@@ -23,7 +23,8 @@ View camera_at(double x) { return View::pinhole(kWidth, kHeight, kFocal, {x, 0, 
 // interpolator blurs (a period of 5 px).
 double plane_texture(double X, double Y) {
   const double px = X * kFocal / kDepth, py = Y * kFocal / kDepth;  // world units to pixels
-  return 128 + 60 * std::sin(2 * std::numbers::pi * px / 5.0) + 30 * std::cos(2 * std::numbers::pi * py / 7.0);
+  return 128 + 60 * std::sin(2 * std::numbers::pi * px / 5.0) +
+         30 * std::cos(2 * std::numbers::pi * py / 7.0);
 }
 
 // What a camera at `cx` sees of the plane: colour (plus `brightness`) and δ (times `delta_scale`).
@@ -48,7 +49,8 @@ double psnr_inside(const Image& test, const Image& truth) {
   return testing::masked_psnr(test, truth, inside, Mask(kWidth, kHeight, 1, 0)).psnr_db;
 }
 
-WarpedImage synthesize(const std::vector<const Reference*>& refs, double x, const SynthesisOptions& options) {
+WarpedImage synthesize(const std::vector<const Reference*>& refs, double x,
+                       const SynthesisOptions& options) {
   WarpedImage out;
   SynthesisScratch scratch;
   synthesize_view(refs, camera_at(x), options, out, scratch);
@@ -62,7 +64,8 @@ TEST(ViewSynthesis, BicubicBackwardFetchKeepsDetailThatFacetsBlur) {
   forward.fetch = ColourFetch::kForwardWarp;
   const double p_forward = psnr_inside(synthesize({&left, &right}, 0.37, forward).colour, truth);
   const double p_backward = psnr_inside(synthesize({&left, &right}, 0.37, backward).colour, truth);
-  std::printf("plane, 5 px texture: forward facets %.2f dB, backward bicubic %.2f dB\n", p_forward, p_backward);
+  std::printf("plane, 5 px texture: forward facets %.2f dB, backward bicubic %.2f dB\n", p_forward,
+              p_backward);
   EXPECT_GT(p_backward, p_forward + 3);
   EXPECT_GT(p_backward, 35);
 }
@@ -98,7 +101,8 @@ TEST(ViewSynthesis, TheNearestReferenceOverrulesAForegroundItSeesThrough) {
   not_trusting.trust_nearest = false;
   const double p_trusting = psnr_inside(synthesize({&near, &far}, 0.25, trusting).colour, truth);
   const double p_not = psnr_inside(synthesize({&near, &far}, 0.25, not_trusting).colour, truth);
-  std::printf("false foreground in the far reference: %.2f dB trusting the nearest, %.2f dB not\n", p_trusting, p_not);
+  std::printf("false foreground in the far reference: %.2f dB trusting the nearest, %.2f dB not\n",
+              p_trusting, p_not);
   EXPECT_GT(p_trusting, p_not + 5);
   EXPECT_GT(p_trusting, 35);
 }

@@ -46,7 +46,8 @@ View camera_at(const Vec3& C, double yaw = 0) {
 
 TEST(Warp, IdentityReproducesTheReferenceExactly) {
   const Reference& ref = fixture("boxes").left;
-  for (Reconstruction method : {Reconstruction::kPoints, Reconstruction::kSplats, Reconstruction::kFacets}) {
+  for (Reconstruction method :
+       {Reconstruction::kPoints, Reconstruction::kSplats, Reconstruction::kFacets}) {
     WarpOptions options;
     options.reconstruction = method;
     const WarpedImage out = warp(ref, ref.view(), options);
@@ -115,7 +116,7 @@ Mask interior_of(const Mask& seen, const Plane<int>& surface) {
 
 struct QualityBounds {
   double interior_floor, all_floor, ceiling;  // PSNR, dB
-  double max_uncovered;    // fraction of the co-visible pixels left as holes
+  double max_uncovered;                       // fraction of the co-visible pixels left as holes
   double max_wrong_delta;  // fraction of the covered co-visible pixels with δ' off by > 1%
 };
 
@@ -130,14 +131,16 @@ void check_quality(Reconstruction method, const QualityBounds& bounds) {
       const synth::Rendering truth = synth::render(f.scene, desired);
       const Mask seen = synth::visible_from(f.scene, desired, f.rig.left);
       const WarpedImage out = warp(f.left, desired, options);
-      const testing::MaskedError e = testing::masked_psnr(out.colour, truth.colour, seen, out.holes);
+      const testing::MaskedError e =
+          testing::masked_psnr(out.colour, truth.colour, seen, out.holes);
       const testing::MaskedError inner = testing::masked_psnr(
           out.colour, truth.colour, interior_of(seen, truth.surface), out.holes);
       const double uncovered = double(e.uncovered) / double(e.counted + e.uncovered);
-      std::printf("%-10s %-28s PSNR %.2f dB interior (%ld px), %.2f dB all co-visible; "
-                  "holes %.2f%% of the image, %.3f%% of the co-visible pixels\n",
-                  name.c_str(), c.label, inner.psnr_db, inner.counted, e.psnr_db,
-                  100 * out.hole_fraction(), 100 * uncovered);
+      std::printf(
+          "%-10s %-28s PSNR %.2f dB interior (%ld px), %.2f dB all co-visible; "
+          "holes %.2f%% of the image, %.3f%% of the co-visible pixels\n",
+          name.c_str(), c.label, inner.psnr_db, inner.counted, e.psnr_db, 100 * out.hole_fraction(),
+          100 * uncovered);
       const std::string where = name + ", " + c.label;
       EXPECT_GT(inner.psnr_db, bounds.interior_floor) << where;
       EXPECT_GT(e.psnr_db, bounds.all_floor) << where;
@@ -152,21 +155,34 @@ void check_quality(Reconstruction method, const QualityBounds& bounds) {
           const double t = truth.delta.at(x, y), w = out.delta.at(x, y);
           if (std::abs(w - t) > 0.01 * t) ++delta_bad;
         }
-      EXPECT_LT(double(delta_bad), bounds.max_wrong_delta * double(delta_checked)) << name << ", " << c.label;
+      EXPECT_LT(double(delta_bad), bounds.max_wrong_delta * double(delta_checked))
+          << name << ", " << c.label;
     }
   }
 }
 
 TEST(WarpQuality, FacetsMatchGroundTruth) {
-  check_quality(Reconstruction::kFacets, {.interior_floor = 38, .all_floor = 32, .ceiling = 60, .max_uncovered = 0.01, .max_wrong_delta = 0.01});
+  check_quality(Reconstruction::kFacets, {.interior_floor = 38,
+                                          .all_floor = 32,
+                                          .ceiling = 60,
+                                          .max_uncovered = 0.01,
+                                          .max_wrong_delta = 0.01});
 }
 TEST(WarpQuality, SplatsMatchGroundTruth) {
-  check_quality(Reconstruction::kSplats, {.interior_floor = 36, .all_floor = 32, .ceiling = 60, .max_uncovered = 0.02, .max_wrong_delta = 0.01});
+  check_quality(Reconstruction::kSplats, {.interior_floor = 36,
+                                          .all_floor = 32,
+                                          .ceiling = 60,
+                                          .max_uncovered = 0.02,
+                                          .max_wrong_delta = 0.01});
 }
 TEST(WarpQuality, PointsMatchGroundTruth) {
   // Point samples leave cracks wherever the warp magnifies, and the background shows through
   // the cracks of the foreground: looser bounds, still ones that catch a wrong warp.
-  check_quality(Reconstruction::kPoints, {.interior_floor = 30, .all_floor = 30, .ceiling = 60, .max_uncovered = 0.25, .max_wrong_delta = 0.05});
+  check_quality(Reconstruction::kPoints, {.interior_floor = 30,
+                                          .all_floor = 30,
+                                          .ceiling = 60,
+                                          .max_uncovered = 0.25,
+                                          .max_wrong_delta = 0.05});
 }
 
 TEST(Warp, FacetMeshBreaksAtDepthDiscontinuities) {
@@ -201,13 +217,15 @@ TEST(Warp, ResultDoesNotDependOnTheScaleOfP) {
   const SceneFixture& f = fixture("occluders");
   const View desired = camera_at({0.3, -0.05, 0.2});
   for (double s : {1e-3, 1e3}) {
-    const View scaled_view = View::from_p(f.left.view().C(), f.left.view().P() * s, kWidth, kHeight).value();
+    const View scaled_view =
+        View::from_p(f.left.view().C(), f.left.view().P() * s, kWidth, kHeight).value();
     DeltaMap scaled_delta = f.left.delta();
     for (std::size_t i = 0; i < scaled_delta.size(); ++i) scaled_delta.data()[i] *= float(s);
     const Reference scaled = Reference::create(scaled_view, f.left.colour(), scaled_delta).value();
     const WarpedImage a = warp(f.left, desired), b = warp(scaled, desired);
     long differ = 0;
-    for (std::size_t i = 0; i < a.holes.size(); ++i) differ += a.holes.data()[i] != b.holes.data()[i];
+    for (std::size_t i = 0; i < a.holes.size(); ++i)
+      differ += a.holes.data()[i] != b.holes.data()[i];
     EXPECT_LT(differ, 50) << "scale " << s;  // float rounding of δ may flip a handful of ties
   }
 }
@@ -217,7 +235,8 @@ TEST(Warp, PointsAtInfinityFollowTheRotationOnly) {
   const View ref_view = camera_at({0, 0, 0});
   Image colour(kWidth, kHeight, 3, 128);
   colour.at(100, 80, 0) = 255;
-  const Reference ref = Reference::create(ref_view, colour, DeltaMap(kWidth, kHeight, 1, 0.0f)).value();
+  const Reference ref =
+      Reference::create(ref_view, colour, DeltaMap(kWidth, kHeight, 1, 0.0f)).value();
   const View desired = camera_at({0, 0, 0}, 0.1);
   WarpOptions options;
   options.reconstruction = Reconstruction::kPoints;
@@ -242,13 +261,15 @@ TEST(Warp, PointsBehindTheDesiredViewAreDropped) {
   const Reference& ref = fixture("boxes").left;
   // Turned around: everything the reference sees is behind the desired camera.
   const View backward = camera_at({0, 0, 0}, M_PI);
-  for (Reconstruction method : {Reconstruction::kPoints, Reconstruction::kSplats, Reconstruction::kFacets}) {
+  for (Reconstruction method :
+       {Reconstruction::kPoints, Reconstruction::kSplats, Reconstruction::kFacets}) {
     WarpOptions options;
     options.reconstruction = method;
     EXPECT_EQ(warp(ref, backward, options).hole_fraction(), 1.0);
   }
   // A wide-angle camera turned sideways: part of the scene is behind it, part visible.
-  const Mat3 K = Mat3::from_rows({100, 0, (kWidth - 1) / 2.0}, {0, 100, (kHeight - 1) / 2.0}, {0, 0, 1});
+  const Mat3 K =
+      Mat3::from_rows({100, 0, (kWidth - 1) / 2.0}, {0, 100, (kHeight - 1) / 2.0}, {0, 0, 1});
   const Mat3 R = Mat3::from_rows({0, 0, -1}, {0, 1, 0}, {1, 0, 0});
   const View wide = View::from_krc(K, R, {0, 0, 0}, kWidth, kHeight).value();
   const WarpedImage side = warp(ref, wide);
@@ -270,11 +291,13 @@ TEST(Warp, UnknownDeltaLeavesHoles) {
 
 TEST(Warp, MismatchedPlanesAreAClearError) {
   const View v = camera_at({0, 0, 0});
-  const auto bad_delta = Reference::create(v, Image(kWidth, kHeight, 3), DeltaMap(kWidth / 2, kHeight));
+  const auto bad_delta =
+      Reference::create(v, Image(kWidth, kHeight, 3), DeltaMap(kWidth / 2, kHeight));
   ASSERT_FALSE(bad_delta.ok());
   EXPECT_EQ(bad_delta.status().code(), ErrorCode::kSizeMismatch);
   EXPECT_NE(bad_delta.status().message().find("240x360"), std::string::npos);
-  const auto bad_colour = Reference::create(v, Image(kWidth, kHeight + 1, 3), DeltaMap(kWidth, kHeight));
+  const auto bad_colour =
+      Reference::create(v, Image(kWidth, kHeight + 1, 3), DeltaMap(kWidth, kHeight));
   EXPECT_EQ(bad_colour.status().code(), ErrorCode::kSizeMismatch);
   const auto grey = Reference::create(v, Image(kWidth, kHeight, 1), DeltaMap(kWidth, kHeight));
   EXPECT_EQ(grey.status().code(), ErrorCode::kInvalidArgument);

@@ -73,10 +73,10 @@ bool same_floats(const DeltaMap& a, const DeltaMap& b) {
 
 // How far a single-precision kernel's output is from the plain one's.
 struct Difference {
-  std::size_t pixels = 0;          // of the desired image
-  std::size_t coverage = 0;        // covered in one and a hole in the other
-  std::size_t colour = 0;          // covered in both, another colour
-  double delta_relative = 0;       // largest |δ'fast − δ'plain| / δ'plain where colours agree
+  std::size_t pixels = 0;     // of the desired image
+  std::size_t coverage = 0;   // covered in one and a hole in the other
+  std::size_t colour = 0;     // covered in both, another colour
+  double delta_relative = 0;  // largest |δ'fast − δ'plain| / δ'plain where colours agree
 };
 
 Difference difference(const WarpedImage& fast, const WarpedImage& plain) {
@@ -158,8 +158,9 @@ TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
     options.max_facet_extent_px = trial % 7 == 0 ? 1e9 : 64;
     for (Reconstruction method : kMethods) {
       options.reconstruction = method;
-      compare_with_plain(ref, desired, options,
-                       "trial " + std::to_string(trial) + " method " + std::to_string(int(method)), differences);
+      compare_with_plain(
+          ref, desired, options,
+          "trial " + std::to_string(trial) + " method " + std::to_string(int(method)), differences);
     }
   }
   // Measured: 3 coverage and 16 colour differences in 136 151 pixels, δ' within 2.8e-4
@@ -175,13 +176,15 @@ TEST(WarpFast, SyntheticScenesMatchPlain) {
     const synth::Scene scene = synth::make_scene(name).value();
     const synth::Rig rig = synth::default_rig(scene, 240, 180);
     synth::Rendering r = synth::render(scene, rig.left);
-    const Reference ref = Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
+    const Reference ref =
+        Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
     for (const Vec3& C : {Vec3{0.3, 0.05, 0.1}, Vec3{-0.2, 0.1, -0.5}, Vec3{0.1, -0.1, 0.8}}) {
       const View desired = View::pinhole(240, 180, 240, C).value();
       for (Reconstruction method : kMethods) {
         WarpOptions options;
         options.reconstruction = method;
-        compare_with_plain(ref, desired, options, name + " method " + std::to_string(int(method)), differences);
+        compare_with_plain(ref, desired, options, name + " method " + std::to_string(int(method)),
+                           differences);
       }
     }
   }
@@ -227,7 +230,8 @@ TEST(CompositeFast, BitIdenticalToPlain) {
     EXPECT_EQ(fast.colour, plain.colour) << where;
     EXPECT_TRUE(same_floats(fast.delta, plain.delta)) << where;
     EXPECT_EQ(fast.holes, plain.holes) << where;
-    EXPECT_TRUE(std::memcmp(fast_weight.data(), plain_weight.data(), fast_weight.size() * sizeof(float)) == 0)
+    EXPECT_TRUE(std::memcmp(fast_weight.data(), plain_weight.data(),
+                            fast_weight.size() * sizeof(float)) == 0)
         << where;
   }
 }
@@ -288,7 +292,8 @@ TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
   const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
   std::vector<View> eyes;
   for (int viewer = 0; viewer < 3; ++viewer)
-    for (double x : {0.1, 0.9}) eyes.push_back(View::pinhole(160, 120, 160, {x, 0.05 * viewer, 0.1}).value());
+    for (double x : {0.1, 0.9})
+      eyes.push_back(View::pinhole(160, 120, 160, {x, 0.05 * viewer, 0.1}).value());
   std::vector<WarpedImage> expected(eyes.size());
   Receiver one(1);
   one.set_references(refs);

@@ -17,9 +17,7 @@ namespace stereocast {
 struct TimeBase {
   std::uint32_t numerator = 1;
   std::uint32_t denominator = 90000;
-  double seconds(std::int64_t ticks) const {
-    return double(ticks) * numerator / denominator;
-  }
+  double seconds(std::int64_t ticks) const { return double(ticks) * numerator / denominator; }
 };
 
 // A sparse correspondence between two reference views (the paper's "sparse correspondence
@@ -36,8 +34,8 @@ struct SparseCorrespondence {
 struct ReferenceView {
   std::string name;  // the rig camera's name (letters, digits, '-', '_')
   View view;
-  Image texture;     // 8-bit RGB, the view's size
-  DeltaMap delta;    // the view's size
+  Image texture;   // 8-bit RGB, the view's size
+  DeltaMap delta;  // the view's size
   std::vector<SparseCorrespondence> correspondences;
 };
 

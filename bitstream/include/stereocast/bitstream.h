@@ -33,8 +33,8 @@ enum class Predictor : std::uint8_t { kNone = 0, kLeft = 1, kMed = 2 /* LOCO-I m
 struct StreamOptions {
   TimeBase time_base;
   TextureCoding texture = TextureCoding::kLossless;
-  int jpeg_quality = 90;       // 1..100 (libjpeg scale), 4:2:0 chroma
-  int header_interval = 30;    // access units between stream-header repetitions (>= 1)
+  int jpeg_quality = 90;     // 1..100 (libjpeg scale), 4:2:0 chroma
+  int header_interval = 30;  // access units between stream-header repetitions (>= 1)
 
   // δ quantisation (spec §7): δ = offset + step·code, code a 16-bit integer, per plane.
   // delta_step is in the δ units of each view's own P. The writer uses
@@ -47,7 +47,7 @@ struct StreamOptions {
   Predictor texture_predictor = Predictor::kMed;
   bool texture_subtract_green = true;  // code G, R−G, B−G instead of R, G, B
   Predictor delta_predictor = Predictor::kMed;
-  int zstd_level = 9;                  // 1..22
+  int zstd_level = 9;  // 1..22
 };
 
 // The δ step whose rounding error, expressed as classic disparity between `view` and a
@@ -148,14 +148,14 @@ struct ViewCodingInfo {
   bool texture_subtract_green = false;
   std::uint64_t texture_bytes = 0;  // TXTR payload bytes
   Predictor delta_predictor = Predictor::kNone;
-  std::uint64_t delta_bytes = 0;    // DLTA payload bytes
+  std::uint64_t delta_bytes = 0;  // DLTA payload bytes
   double delta_offset = 0, delta_step = 0;
   std::uint64_t unknown_samples = 0;
 };
 
 struct UnitInfo {
-  std::uint64_t offset = 0;      // of the unit's SYNC chunk
-  std::uint64_t size = 0;        // bytes from SYNC to the end of the unit
+  std::uint64_t offset = 0;  // of the unit's SYNC chunk
+  std::uint64_t size = 0;    // bytes from SYNC to the end of the unit
   bool has_stream_header = false;
   std::vector<ChunkInfo> chunks;
   std::vector<ViewCodingInfo> views;

@@ -24,8 +24,7 @@ class View {
   static Result<View> from_p(const Vec3& C, const Mat3& P, int width, int height);
   // A pinhole camera: intrinsics K, rotation R (world -> camera), centre C. P = Rᵀ·K⁻¹
   // exactly, so that δ = 1/Z with Z the depth along the optical axis.
-  static Result<View> from_krc(const Mat3& K, const Mat3& R, const Vec3& C, int width,
-                               int height);
+  static Result<View> from_krc(const Mat3& K, const Mat3& R, const Vec3& C, int width, int height);
   // The default camera of stereocast: f = focal_px, principal point at the image centre
   // ((w-1)/2, (h-1)/2), R = I.
   static Result<View> pinhole(int width, int height, double focal_px, const Vec3& C);

@@ -20,7 +20,9 @@ class Plane {
  public:
   Plane() = default;
   Plane(int width, int height, int channels = 1, T fill = T{})
-      : width_(width), height_(height), channels_(channels),
+      : width_(width),
+        height_(height),
+        channels_(channels),
         data_(static_cast<std::size_t>(width) * height * channels, fill) {
     assert(width >= 0 && height >= 0 && channels > 0);
   }

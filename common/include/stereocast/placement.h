@@ -19,9 +19,7 @@ struct Placement {
   static Result<Placement> create(double scale, const Mat3& R, const Vec3& t);
 
   Vec3 to_tracker(const Vec3& X_scene) const { return scale * (R * X_scene) + t; }
-  Vec3 to_scene(const Vec3& X_tracker) const {
-    return (R.transposed() * (X_tracker - t)) / scale;
-  }
+  Vec3 to_scene(const Vec3& X_tracker) const { return (R.transposed() * (X_tracker - t)) / scale; }
   // A tracker-frame view expressed in scene units: C_s = to_scene(C), P_s = Rᵀ·P / s.
   // Requires a valid placement (as create() checks); asserted.
   View view_to_scene(const View& tracker_view) const;

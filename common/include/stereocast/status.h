@@ -18,16 +18,16 @@ namespace stereocast {
 // interface: tests and scripts match them.
 enum class ErrorCode {
   kOk = 0,
-  kInvalidArgument,   // a parameter that can never be valid (NaN, negative size, ...)
-  kSingularCamera,    // a projection matrix P that cannot be inverted
-  kSizeMismatch,      // planes that must have equal sizes do not
-  kEyeBehindScreen,   // an eye on or behind the display's screen plane
-  kIoError,           // a file that cannot be opened, read or written
-  kUnsupportedFormat, // a file that is readable but not in a form we accept
-  kParseError,        // malformed text input (JSON, CSV)
-  kCorruptStream,     // a bitstream that violates its specification (spec/bitstream.md)
-  kUnsupportedVersion, // a bitstream of a major version this build does not read
-  kLimitExceeded,     // input larger than the limits the caller set (before allocating)
+  kInvalidArgument,     // a parameter that can never be valid (NaN, negative size, ...)
+  kSingularCamera,      // a projection matrix P that cannot be inverted
+  kSizeMismatch,        // planes that must have equal sizes do not
+  kEyeBehindScreen,     // an eye on or behind the display's screen plane
+  kIoError,             // a file that cannot be opened, read or written
+  kUnsupportedFormat,   // a file that is readable but not in a form we accept
+  kParseError,          // malformed text input (JSON, CSV)
+  kCorruptStream,       // a bitstream that violates its specification (spec/bitstream.md)
+  kUnsupportedVersion,  // a bitstream of a major version this build does not read
+  kLimitExceeded,       // input larger than the limits the caller set (before allocating)
 };
 
 std::string_view error_code_name(ErrorCode code);
@@ -53,7 +53,7 @@ class [[nodiscard]] Status {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : state_(std::move(value)) {}        // NOLINT: implicit by design
   Result(Status status) : state_(std::move(status)) {  // NOLINT: implicit by design
     assert(!std::get<Status>(state_).ok() && "a Result built from a Status must be an error");
   }
@@ -78,8 +78,8 @@ class [[nodiscard]] Result {
 }  // namespace stereocast
 
 // Return from the enclosing function if `expr` (a Status) is an error.
-#define STEREOCAST_RETURN_IF_ERROR(expr)            \
-  do {                                              \
-    ::stereocast::Status stereocast_status_ = (expr); \
+#define STEREOCAST_RETURN_IF_ERROR(expr)                     \
+  do {                                                       \
+    ::stereocast::Status stereocast_status_ = (expr);        \
     if (!stereocast_status_.ok()) return stereocast_status_; \
   } while (0)

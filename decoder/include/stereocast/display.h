@@ -19,20 +19,21 @@
 namespace stereocast {
 
 struct Screen {
-  Vec3 origin;               // S0: centre of pixel (0,0), metres
-  Vec3 right{1, 0, 0};       // ĥ, unit
-  Vec3 down{0, 1, 0};        // v̂, unit, orthogonal to ĥ
-  double width_m = 0.6;      // W
-  double height_m = 0.34;    // H
-  int width_px = 1920;       // Nx
-  int height_px = 1080;      // Ny
+  Vec3 origin;             // S0: centre of pixel (0,0), metres
+  Vec3 right{1, 0, 0};     // ĥ, unit
+  Vec3 down{0, 1, 0};      // v̂, unit, orthogonal to ĥ
+  double width_m = 0.6;    // W
+  double height_m = 0.34;  // H
+  int width_px = 1920;     // Nx
+  int height_px = 1080;    // Ny
 };
 
 struct Viewer {
   double ipd_m = 0.063;
-  Vec3 receiver_to_eyes_m{0, 0, 0};  // o: receiver origin -> point between the eyes (receiver coords)
-  Vec3 eye_axis{1, 0, 0};            // â: receiver axis from the left eye toward the right eye
-  double nominal_distance_m = 0.6;   // viewing distance of the nominal eye position
+  Vec3 receiver_to_eyes_m{0, 0,
+                          0};  // o: receiver origin -> point between the eyes (receiver coords)
+  Vec3 eye_axis{1, 0, 0};      // â: receiver axis from the left eye toward the right eye
+  double nominal_distance_m = 0.6;  // viewing distance of the nominal eye position
 };
 
 class Display {
@@ -43,9 +44,9 @@ class Display {
 
   const Screen& screen() const { return screen_; }
   const Viewer& viewer() const { return viewer_; }
-  Vec3 normal() const;          // n̂ = ĥ × v̂, into the screen
-  Vec3 centre() const;          // the screen's centre point
-  Vec3 nominal_eye() const;     // centre − nominal_distance · n̂
+  Vec3 normal() const;       // n̂ = ĥ × v̂, into the screen
+  Vec3 centre() const;       // the screen's centre point
+  Vec3 nominal_eye() const;  // centre − nominal_distance · n̂
   // The off-axis view of an eye at E (kEyeBehindScreen when (E − S0)·n̂ >= 0,
   // kInvalidArgument when E is not finite). Its size is the screen's resolution.
   Result<View> eye_view(const Vec3& eye) const;
@@ -73,8 +74,7 @@ struct Pose {
 Result<Pose> pose_from_matrix(const std::array<double, 16>& row_major);
 // From a position and a unit quaternion (w, x, y, z); the quaternion is normalised, and a
 // zero or non-finite one is an error.
-Result<Pose> pose_from_quaternion(const Vec3& position, double qw, double qx, double qy,
-                                  double qz);
+Result<Pose> pose_from_quaternion(const Vec3& position, double qw, double qx, double qy, double qz);
 
 struct EyePair {
   Vec3 left, right;

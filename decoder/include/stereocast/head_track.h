@@ -36,8 +36,8 @@ struct HeadTrack {
 };
 
 struct TrackReadOptions {
-  Vec3 trace_origin;           // tracker position of a pose trace's (0, 0, 0)
-  double frame_rate = 30;      // pose traces: rows per second
+  Vec3 trace_origin;       // tracker position of a pose trace's (0, 0, 0)
+  double frame_rate = 30;  // pose traces: rows per second
 };
 
 // kIoError (unreadable) or kParseError naming the file and the line: a wrong column count,

@@ -15,7 +15,7 @@ struct UnitReferences {
   std::uint64_t index = 0;
   std::int64_t timestamp = 0;
   std::vector<std::string> names;
-  std::vector<Reference> references;      // the unit's views, planes moved in (no copy)
+  std::vector<Reference> references;         // the unit's views, planes moved in (no copy)
   std::vector<ExposureCorrection> exposure;  // applied to each view: identity for view 0
   std::optional<Placement> placement;
 };

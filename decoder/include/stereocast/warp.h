@@ -44,9 +44,7 @@ struct WarpPlan {
 
   // x̄' for the reference sample (x, y, δ): its pixel is (x̄'₀/x̄'₂, x̄'₁/x̄'₂), and it lies in
   // front of the desired view only if x̄'₂ > 0.
-  Vec3 warp(double x, double y, double delta) const {
-    return A * Vec3{x, y, 1.0} + e * delta;
-  }
+  Vec3 warp(double x, double y, double delta) const { return A * Vec3{x, y, 1.0} + e * delta; }
 };
 
 // A run of indices begin, begin+step, ... up to (not including) end; step is +1 or -1.

@@ -59,10 +59,10 @@ struct ViewInput {
 // What the sparse stage found (all zero when it did not run).
 struct MatchReport {
   int keypoints_left = 0, keypoints_right = 0;
-  int matches = 0;   // after the ratio test and the symmetric check
-  int inliers = 0;   // consistent with the RANSAC epipolar geometry
-  double residual_px = 0;        // RMS distance of inliers to their epipolar lines
-  double median_row_offset_px = 0;  // median |y_left - y_right| of the inliers
+  int matches = 0;                             // after the ratio test and the symmetric check
+  int inliers = 0;                             // consistent with the RANSAC epipolar geometry
+  double residual_px = 0;                      // RMS distance of inliers to their epipolar lines
+  double median_row_offset_px = 0;             // median |y_left - y_right| of the inliers
   float disparity_min = 0, disparity_max = 0;  // search range the support points gave
   // Inlier pairs, left (x, y) -> right (x, y), in left-image pixels.
   std::vector<SparseCorrespondence> inlier_pairs;

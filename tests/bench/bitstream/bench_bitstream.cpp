@@ -31,9 +31,15 @@ void read_view(benchmark::State& state, TextureCoding coding, Predictor predicto
   state.SetBytesProcessed(std::int64_t(state.iterations()) * 1920 * 1080 * 7);  // RGB + f32 δ
 }
 
-void BM_ReadView_LosslessMed(benchmark::State& s) { read_view(s, TextureCoding::kLossless, Predictor::kMed); }
-void BM_ReadView_LosslessLeft(benchmark::State& s) { read_view(s, TextureCoding::kLossless, Predictor::kLeft); }
-void BM_ReadView_LosslessNone(benchmark::State& s) { read_view(s, TextureCoding::kLossless, Predictor::kNone); }
+void BM_ReadView_LosslessMed(benchmark::State& s) {
+  read_view(s, TextureCoding::kLossless, Predictor::kMed);
+}
+void BM_ReadView_LosslessLeft(benchmark::State& s) {
+  read_view(s, TextureCoding::kLossless, Predictor::kLeft);
+}
+void BM_ReadView_LosslessNone(benchmark::State& s) {
+  read_view(s, TextureCoding::kLossless, Predictor::kNone);
+}
 void BM_ReadView_Jpeg(benchmark::State& s) { read_view(s, TextureCoding::kJpeg, Predictor::kMed); }
 
 }  // namespace
