@@ -1,6 +1,6 @@
 # encoder: sparse correspondences -> dense generalized disparity -> reference views.
 # Depends on common and on OpenCV (features2d, flann, calib3d, imgproc); the data model it
-# fills (access_unit.h) is header-only, so the library does not link the bitstream.
+# fills (access_unit.h, in common) is header-only, so the library does not link the bitstream.
 add_library(stereocast_encoder
   src/background_fill.cpp
   src/band_refinement.cpp
@@ -20,7 +20,6 @@ add_library(stereocast_encoder
 add_library(stereocast::encoder ALIAS stereocast_encoder)
 target_include_directories(stereocast_encoder
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/bitstream/include>
          $<INSTALL_INTERFACE:include>
   # Internal headers, for the encoder's own tests.
   INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
