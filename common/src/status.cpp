@@ -26,6 +26,10 @@ std::string_view error_code_name(ErrorCode code) {
       return "unsupported_version";
     case ErrorCode::kLimitExceeded:
       return "limit_exceeded";
+    case ErrorCode::kTooFewMatches:
+      return "too_few_matches";
+    case ErrorCode::kUnsupportedInput:
+      return "unsupported_input";
   }
   return "unknown";
 }

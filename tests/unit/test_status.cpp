@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "stereocast/status.h"
 
@@ -19,11 +20,31 @@ Status twice(int v, int& out) {
   return Status::Ok();
 }
 
+Result<std::pair<int, int>> doubled_pair(int v) {
+  STEREOCAST_ASSIGN_OR_RETURN(const int a, parse_positive(v));
+  int b = 0;
+  STEREOCAST_ASSIGN_OR_RETURN(b, parse_positive(a + 1));
+  return std::pair<int, int>{2 * a, 2 * b};
+}
+
+TEST(Status, AssignOrReturnDeclaresOrAssignsAndPropagatesTheError) {
+  const Result<std::pair<int, int>> good = doubled_pair(3);
+  ASSERT_TRUE(good.ok());
+  EXPECT_EQ(good->first, 6);
+  EXPECT_EQ(good->second, 8);
+  const Result<std::pair<int, int>> bad = doubled_pair(0);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(bad.status().message(), "need a positive value");
+}
+
 TEST(Status, CarriesStableNamesAndMessages) {
   const Status s(ErrorCode::kSizeMismatch, "colour is 4x4 but delta is 2x2");
   EXPECT_FALSE(s.ok());
   EXPECT_EQ(s.to_string(), "size_mismatch: colour is 4x4 but delta is 2x2");
   EXPECT_EQ(error_code_name(ErrorCode::kEyeBehindScreen), "eye_behind_screen");
+  EXPECT_EQ(error_code_name(ErrorCode::kTooFewMatches), "too_few_matches");
+  EXPECT_EQ(error_code_name(ErrorCode::kUnsupportedInput), "unsupported_input");
   EXPECT_TRUE(Status::Ok().ok());
 }
 

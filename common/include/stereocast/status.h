@@ -28,6 +28,9 @@ enum class ErrorCode {
   kCorruptStream,       // a bitstream that violates its specification (spec/bitstream.md)
   kUnsupportedVersion,  // a bitstream of a major version this build does not read
   kLimitExceeded,       // input larger than the limits the caller set (before allocating)
+  kTooFewMatches,       // a stereo pair with too few reliable correspondences to encode
+  kUnsupportedInput,    // valid input this version cannot process (e.g. a rig no rectification
+                        // handles), as opposed to input that is wrong
 };
 
 std::string_view error_code_name(ErrorCode code);
@@ -76,6 +79,21 @@ class [[nodiscard]] Result {
 };
 
 }  // namespace stereocast
+
+#define STEREOCAST_CONCAT_INNER_(a, b) a##b
+#define STEREOCAST_CONCAT_(a, b) STEREOCAST_CONCAT_INNER_(a, b)
+
+// `STEREOCAST_ASSIGN_OR_RETURN(lhs, expr)`: evaluates `expr` (a Result<T>); on error returns
+// its Status from the enclosing function, else moves the value into `lhs`, which may be a
+// declaration (`auto image`, `const Rig rig`) or an existing variable.
+// `expr` may contain commas (it is the macro's trailing arguments); `lhs` may not.
+#define STEREOCAST_ASSIGN_OR_RETURN(lhs, ...)                                              \
+  STEREOCAST_ASSIGN_OR_RETURN_IMPL_(STEREOCAST_CONCAT_(stereocast_result_, __LINE__), lhs, \
+                                    __VA_ARGS__)
+#define STEREOCAST_ASSIGN_OR_RETURN_IMPL_(result, lhs, ...) \
+  auto result = (__VA_ARGS__);                              \
+  if (!result.ok()) return result.status();                 \
+  lhs = std::move(result).value()
 
 // Return from the enclosing function if `expr` (a Status) is an error.
 #define STEREOCAST_RETURN_IF_ERROR(expr)                     \
