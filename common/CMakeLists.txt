@@ -4,6 +4,7 @@ add_library(stereocast_common
   src/geometry.cpp
   src/image_io.cpp
   src/image_metrics.cpp
+  src/input_file.cpp
   src/placement.cpp
   src/rig_file.cpp
   src/status.cpp)
