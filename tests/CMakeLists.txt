@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # test_image_io writes PNG headers by hand
 include(GoogleTest)
 
 # One executable per part keeps rebuilds small; gtest_discover_tests makes each TEST a ctest.
@@ -11,7 +12,7 @@ endfunction()
 stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp
                 unit/test_input_file.cpp
                 unit/test_rig_file.cpp)
-target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO)
+target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO ZLIB::ZLIB)
 
 stereocast_test(test_synth unit/test_synth.cpp)
 target_link_libraries(test_synth PRIVATE stereocast_synth)

@@ -3,36 +3,87 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <vector>
+
+#include "stereocast/input_file.h"
+#include "stereocast/limits.h"
 
 namespace stereocast {
 namespace {
 
 namespace oiio = OIIO;
 
-// Image sizes we accept from files: far beyond any display, small enough that
-// width * height * channels * 4 bytes cannot overflow.
-constexpr int kMaxDimension = 1 << 15;
+// The header's size, checked against the limits every part shares (limits.h) before a pixel
+// is allocated: a 70-byte PNG may declare 20000x20000.
+Status check_header(const std::string& path, const oiio::ImageSpec& spec) {
+  const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (!limits::side_ok(spec.width, spec.height))
+    return Status(ErrorCode::kLimitExceeded, "image '" + path + "' is " + size +
+                                                 "; sides must be 1.." +
+                                                 std::to_string(limits::kMaxSide));
+  if (std::uint64_t(spec.width) * std::uint64_t(spec.height) > limits::kMaxUnitSamples)
+    return Status(ErrorCode::kLimitExceeded,
+                  "image '" + path + "' is " + size + ", more than the " +
+                      std::to_string(limits::kMaxUnitSamples) + " samples a unit may decode to");
+  if (spec.nchannels <= 0 || spec.nchannels > 64 || spec.depth > 1)
+    return Status(ErrorCode::kUnsupportedFormat,
+                  "image '" + path + "' has an unsupported layout (" +
+                      std::to_string(spec.nchannels) + " channels, depth " +
+                      std::to_string(spec.depth) + ")");
+  return Status::Ok();
+}
 
+// A JPEG's marker structure: the segments up to the first scan (SOS) must be whole, and an end
+// of image (EOI) must follow it. libjpeg decodes a truncated file to grey rows with only a
+// warning, which OpenImageIO drops; entropy-coded data stuffs every 0xFF, so FF D9 after the
+// first SOS is the real EOI.
+Status check_jpeg_structure(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
+  const auto damaged = [&](const std::string& why) {
+    return Status(ErrorCode::kUnsupportedFormat, "JPEG '" + path + "' is damaged: " + why);
+  };
+  std::size_t at = 2;  // after SOI
+  while (true) {
+    while (at < bytes.size() && bytes[at] == 0xFF && at + 1 < bytes.size() && bytes[at + 1] == 0xFF)
+      ++at;  // fill bytes
+    if (at + 4 > bytes.size()) return damaged("it ends inside its headers");
+    if (bytes[at] != 0xFF) return damaged("no marker at byte " + std::to_string(at));
+    const unsigned char marker = bytes[at + 1];
+    const std::size_t length = std::size_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    if (length < 2 || at + 2 + length > bytes.size())
+      return damaged("a segment runs past the end of the file");
+    at += 2 + length;
+    if (marker == 0xDA) break;  // SOS: entropy-coded data follows
+  }
+  for (std::size_t i = at; i + 1 < bytes.size(); ++i)
+    if (bytes[i] == 0xFF && bytes[i + 1] == 0xD9) return Status::Ok();
+  return damaged("it is truncated (no end-of-image marker after its data)");
+}
+
+// Opens `path` for reading its header: a regular file (not a directory, device or pipe) whose
+// size is within the limits. Colour is read unassociated: a PNG's alpha is not multiplied in.
 Result<std::unique_ptr<oiio::ImageInput>> open_input(const std::string& path) {
-  auto in = oiio::ImageInput::open(path);
+  STEREOCAST_RETURN_IF_ERROR(check_regular_file(path, "image"));
+  oiio::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = oiio::ImageInput::open(path, &config);
   if (!in) {
     return Status(ErrorCode::kIoError, "cannot read image '" + path + "': " + oiio::geterror());
   }
-  const oiio::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxDimension ||
-      spec.height > kMaxDimension || spec.nchannels <= 0 || spec.nchannels > 64) {
-    return Status(ErrorCode::kUnsupportedFormat,
-                  "image '" + path + "' has an unsupported size " + std::to_string(spec.width) +
-                      "x" + std::to_string(spec.height) + "x" + std::to_string(spec.nchannels));
-  }
+  STEREOCAST_RETURN_IF_ERROR(check_header(path, in->spec()));
+  if (std::string_view(in->format_name()) == "jpeg")
+    STEREOCAST_RETURN_IF_ERROR(check_jpeg_structure(path));
   return in;
 }
 
 Status read_error(const std::string& path, oiio::ImageInput& in) {
-  return Status(ErrorCode::kIoError, "cannot decode image '" + path + "': " + in.geterror());
+  return Status(ErrorCode::kUnsupportedFormat,
+                "cannot decode image '" + path + "': " + in.geterror());
 }
 
 template <typename T>
@@ -45,6 +96,7 @@ Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDes
   }
   oiio::ImageSpec spec(plane.width(), plane.height(), plane.channels(), type);
   if (!channel_names.empty()) spec.channelnames = channel_names;
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // a 4th channel is stored as given
   if (!out->open(path, spec) || !out->write_image(type, plane.data()) || !out->close()) {
     return Status(ErrorCode::kIoError, "cannot write '" + path + "': " + out->geterror());
   }
@@ -53,10 +105,20 @@ Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDes
 
 }  // namespace
 
+Result<ImageFileInfo> probe_image(const std::string& path) {
+  STEREOCAST_ASSIGN_OR_RETURN(const auto in, open_input(path));
+  const oiio::ImageSpec& spec = in->spec();
+  return ImageFileInfo{spec.width,
+                       spec.height,
+                       spec.nchannels,
+                       spec.alpha_channel >= 0,
+                       int(spec.format.size()) * 8,
+                       spec.format.is_floating_point()};
+}
+
 Result<Image> read_image(const std::string& path) {
-  auto opened = open_input(path);
-  if (!opened.ok()) return opened.status();
-  oiio::ImageInput& in = **opened;
+  STEREOCAST_ASSIGN_OR_RETURN(const auto opened, open_input(path));
+  oiio::ImageInput& in = *opened;
   const oiio::ImageSpec spec = in.spec();
   const int nch = spec.nchannels;
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(spec.width) * spec.height * nch);
@@ -79,9 +141,8 @@ Status write_image(const std::string& path, const Image& image) {
 }
 
 Result<DeltaMap> read_delta(const std::string& path) {
-  auto opened = open_input(path);
-  if (!opened.ok()) return opened.status();
-  oiio::ImageInput& in = **opened;
+  STEREOCAST_ASSIGN_OR_RETURN(const auto opened, open_input(path));
+  oiio::ImageInput& in = *opened;
   const oiio::ImageSpec spec = in.spec();
   if (!spec.format.is_floating_point()) {
     return Status(ErrorCode::kUnsupportedFormat,
@@ -104,9 +165,8 @@ Status write_delta(const std::string& path, const DeltaMap& delta) {
 }
 
 Result<Plane<float>> read_scalar_map(const std::string& path) {
-  auto opened = open_input(path);
-  if (!opened.ok()) return opened.status();
-  oiio::ImageInput& in = **opened;
+  STEREOCAST_ASSIGN_OR_RETURN(const auto opened, open_input(path));
+  oiio::ImageInput& in = *opened;
   const oiio::ImageSpec spec = in.spec();
   Plane<float> out(spec.width, spec.height);
   const std::size_t n = out.size();

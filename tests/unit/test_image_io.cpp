@@ -1,8 +1,11 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "stereocast/image_io.h"
@@ -136,6 +139,91 @@ TEST_F(ImageIo, ErrorsNameTheFileAndTheProblem) {
   }
   EXPECT_FALSE(read_image(path("broken.png")).ok());
   EXPECT_FALSE(write_image(path("no_such_dir/x.png"), gradient(2, 2)).ok());
+}
+
+// A PNG of `w` x `h` RGB whose header is valid but whose pixel data is empty.
+std::string png_header_only(std::uint32_t w, std::uint32_t h);
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST_F(ImageIo, AHeaderBeyondTheLimitsIsRefusedBeforeDecoding) {
+  // A 70-byte PNG may declare 20000x20000: refused from its header, not allocated.
+  write_bytes(path("huge.png"), png_header_only(20000, 20000));
+  const Result<Image> huge = read_image(path("huge.png"));
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.status().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(huge.status().message().find("20000x20000"), std::string::npos);
+  // Within both sides but beyond the per-unit sample budget.
+  write_bytes(path("wide.png"), png_header_only(16384, 16384));
+  EXPECT_EQ(probe_image(path("wide.png")).status().code(), ErrorCode::kLimitExceeded);
+}
+
+TEST_F(ImageIo, DirectoriesAndDevicesAreRefusedByName) {
+  const Result<Image> dir = read_image(dir_.string());
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.status().message().find("is a directory"), std::string::npos);
+  const Result<Image> zero = read_image("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.status().message().find("not a regular file"), std::string::npos);
+}
+
+TEST_F(ImageIo, TruncatedFilesAreErrorsNotGreyRows) {
+  ASSERT_TRUE(write_image(path("whole.jpg"), gradient(64, 48)).ok());
+  const std::string jpeg = read_bytes(path("whole.jpg"));
+  ASSERT_TRUE(read_image(path("whole.jpg")).ok());
+  write_bytes(path("cut.jpg"), jpeg.substr(0, jpeg.size() * 2 / 3));
+  const Result<Image> cut = read_image(path("cut.jpg"));
+  ASSERT_FALSE(cut.ok());
+  EXPECT_NE(cut.status().message().find("truncated"), std::string::npos) << cut.status().message();
+  write_bytes(path("headers.jpg"), jpeg.substr(0, 40));
+  EXPECT_FALSE(read_image(path("headers.jpg")).ok());
+
+  ASSERT_TRUE(write_image(path("whole.png"), gradient(64, 48)).ok());
+  const std::string png = read_bytes(path("whole.png"));
+  write_bytes(path("cut.png"), png.substr(0, png.size() / 2));
+  EXPECT_FALSE(read_image(path("cut.png")).ok());
+}
+
+TEST_F(ImageIo, AlphaIsDroppedWithoutDarkeningTheColour) {
+  Image rgba(4, 2, 4, 0);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) {
+      rgba.at(x, y, 0) = 200;
+      rgba.at(x, y, 1) = 100;
+      rgba.at(x, y, 2) = 50;
+      rgba.at(x, y, 3) = static_cast<std::uint8_t>(x * 80);  // 0 = fully transparent
+    }
+  ASSERT_TRUE(write_image(path("alpha.png"), rgba).ok());
+  const Result<ImageFileInfo> info = probe_image(path("alpha.png"));
+  ASSERT_TRUE(info.ok());
+  EXPECT_TRUE(info->has_alpha);
+  const Result<Image> back = read_image(path("alpha.png"));
+  ASSERT_TRUE(back.ok()) << back.status().to_string();
+  EXPECT_EQ(back->at(0, 0, 0), 200);  // alpha 0: the colour, not black
+  EXPECT_EQ(back->at(0, 1, 1), 100);
+  EXPECT_EQ(back->at(3, 1, 2), 50);
+}
+
+std::string png_header_only(std::uint32_t w, std::uint32_t h) {
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16 & 0xFF), char(v >> 8 & 0xFF), char(v & 0xFF)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const auto crc = static_cast<std::uint32_t>(
+        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+    return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
+  };
+  const std::string ihdr = be32(w) + be32(h) + std::string{8, 2, 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) +
+         chunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) + chunk("IEND", "");
 }
 
 }  // namespace

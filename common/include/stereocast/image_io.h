@@ -8,7 +8,23 @@
 
 namespace stereocast {
 
-// Reads any image as 8-bit RGB: grey is replicated, alpha dropped, wider types rescaled.
+// Every reader below first checks that `path` is a regular file (kIoError naming it otherwise)
+// and reads only the header before allocating: sides beyond limits::kMaxSide or more samples
+// than limits::kMaxUnitSamples are kLimitExceeded. A file that opens but does not decode
+// whole (a truncated PNG or JPEG: a JPEG must have its end-of-image marker) is
+// kUnsupportedFormat.
+
+// What an image file's header says, without decoding pixels.
+struct ImageFileInfo {
+  int width = 0, height = 0, channels = 0;
+  bool has_alpha = false;
+  int bits_per_sample = 8;
+  bool floating_point = false;
+};
+Result<ImageFileInfo> probe_image(const std::string& path);
+
+// Reads any image as 8-bit RGB: grey is replicated, wider types rescaled, alpha dropped
+// without being multiplied into the colour (a transparent pixel keeps its colour).
 Result<Image> read_image(const std::string& path);
 // Writes an 8-bit image (1, 3 or 4 channels); the format follows the file extension.
 Status write_image(const std::string& path, const Image& image);
