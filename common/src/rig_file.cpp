@@ -1,9 +1,12 @@
 #include "stereocast/rig_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "stereocast/input_file.h"
+#include "stereocast/limits.h"
 
 namespace stereocast {
 namespace {
@@ -15,6 +18,49 @@ ordered_json vec3_json(const Vec3& v) { return ordered_json::array({v.x, v.y, v.
 
 ordered_json mat3_json(const Mat3& m) {
   return ordered_json::array({vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))});
+}
+
+// A SAX pass that keeps nothing but where the text stops parsing: nlohmann's message for a
+// number that overflows a double ("1e999", the only way JSON spells an infinity; NaN is not
+// JSON at all) names the number but not its place.
+class ErrorLocator final : public nlohmann::json_sax<json> {
+ public:
+  std::size_t end = 0;  // just past the offending token
+  std::string token;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
+    end = position;
+    token = last_token;
+    return false;
+  }
+};
+
+// The message for text nlohmann refuses; `e` is what json::parse threw.
+std::string json_error(std::string_view text, const json::exception& e) {
+  // A syntax error's message already says "at line L, column C".
+  if (!dynamic_cast<const json::out_of_range*>(&e))
+    return std::string("not valid JSON: ") + e.what();
+  ErrorLocator locator;
+  (void)json::sax_parse(text, &locator);
+  const std::size_t start =
+      std::min(locator.end, text.size()) - std::min(locator.end, locator.token.size());
+  const std::string_view before = text.substr(0, start);
+  const std::size_t line_start = before.rfind('\n') + 1;  // 0 on the first line (npos + 1)
+  return "line " + std::to_string(1 + std::count(before.begin(), before.end(), '\n')) +
+         ", column " + std::to_string(start - line_start + 1) + ": the number " + locator.token +
+         " is beyond the range of a double (numbers must be finite)";
 }
 
 bool read_vec3(const json& value, Vec3& out) {
@@ -46,29 +92,37 @@ bool has_distortion(const json& cam) {
   return true;
 }
 
-// The view of one camera entry, from "K", "R", "C" or from "C", "U", "V", "O".
+// The view of one camera entry, from "K", "R", "C" or from "C", "U", "V", "O" (spec/rig.md).
 Result<RigCamera> parse_view(const json& cam, const std::string& name, int width, int height) {
-  const Status malformed(ErrorCode::kParseError,
-                         R"(needs "C" ([x, y, z]) and either "K", "R" (3x3, row-major) or )"
-                         R"("U", "V", "O" ([x, y, z]))");
+  const auto bad = [](const char* key, const char* what) {
+    return Status(ErrorCode::kParseError, std::string("\"") + key + "\" must be " + what);
+  };
+  const bool krc = cam.contains("K") || cam.contains("R");
+  const bool uvo = cam.contains("U") || cam.contains("V") || cam.contains("O");
+  // Taking either form when both are given would silently drop a camera the file describes.
+  if (krc && uvo)
+    return Status(ErrorCode::kParseError,
+                  R"(gives both "K", "R" and "U", "V", "O"; a camera is one form or the other)");
+  if (!krc && !uvo)
+    return Status(ErrorCode::kParseError,
+                  R"(needs "C" and either "K", "R" (3x3, row-major) or "U", "V", "O")");
   Vec3 C;
-  if (!cam.contains("C") || !read_vec3(cam["C"], C)) return malformed;
-  if (cam.contains("K") || cam.contains("R")) {
+  if (!cam.contains("C") || !read_vec3(cam["C"], C)) return bad("C", "[x, y, z]");
+  if (krc) {
     Mat3 K, R;
-    if (!cam.contains("K") || !read_mat3(cam["K"], K) || !cam.contains("R") ||
-        !read_mat3(cam["R"], R))
-      return malformed;
-    Result<View> view = View::from_krc(K, R, C, width, height);
-    if (!view.ok()) return view.status();
-    return RigCamera{name, *view, K, R};
+    if (!cam.contains("K") || !read_mat3(cam["K"], K))
+      return bad("K", "a 3x3 row-major matrix (with \"R\")");
+    if (!cam.contains("R") || !read_mat3(cam["R"], R))
+      return bad("R", "a 3x3 row-major matrix (with \"K\")");
+    STEREOCAST_ASSIGN_OR_RETURN(const View view, View::from_krc(K, R, C, width, height));
+    return RigCamera{name, view, K, R};
   }
   Vec3 U, V, O;
-  if (!cam.contains("U") || !read_vec3(cam["U"], U) || !cam.contains("V") ||
-      !read_vec3(cam["V"], V) || !cam.contains("O") || !read_vec3(cam["O"], O))
-    return malformed;
-  Result<View> view = View::from_uvo(C, U, V, O, width, height);
-  if (!view.ok()) return view.status();
-  return RigCamera{name, *view, std::nullopt, std::nullopt};
+  for (auto [key, out] : {std::pair{"U", &U}, std::pair{"V", &V}, std::pair{"O", &O}})
+    if (!cam.contains(key) || !read_vec3(cam[key], *out))
+      return bad(key, "[x, y, z] (with the other two of \"U\", \"V\", \"O\")");
+  STEREOCAST_ASSIGN_OR_RETURN(const View view, View::from_uvo(C, U, V, O, width, height));
+  return RigCamera{name, view, std::nullopt, std::nullopt};
 }
 
 // One entry of "cameras"; `where` names it in messages, e.g. "cams.json: cameras[1]".
@@ -81,11 +135,16 @@ Result<RigCamera> parse_camera(const json& cam, const std::string& where) {
       !is_valid_camera_name(cam["name"].get<std::string>()))
     return fail("\"name\" must be a non-empty string of letters, digits, '-' and '_'");
   const std::string name = cam["name"].get<std::string>();
+  // The decoder's limit (limits.h, spec/bitstream.md §11): a rig the encoder accepts then
+  // never gives a stream its own decoder refuses.
   for (const char* key : {"width", "height"}) {
-    if (!cam.contains(key) || !cam[key].is_number_integer() || cam[key].get<long long>() <= 0 ||
-        cam[key].get<long long>() > kMaxRigImageSide)
-      return fail("\"" + std::string(key) + "\" must be an integer in 1.." +
-                  std::to_string(kMaxRigImageSide));
+    const std::string range =
+        "\"" + std::string(key) + "\" must be an integer in 1.." + std::to_string(limits::kMaxSide);
+    if (!cam.contains(key) || !cam[key].is_number_integer() || cam[key].get<long long>() <= 0)
+      return fail(range);
+    if (cam[key].get<long long>() > limits::kMaxSide)
+      return Status(ErrorCode::kLimitExceeded,
+                    where + ": " + range + ", got " + std::to_string(cam[key].get<long long>()));
   }
   if (has_distortion(cam))
     return Status(ErrorCode::kUnsupportedFormat,
@@ -115,7 +174,7 @@ Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::
     document = json::parse(json_text);
   } catch (const json::exception& e) {
     // e.what() says where: "[json.exception.parse_error.101] parse error at line 3, ...".
-    return Status(ErrorCode::kParseError, source + ": not valid JSON: " + e.what());
+    return Status(ErrorCode::kParseError, source + ": " + json_error(json_text, e));
   }
   if (!document.is_object() || !document.contains("cameras") || !document["cameras"].is_array() ||
       document["cameras"].empty())
@@ -135,11 +194,9 @@ Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::
 }
 
 Result<std::vector<RigCamera>> read_rig_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(ErrorCode::kIoError, path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_rig(text.str(), path);
+  STEREOCAST_ASSIGN_OR_RETURN(const std::string text,
+                              read_text_file(path, "rig file", kMaxTextFileBytes));
+  return parse_rig(text, path);
 }
 
 std::string rig_to_json(const std::vector<RigCamera>& cameras) {

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "stereocast/limits.h"
 #include "stereocast/rig_file.h"
 
 namespace stereocast {
@@ -64,6 +67,78 @@ TEST(RigFile, ErrorsNameTheFileTheCameraAndTheProblem) {
           .code(),
       ErrorCode::kParseError);
   EXPECT_EQ(read_rig_file("/nonexistent/rig.json").status().code(), ErrorCode::kIoError);
+}
+
+// A camera entry with the given extra keys, in the U, V, O form unless they say otherwise.
+std::string camera(const std::string& keys) {
+  return R"({"cameras": [{"name": "c", )" + keys + "}]}";
+}
+
+TEST(RigFile, ReadsAFileAndRefusesDirectoriesDevicesAndMissingPathsByName) {
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) / "stereocast_rig_file_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "rig.json").string();
+  std::ofstream(path) << kRig;
+  const Result<std::vector<RigCamera>> rig = read_rig_file(path);
+  ASSERT_TRUE(rig.ok()) << rig.status().to_string();
+  EXPECT_EQ(rig->size(), 2u);
+  for (const std::string& bad : {dir.string(), std::string("/dev/zero"), path + ".missing"}) {
+    const Status status = read_rig_file(bad).status();
+    EXPECT_EQ(status.code(), ErrorCode::kIoError) << bad;
+    EXPECT_EQ(status.message().rfind(bad + ": ", 0), 0u) << status.message();
+  }
+  EXPECT_NE(read_rig_file("/dev/zero").status().message().find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(read_rig_file(dir.string()).status().message().find("directory"), std::string::npos);
+  EXPECT_NE(read_rig_file(path + ".missing").status().message().find("no such file"),
+            std::string::npos);
+}
+
+TEST(RigFile, SidesAreHeldToTheDecodersLimit) {
+  const auto sized = [](int width, int height) {
+    return parse_rig(camera(R"("width": )" + std::to_string(width) + R"(, "height": )" +
+                            std::to_string(height) +
+                            R"(, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1])"),
+                     "big.json")
+        .status();
+  };
+  EXPECT_TRUE(sized(limits::kMaxSide, limits::kMaxSide).ok());
+  for (const auto& [width, height] : {std::pair{limits::kMaxSide + 1, 4}, {4, 32768}}) {
+    const Status status = sized(width, height);
+    EXPECT_EQ(status.code(), ErrorCode::kLimitExceeded) << status.to_string();
+    EXPECT_NE(status.message().find("1..16384"), std::string::npos) << status.message();
+  }
+}
+
+TEST(RigFile, ACameraInBothFormsIsRefusedNamingBoth) {
+  const Status both = parse_error(camera(
+      R"("width": 4, "height": 4, "C": [0,0,0], "K": [[4,0,1.5],[0,4,1.5],[0,0,1]],
+         "R": [[1,0,0],[0,1,0],[0,0,1]], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1])"));
+  EXPECT_EQ(both.code(), ErrorCode::kParseError);
+  for (const char* key : {"\"K\"", "\"R\"", "\"U\"", "\"V\"", "\"O\"", "cameras[0]"})
+    EXPECT_NE(both.message().find(key), std::string::npos) << both.message();
+  // One key of the other form is enough to be ambiguous.
+  EXPECT_EQ(parse_error(
+                camera(R"("width": 4, "height": 4, "C": [0,0,0], "K": [[4,0,1.5],[0,4,1.5],[0,0,1]],
+         "R": [[1,0,0],[0,1,0],[0,0,1]], "O": [0,0,1])"))
+                .code(),
+            ErrorCode::kParseError);
+  const Status missing_v =
+      parse_error(camera(R"("width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "O": [0,0,1])"));
+  EXPECT_NE(missing_v.message().find("\"V\""), std::string::npos) << missing_v.message();
+}
+
+TEST(RigFile, ANumberBeyondADoubleIsRefusedWithItsLine) {
+  // JSON has no NaN or infinity; an overflowing literal is the one way to write one.
+  const Status status = parse_error(
+      "{\"cameras\": [{\"name\": \"c\", \"width\": 4, \"height\": 4,\n"
+      "  \"C\": [0, 0, 0], \"U\": [1, 0, 0], \"V\": [0, 1, 0],\n"
+      "  \"O\": [0, 1e999, 1]}]}");
+  EXPECT_EQ(status.code(), ErrorCode::kParseError);
+  EXPECT_NE(status.message().find("bad.json"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("line 3"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("1e999"), std::string::npos) << status.message();
 }
 
 }  // namespace

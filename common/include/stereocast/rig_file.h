@@ -5,8 +5,9 @@
 //       | {"name", "width", "height", "C", "U", "V", "O"}                   P = [U | V | O]
 //
 // Matrices are row-major nested arrays, R maps world to camera. Names are unique and made of
-// letters, digits, '-' and '_' (they become file names). v1 has no lens distortion: a camera
-// with a non-zero "distortion" entry is refused (undistort first).
+// letters, digits, '-' and '_' (they become file names); sides are 1..limits::kMaxSide. v1
+// has no lens distortion: a camera with a non-zero "distortion" entry is refused (undistort
+// first). A camera is one form or the other: one giving both is refused.
 #pragma once
 
 #include <optional>
@@ -26,12 +27,11 @@ struct RigCamera {
   std::optional<Mat3> K, R;
 };
 
-// The largest image side a rig may declare.
-inline constexpr int kMaxRigImageSide = 1 << 15;
-
-// kIoError when the file cannot be read, kParseError (naming the file, the camera index and
-// name, and the problem) for malformed JSON or entries, kSingularCamera / kInvalidArgument
-// for cameras that are not valid views.
+// kIoError when the file is missing, not a regular file or unreadable, kLimitExceeded when it
+// is larger than kMaxTextFileBytes (both checked before reading, see input_file.h) or declares
+// a side beyond limits::kMaxSide; kParseError (naming the file, the camera index and name, and
+// the problem) for malformed JSON or entries, including a camera given in both forms;
+// kSingularCamera / kInvalidArgument for cameras that are not valid views.
 Result<std::vector<RigCamera>> read_rig_file(const std::string& path);
 // The same from text; `source` names it in messages.
 Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::string& source);
