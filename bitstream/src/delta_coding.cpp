@@ -85,7 +85,7 @@ ParseStatus decode_delta(std::span<const std::uint8_t> data, const DeltaPlaneHea
   std::vector<std::uint8_t> raw(mask_bytes(n) + 2 * n);
   if (auto e = zstd_decompress_exact(data, raw)) return e;
   if (n % 8 != 0 && (raw[n / 8] & (0xFFu >> (n % 8))) != 0)
-    return ParseError{stream_error::kPlaneDecodeFailed, "δ mask padding bits not 0"};
+    return ParseError{StreamErrorId::kPlaneDecodeFailed, "δ mask padding bits not 0"};
   std::vector<std::uint16_t> codes(n);
   const std::uint8_t* low = raw.data() + mask_bytes(n);
   const std::uint8_t* high = low + n;

@@ -35,7 +35,7 @@ void on_message(j_common_ptr cinfo, int level) {
   }
 }
 
-ParseError failure(const std::string& what) { return {stream_error::kPlaneDecodeFailed, what}; }
+ParseError failure(const std::string& what) { return {StreamErrorId::kPlaneDecodeFailed, what}; }
 
 // Everything between setjmp and the end lives in `cinfo` (no C++ objects with destructors),
 // so the longjmp skips nothing that needs cleaning up.

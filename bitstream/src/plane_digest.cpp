@@ -59,7 +59,8 @@ std::string unit_log_lines(const AccessUnit& unit, const UnitInfo& info) {
 }
 
 std::string error_log_line(const StreamError& error) {
-  return "error " + error.id + " at " + std::to_string(error.offset) + "\n";
+  return "error " + std::string(stream_error_name(error.id)) + " at " +
+         std::to_string(error.offset) + "\n";
 }
 
 }  // namespace stereocast

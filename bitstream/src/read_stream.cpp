@@ -1,6 +1,25 @@
+#include <iterator>
+
 #include "stereocast/bitstream.h"
 
 namespace stereocast {
+
+// Indexed by StreamErrorId: the order of the enumerators.
+constexpr std::string_view kErrorNames[] = {
+    "bad_signature",          "missing_sync",        "truncated",
+    "chunk_crc_mismatch",     "chunk_overruns_unit", "bad_chunk_length",
+    "unknown_critical_chunk", "unexpected_chunk",    "missing_chunk",
+    "unsupported_version",    "unsupported_profile", "missing_stream_header",
+    "header_mismatch",        "limit_exceeded",      "decoded_size_exceeded",
+    "exceeds_stream_limits",  "invalid_field",       "invalid_camera",
+    "invalid_placement",      "plane_decode_failed", "timestamp_out_of_order",
+};
+static_assert(std::size(kErrorNames) ==
+              static_cast<std::size_t>(StreamErrorId::kTimestampOutOfOrder) + 1);
+
+std::string_view stream_error_name(StreamErrorId id) {
+  return kErrorNames[static_cast<std::size_t>(id)];
+}
 
 bool operator==(const StreamHeader& a, const StreamHeader& b) {
   return a.version_major == b.version_major && a.version_minor == b.version_minor &&
@@ -25,11 +44,12 @@ Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const Rea
     if (out.errors.empty())
       return Status(ErrorCode::kCorruptStream, "the stream holds no access unit");
     const StreamError& e = out.errors.front();
-    const ErrorCode code = e.id == stream_error::kUnsupportedVersion
+    const ErrorCode code = e.id == StreamErrorId::kUnsupportedVersion
                                ? ErrorCode::kUnsupportedVersion
-                           : e.id == stream_error::kLimitExceeded ? ErrorCode::kLimitExceeded
-                                                                  : ErrorCode::kCorruptStream;
-    return Status(code, e.id + " at byte " + std::to_string(e.offset) + ": " + e.message);
+                           : e.id == StreamErrorId::kLimitExceeded ? ErrorCode::kLimitExceeded
+                                                                   : ErrorCode::kCorruptStream;
+    return Status(code, std::string(stream_error_name(e.id)) + " at byte " +
+                            std::to_string(e.offset) + ": " + e.message);
   }
   return out;
 }

@@ -14,10 +14,22 @@ namespace {
 
 using Kind = SegmentOutcome::Kind;
 
-SegmentOutcome outcome(Kind kind, const char* id, std::size_t offset, std::string message) {
+SegmentOutcome outcome(Kind kind, StreamErrorId id, std::size_t offset, std::string message) {
   SegmentOutcome o;
   o.kind = kind;
   o.error = {id, offset, std::move(message)};
+  return o;
+}
+
+// Not an error: go on (or, from parse_segment, the unit is complete).
+SegmentOutcome proceed() {
+  SegmentOutcome o;
+  o.kind = Kind::kUnit;
+  return o;
+}
+SegmentOutcome skipped() {
+  SegmentOutcome o;
+  o.kind = Kind::kSkipped;
   return o;
 }
 
@@ -29,7 +41,7 @@ Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_
                 bool end_is_hard, const ReadLimits& limits, RawChunk& out, SegmentOutcome& err) {
   if (end - pos < 8) {
     if (!end_is_hard) return Take::kNeedMore;
-    err = outcome(Kind::kDamaged, stream_error::kChunkOverrunsUnit, pos,
+    err = outcome(Kind::kDamaged, StreamErrorId::kChunkOverrunsUnit, pos,
                   "chunk header crosses the end of the access unit");
     return Take::kError;
   }
@@ -39,7 +51,7 @@ Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_
   std::copy(bytes.begin() + static_cast<std::ptrdiff_t>(pos + 4),
             bytes.begin() + static_cast<std::ptrdiff_t>(pos + 8), out.type.begin());
   if (length > limits.max_chunk_bytes) {
-    err = outcome(Kind::kDamaged, stream_error::kLimitExceeded, pos,
+    err = outcome(Kind::kDamaged, StreamErrorId::kLimitExceeded, pos,
                   "chunk " + type_name(out.type) + " of " + std::to_string(length) +
                       " bytes exceeds the decoder's limit of " +
                       std::to_string(limits.max_chunk_bytes));
@@ -48,7 +60,7 @@ Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_
   // pos <= end, so end - pos does not wrap; compare without forming pos + length.
   if (end - pos < kChunkOverhead || end - pos - kChunkOverhead < length) {
     if (!end_is_hard) return Take::kNeedMore;
-    err = outcome(Kind::kDamaged, stream_error::kChunkOverrunsUnit, pos,
+    err = outcome(Kind::kDamaged, StreamErrorId::kChunkOverrunsUnit, pos,
                   "chunk " + type_name(out.type) + " of " + std::to_string(length) +
                       " bytes runs past the end of its access unit");
     return Take::kError;
@@ -60,7 +72,7 @@ Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_
                    static_cast<std::uint32_t>(bytes[c + 1]) << 16 |
                    static_cast<std::uint32_t>(bytes[c + 2]) << 8 | bytes[c + 3];
   if (!out.crc_ok()) {
-    err = outcome(Kind::kDamaged, stream_error::kChunkCrcMismatch, pos,
+    err = outcome(Kind::kDamaged, StreamErrorId::kChunkCrcMismatch, pos,
                   "chunk " + type_name(out.type) + " fails its CRC");
     return Take::kError;
   }
@@ -85,16 +97,16 @@ SegmentOutcome check_view_size(const ViewHeader& v, const StreamHeader& h, const
   const std::string size = std::to_string(v.width) + "x" + std::to_string(v.height);
   if (v.width > static_cast<std::uint32_t>(h.max_width) ||
       v.height > static_cast<std::uint32_t>(h.max_height))
-    return outcome(Kind::kDamaged, stream_error::kExceedsStreamLimits, offset,
+    return outcome(Kind::kDamaged, StreamErrorId::kExceedsStreamLimits, offset,
                    "view " + std::to_string(v.view_index) + " is " + size +
                        ", beyond the stream header's maximum " + std::to_string(h.max_width) + "x" +
                        std::to_string(h.max_height));
   if (v.width > static_cast<std::uint32_t>(limits.max_width) ||
       v.height > static_cast<std::uint32_t>(limits.max_height))
     return outcome(
-        Kind::kDamaged, stream_error::kLimitExceeded, offset,
+        Kind::kDamaged, StreamErrorId::kLimitExceeded, offset,
         "view " + std::to_string(v.view_index) + " is " + size + ", beyond the decoder's limit");
-  return outcome(Kind::kUnit, "", 0, "");
+  return proceed();
 }
 
 // The chunks of one view, in stream order.
@@ -143,12 +155,12 @@ struct BodyParser {
   SegmentOutcome accept(const RawChunk& c) {
     using namespace chunk_type;
     const auto unexpected = [&] {
-      return outcome(Kind::kDamaged, stream_error::kUnexpectedChunk, c.offset,
+      return outcome(Kind::kDamaged, StreamErrorId::kUnexpectedChunk, c.offset,
                      "chunk " + type_name(c.type) + " out of order in the access unit");
     };
     if (!is_known(c.type)) {
-      if (!is_critical(c.type)) return outcome(Kind::kUnit, "", 0, "");  // ancillary: skipped
-      return outcome(Kind::kDamaged, stream_error::kUnknownCriticalChunk, c.offset,
+      if (!is_critical(c.type)) return proceed();  // ancillary: skipped
+      return outcome(Kind::kDamaged, StreamErrorId::kUnknownCriticalChunk, c.offset,
                      "unknown critical chunk " + type_name(c.type));
     }
     if (c.type == kPlacement) {
@@ -164,7 +176,7 @@ struct BodyParser {
       ViewChunks v;
       if (auto e = read_view_header(c.payload, v.header)) return field_error(*e, c.offset);
       if (v.header.view_index != views.size())
-        return outcome(Kind::kDamaged, stream_error::kInvalidField, c.offset,
+        return outcome(Kind::kDamaged, StreamErrorId::kInvalidField, c.offset,
                        "VIEW index " + std::to_string(v.header.view_index) + " where " +
                            std::to_string(views.size()) + " is due");
       SegmentOutcome size = check_view_size(v.header, header, limits, c.offset);
@@ -174,7 +186,7 @@ struct BodyParser {
                                          {h.V[0], h.V[1], h.V[2]}, {h.O[0], h.O[1], h.O[2]},
                                          static_cast<int>(h.width), static_cast<int>(h.height));
       if (!view.ok())
-        return outcome(Kind::kDamaged, stream_error::kInvalidCamera, c.offset,
+        return outcome(Kind::kDamaged, StreamErrorId::kInvalidCamera, c.offset,
                        "view " + std::to_string(h.view_index) + ": " + view.status().message());
       v.view = *view;
       views.push_back(std::move(v));
@@ -207,14 +219,14 @@ struct BodyParser {
         return field_error(*e, c.offset);
       for (const auto& k : v.correspondences)
         if (k.other_view >= unit.view_count)
-          return outcome(Kind::kDamaged, stream_error::kInvalidField, c.offset,
+          return outcome(Kind::kDamaged, StreamErrorId::kInvalidField, c.offset,
                          "corr names view " + std::to_string(k.other_view) + " of " +
                              std::to_string(unit.view_count));
       v.has_correspondences = true;
     } else {
       return unexpected();  // SYNC, SHDR or AUHD inside a unit body
     }
-    return outcome(Kind::kUnit, "", 0, "");
+    return proceed();
   }
 
   bool complete() const { return expect == Expect::kAfterDelta && views.size() == unit.view_count; }
@@ -245,7 +257,7 @@ SegmentOutcome decode_views(const BodyParser& body, DecodedUnit& out) {
     out.info.views.push_back(info);
   }
   out.unit.placement = body.placement;
-  return outcome(Kind::kUnit, "", 0, "");
+  return proceed();
 }
 
 }  // namespace
@@ -267,7 +279,7 @@ std::optional<std::string> header_beyond_limits(const StreamHeader& h, const Rea
 
 SegmentOutcome need_more_or_truncated(bool closed, std::size_t offset, const std::string& what) {
   if (!closed) return SegmentOutcome{};
-  return outcome(Kind::kDamaged, stream_error::kTruncated, offset, "stream ends inside " + what);
+  return outcome(Kind::kDamaged, StreamErrorId::kTruncated, offset, "stream ends inside " + what);
 }
 
 // Checks a stream header chunk and makes it the header in force.
@@ -275,16 +287,16 @@ SegmentOutcome take_stream_header(const RawChunk& c, std::optional<StreamHeader>
                                   const ReadLimits& limits) {
   StreamHeader h;
   if (auto e = read_stream_header(c.payload, h)) {
-    const bool fatal = std::string(e->id) == stream_error::kUnsupportedVersion;
+    const bool fatal = e->id == StreamErrorId::kUnsupportedVersion;
     return outcome(fatal ? Kind::kFatal : Kind::kDamaged, e->id, c.offset, e->message);
   }
   if (auto why = header_beyond_limits(h, limits))
-    return outcome(Kind::kFatal, stream_error::kLimitExceeded, c.offset, *why);
+    return outcome(Kind::kFatal, StreamErrorId::kLimitExceeded, c.offset, *why);
   if (header && !(*header == h))
-    return outcome(Kind::kDamaged, stream_error::kHeaderMismatch, c.offset,
+    return outcome(Kind::kDamaged, StreamErrorId::kHeaderMismatch, c.offset,
                    "stream header differs from the one in force");
   header = h;
-  return outcome(Kind::kUnit, "", 0, "");
+  return proceed();
 }
 
 }  // namespace
@@ -316,23 +328,23 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
     } else if (is_known(c.type) || is_critical(c.type)) {
       return outcome(
           Kind::kDamaged,
-          is_known(c.type) ? stream_error::kUnexpectedChunk : stream_error::kUnknownCriticalChunk,
+          is_known(c.type) ? StreamErrorId::kUnexpectedChunk : StreamErrorId::kUnknownCriticalChunk,
           c.offset, "chunk " + type_name(c.type) + " where AUHD is due");
     }
   }
   const std::size_t unit_offset = decoded.info.chunks.back().offset;
   if (!header) {
-    if (tuning_in) return outcome(Kind::kSkipped, "", 0, "");
-    return outcome(Kind::kDamaged, stream_error::kMissingStreamHeader, unit_offset,
+    if (tuning_in) return skipped();
+    return outcome(Kind::kDamaged, StreamErrorId::kMissingStreamHeader, unit_offset,
                    "access unit before any stream header");
   }
   if (uh.view_count > header->max_views)
-    return outcome(Kind::kDamaged, stream_error::kExceedsStreamLimits, unit_offset,
+    return outcome(Kind::kDamaged, StreamErrorId::kExceedsStreamLimits, unit_offset,
                    std::to_string(uh.view_count) + " views, the stream header allows " +
                        std::to_string(header->max_views));
   if (uh.body_bytes > limits.max_unit_bytes)
     return outcome(
-        Kind::kDamaged, stream_error::kLimitExceeded, unit_offset,
+        Kind::kDamaged, StreamErrorId::kLimitExceeded, unit_offset,
         "access unit of " + std::to_string(uh.body_bytes) + " bytes exceeds the decoder's limit");
   if (bytes.size() - pos < uh.body_bytes)
     return need_more_or_truncated(closed, unit_offset, "an access unit");
@@ -350,13 +362,13 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
   }
   if (!body.complete())
     return outcome(
-        Kind::kDamaged, stream_error::kMissingChunk, unit_offset,
+        Kind::kDamaged, StreamErrorId::kMissingChunk, unit_offset,
         "access unit ends before its " + std::to_string(uh.view_count) + " views are complete");
   SegmentOutcome o;
   try {
     o = decode_views(body, decoded);
   } catch (const std::bad_alloc&) {  // within the caller's limits, yet more than the machine has
-    return outcome(Kind::kDamaged, stream_error::kLimitExceeded, unit_offset,
+    return outcome(Kind::kDamaged, StreamErrorId::kLimitExceeded, unit_offset,
                    "not enough memory for the unit's planes");
   }
   if (o.kind != Kind::kUnit) return o;

@@ -27,7 +27,7 @@ struct StreamReader::Impl {
         state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {}
 
   std::size_t available() const { return buffer.size() - pos; }
-  void report(const char* id, std::uint64_t offset, std::string message) {
+  void report(StreamErrorId id, std::uint64_t offset, std::string message) {
     errors.push_back({id, offset, std::move(message)});
   }
   // Drops consumed bytes once they are the larger part of the buffer (amortised O(1) per byte).
@@ -54,13 +54,13 @@ struct StreamReader::Impl {
 bool StreamReader::Impl::step_signature() {
   if (available() < kSignatureSize) {
     if (!closed) return false;
-    report(stream_error::kBadSignature, base + pos, "stream shorter than its signature");
+    report(StreamErrorId::kBadSignature, base + pos, "stream shorter than its signature");
     state = State::kDead;
     return true;
   }
   if (!std::equal(kSignature.begin(), kSignature.end(),
                   buffer.begin() + static_cast<std::ptrdiff_t>(pos))) {
-    report(stream_error::kBadSignature, base + pos, "not a stereocast stream (no signature)");
+    report(StreamErrorId::kBadSignature, base + pos, "not a stereocast stream (no signature)");
     state = State::kScan;
     return true;
   }
@@ -101,7 +101,7 @@ bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
         std::equal(buffer.begin() + static_cast<std::ptrdiff_t>(pos),
                    buffer.begin() + static_cast<std::ptrdiff_t>(pos + n), sync.begin());
     if (prefix && !closed) return false;  // a SYNC still arriving
-    report(prefix ? stream_error::kTruncated : stream_error::kMissingSync, base + pos,
+    report(prefix ? StreamErrorId::kTruncated : StreamErrorId::kMissingSync, base + pos,
            prefix ? "stream ends inside a SYNC chunk" : "no SYNC chunk where a segment must begin");
     state = State::kScan;
     if (prefix) pos = buffer.size();
@@ -119,11 +119,11 @@ bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
       pos += o.consumed;
       return true;
     case SegmentOutcome::kFatal:
-      report(o.error.id.c_str(), base + pos + o.error.offset, o.error.message);
+      report(o.error.id, base + pos + o.error.offset, o.error.message);
       state = State::kDead;
       return true;
     case SegmentOutcome::kDamaged:
-      report(o.error.id.c_str(), base + pos + o.error.offset, o.error.message);
+      report(o.error.id, base + pos + o.error.offset, o.error.message);
       [[fallthrough]];
     case SegmentOutcome::kSkipped:
       pos += 1;  // past this SYNC: the next one starts the next segment

@@ -9,10 +9,10 @@ namespace stereocast::bitstream_internal {
 namespace {
 
 ParseError bad_length(const char* table, std::size_t got, const std::string& expected) {
-  return {stream_error::kBadChunkLength, std::string(table) + " payload is " + std::to_string(got) +
-                                             " bytes, expected " + expected};
+  return {StreamErrorId::kBadChunkLength, std::string(table) + " payload is " +
+                                              std::to_string(got) + " bytes, expected " + expected};
 }
-ParseError invalid(const std::string& message) { return {stream_error::kInvalidField, message}; }
+ParseError invalid(const std::string& message) { return {StreamErrorId::kInvalidField, message}; }
 
 std::array<double, 3> read_vec3(ByteReader& r) { return {r.f64(), r.f64(), r.f64()}; }
 void write_vec3(ByteWriter& w, const std::array<double, 3>& v) {
@@ -29,7 +29,7 @@ ParseStatus read_stream_header(std::span<const std::uint8_t> payload, StreamHead
   out.version_minor = r.u8();
   if (r.failed()) return bad_length("SHDR", payload.size(), "at least 2");
   if (out.version_major != kBitstreamVersionMajor)
-    return ParseError{stream_error::kUnsupportedVersion,
+    return ParseError{StreamErrorId::kUnsupportedVersion,
                       "stream version " + std::to_string(out.version_major) + "." +
                           std::to_string(out.version_minor) + ", this decoder reads " +
                           std::to_string(kBitstreamVersionMajor) + ".x"};
@@ -45,7 +45,7 @@ ParseStatus read_stream_header(std::span<const std::uint8_t> payload, StreamHead
   const std::uint32_t max_width = r.u32(), max_height = r.u32();
   const std::uint16_t max_views = r.u16(), reserved1 = r.u16();
   if (out.profile != 0)
-    return ParseError{stream_error::kUnsupportedProfile,
+    return ParseError{StreamErrorId::kUnsupportedProfile,
                       "profile " + std::to_string(out.profile) + " (version 1 defines 0)"};
   if (exact && (reserved0 != 0 || reserved1 != 0)) return invalid("SHDR reserved field not 0");
   if (out.time_base.numerator == 0 || out.time_base.denominator == 0)
@@ -111,7 +111,7 @@ ParseStatus read_placement(std::span<const std::uint8_t> payload, Placement& out
     for (int j = 0; j < 3; ++j) R(i, j) = r.f64();
   const auto t = read_vec3(r);
   Result<Placement> p = Placement::create(scale, R, Vec3{t[0], t[1], t[2]});
-  if (!p.ok()) return ParseError{stream_error::kInvalidPlacement, p.status().message()};
+  if (!p.ok()) return ParseError{StreamErrorId::kInvalidPlacement, p.status().message()};
   out = *p;
   return std::nullopt;
 }

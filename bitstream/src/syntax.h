@@ -15,9 +15,9 @@
 
 namespace stereocast::bitstream_internal {
 
-// A violation found while parsing: a stable id (stream_error::k...) and a message.
+// A violation found while parsing: a stable id (StreamErrorId::k...) and a message.
 struct ParseError {
-  const char* id;
+  StreamErrorId id;
   std::string message;
 };
 using ParseStatus = std::optional<ParseError>;

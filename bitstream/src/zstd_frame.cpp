@@ -14,7 +14,7 @@ std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> raw, int l
 
 ParseStatus check_zstd_frame(std::span<const std::uint8_t> frame, std::uint64_t expected) {
   const auto fail = [](const std::string& what) {
-    return ParseError{stream_error::kPlaneDecodeFailed, what};
+    return ParseError{StreamErrorId::kPlaneDecodeFailed, what};
   };
   const unsigned long long declared = ZSTD_getFrameContentSize(frame.data(), frame.size());
   if (declared == ZSTD_CONTENTSIZE_ERROR || declared == ZSTD_CONTENTSIZE_UNKNOWN)
@@ -31,7 +31,7 @@ ParseStatus check_zstd_frame(std::span<const std::uint8_t> frame, std::uint64_t 
 ParseStatus zstd_decompress_exact(std::span<const std::uint8_t> frame,
                                   std::span<std::uint8_t> out) {
   const auto fail = [](const std::string& what) {
-    return ParseError{stream_error::kPlaneDecodeFailed, what};
+    return ParseError{StreamErrorId::kPlaneDecodeFailed, what};
   };
   if (auto e = check_zstd_frame(frame, out.size())) return e;
   const std::size_t n = ZSTD_decompress(out.data(), out.size(), frame.data(), frame.size());

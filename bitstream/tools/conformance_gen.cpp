@@ -99,7 +99,7 @@ struct Suite {
     manifest.push_back({{"file", name + ".scast"},
                         {"valid", false},
                         {"description", what},
-                        {"error", r.errors().front().id},
+                        {"error", stream_error_name(r.errors().front().id)},
                         {"offset", r.errors().front().offset},
                         {"intact_units", units}});
   }

@@ -105,7 +105,8 @@ json to_json(const std::string& file, const Inspection& in) {
   }
   j["errors"] = json::array();
   for (const StreamError& e : in.errors)
-    j["errors"].push_back({{"id", e.id}, {"offset", e.offset}, {"message", e.message}});
+    j["errors"].push_back(
+        {{"id", stream_error_name(e.id)}, {"offset", e.offset}, {"message", e.message}});
   j["valid"] = in.errors.empty() && !in.units.empty();
   return j;
 }
@@ -146,7 +147,8 @@ void print_text(const std::string& file, const Inspection& in) {
     }
   }
   for (const StreamError& e : in.errors)
-    std::cout << "  error " << e.id << " at byte " << e.offset << ": " << e.message << "\n";
+    std::cout << "  error " << stream_error_name(e.id) << " at byte " << e.offset << ": "
+              << e.message << "\n";
 }
 
 }  // namespace
@@ -193,8 +195,8 @@ int main(int argc, char** argv) {
       std::cerr << file << ": invalid: no access unit\n";
     } else {
       const StreamError& e = in.errors.front();
-      std::cerr << file << ": invalid: " << e.id << " at byte " << e.offset << ": " << e.message
-                << "\n";
+      std::cerr << file << ": invalid: " << stream_error_name(e.id) << " at byte " << e.offset
+                << ": " << e.message << "\n";
     }
     return 1;
   }

@@ -61,8 +61,8 @@ Result<DecodedInput> decode_input(const Options& o) {
     return Status(stream.status().code(), o.input + ": " + stream.status().message());
   DecodedInput in;
   for (const StreamError& e : stream->errors)
-    std::cerr << "stereocast-dec: " << o.input << ": " << e.id << " at byte " << e.offset << ": "
-              << e.message << " (skipped)\n";
+    std::cerr << "stereocast-dec: " << o.input << ": " << stream_error_name(e.id) << " at byte "
+              << e.offset << ": " << e.message << " (skipped)\n";
   in.damaged = !stream->errors.empty();
   const TimeBase time_base = stream->header ? stream->header->time_base : TimeBase{};
   for (AccessUnit& unit : stream->units) {

@@ -60,8 +60,8 @@ Result<Viewer> load(const Options& o) {
   if (!stream.ok())
     return Status(stream.status().code(), o.input + ": " + stream.status().message());
   for (const StreamError& e : stream->errors)
-    std::cerr << "stereocast-view: " << o.input << ": " << e.id << " at byte " << e.offset
-              << " (skipped)\n";
+    std::cerr << "stereocast-view: " << o.input << ": " << stream_error_name(e.id) << " at byte "
+              << e.offset << " (skipped)\n";
   Result<UnitReferences> refs = prepare_references(std::move(stream->units.front()));
   if (!refs.ok()) return refs.status();
   Result<DisplaySetup> setup = o.display.empty()

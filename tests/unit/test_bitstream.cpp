@@ -154,7 +154,7 @@ TEST(Bitstream, TrailingBytesAreReported) {
   Result<DecodedStream> s = read_stream(bytes);
   ASSERT_TRUE(s.ok());
   ASSERT_EQ(s->errors.size(), 1u);
-  EXPECT_EQ(s->errors[0].id, stream_error::kMissingSync);
+  EXPECT_EQ(s->errors[0].id, StreamErrorId::kMissingSync);
   EXPECT_EQ(s->errors[0].offset, bytes.size() - 1);
 }
 
@@ -235,7 +235,7 @@ TEST(Bitstream, UnknownAncillaryChunksAreSkippedAndCriticalOnesRefused) {
   ASSERT_EQ(bad->units.size(), 1u);  // the second unit still decodes
   EXPECT_EQ(bad->units[0].index, 1u);
   ASSERT_EQ(bad->errors.size(), 1u);
-  EXPECT_EQ(bad->errors[0].id, stream_error::kUnknownCriticalChunk);
+  EXPECT_EQ(bad->errors[0].id, StreamErrorId::kUnknownCriticalChunk);
   EXPECT_EQ(bad->errors[0].offset, s.offset_of(s.find("Xtra")));
 }
 

@@ -94,7 +94,7 @@ TEST(BitstreamConformance, InvalidStreamsFailWithTheListedError) {
     std::size_t units = 0;
     while (reader.next()) ++units;
     ASSERT_FALSE(reader.errors().empty()) << file;
-    EXPECT_EQ(reader.errors().front().id, e["error"]) << file;
+    EXPECT_EQ(stream_error_name(reader.errors().front().id), e["error"].get<std::string>()) << file;
     EXPECT_EQ(reader.errors().front().offset, e["offset"].get<std::uint64_t>()) << file;
     EXPECT_EQ(units, e["intact_units"].get<std::size_t>()) << file;
   }

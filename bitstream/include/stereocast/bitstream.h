@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stereocast/access_unit.h"
@@ -86,36 +87,41 @@ Result<std::vector<std::uint8_t>> read_file_bytes(const std::string& path);
 // ---------------------------------------------------------------------------------------
 // Reading
 
-// One violation of the format. `id` is one of the stable identifiers below (spec §10);
-// `offset` is the byte offset in the stream where the offending structure starts.
+// The stable error identifiers (spec §10). Their names (stream_error_name) are part of the
+// interface: logs, tests and scripts match them.
+enum class StreamErrorId : std::uint8_t {
+  kBadSignature,
+  kMissingSync,
+  kTruncated,
+  kChunkCrcMismatch,
+  kChunkOverrunsUnit,
+  kBadChunkLength,
+  kUnknownCriticalChunk,
+  kUnexpectedChunk,
+  kMissingChunk,
+  kUnsupportedVersion,
+  kUnsupportedProfile,
+  kMissingStreamHeader,
+  kHeaderMismatch,
+  kLimitExceeded,
+  kDecodedSizeExceeded,
+  kExceedsStreamLimits,
+  kInvalidField,
+  kInvalidCamera,
+  kInvalidPlacement,
+  kPlaneDecodeFailed,
+  kTimestampOutOfOrder,
+};
+// "bad_signature", "missing_sync", ... as listed in spec §10.
+std::string_view stream_error_name(StreamErrorId id);
+
+// One violation of the format: what (`id`), where (`offset`, the byte offset in the stream of
+// the structure at fault, spec §10) and a message for people.
 struct StreamError {
-  std::string id;
+  StreamErrorId id = StreamErrorId::kBadSignature;
   std::uint64_t offset = 0;
   std::string message;
 };
-
-// The stable error identifiers (spec §10). Tests and scripts match these strings.
-namespace stream_error {
-inline constexpr const char* kBadSignature = "bad_signature";
-inline constexpr const char* kMissingSync = "missing_sync";
-inline constexpr const char* kTruncated = "truncated";
-inline constexpr const char* kChunkCrcMismatch = "chunk_crc_mismatch";
-inline constexpr const char* kChunkOverrunsUnit = "chunk_overruns_unit";
-inline constexpr const char* kBadChunkLength = "bad_chunk_length";
-inline constexpr const char* kUnknownCriticalChunk = "unknown_critical_chunk";
-inline constexpr const char* kUnexpectedChunk = "unexpected_chunk";
-inline constexpr const char* kMissingChunk = "missing_chunk";
-inline constexpr const char* kUnsupportedVersion = "unsupported_version";
-inline constexpr const char* kUnsupportedProfile = "unsupported_profile";
-inline constexpr const char* kMissingStreamHeader = "missing_stream_header";
-inline constexpr const char* kHeaderMismatch = "header_mismatch";
-inline constexpr const char* kLimitExceeded = "limit_exceeded";
-inline constexpr const char* kExceedsStreamLimits = "exceeds_stream_limits";
-inline constexpr const char* kInvalidField = "invalid_field";
-inline constexpr const char* kInvalidCamera = "invalid_camera";
-inline constexpr const char* kInvalidPlacement = "invalid_placement";
-inline constexpr const char* kPlaneDecodeFailed = "plane_decode_failed";
-}  // namespace stream_error
 
 // What a decoder is prepared to allocate. Checked before any plane is allocated: a stream
 // (or view) beyond these is refused with "limit_exceeded".
