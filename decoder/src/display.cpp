@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "stereocast/limits.h"
+
 namespace stereocast {
 namespace {
 
@@ -17,6 +19,10 @@ namespace {
 constexpr double kAxisTolerance = 1e-6;
 // Tracker rotations are noisy; anything closer than this to a rotation is accepted.
 constexpr double kRotationTolerance = 1e-4;
+// No screen, viewer or head is a thousand kilometres from the tracker (spec/display.md): a
+// coordinate beyond this is a broken file or tracker, reported as such rather than as the
+// geometric error (an eye "behind the screen") it would otherwise become.
+constexpr double kMaxMetres = 1e6;
 
 std::string to_text(double value) {
   char text[32];
@@ -33,8 +39,17 @@ Status invalid(std::string message) {
 }
 
 Status check_positive(const char* name, double value) {
-  if (std::isfinite(value) && value > 0) return Status::Ok();
-  return invalid(std::string(name) + " must be positive and finite, got " + to_text(value));
+  if (std::isfinite(value) && value > 0 && value <= kMaxMetres) return Status::Ok();
+  return invalid(std::string(name) + " must be positive and at most " + to_text(kMaxMetres) +
+                 " m, got " + to_text(value));
+}
+
+// Finite and within kMaxMetres of the tracker origin on every axis.
+Status check_position(const std::string& name, const Vec3& p) {
+  if (is_finite(p) && std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= kMaxMetres)
+    return Status::Ok();
+  return invalid(name + " " + to_text(p) + " is not a plausible position: coordinates must be " +
+                 "finite and at most " + to_text(kMaxMetres) + " m");
 }
 
 Status check_unit(const char* name, const Vec3& v) {
@@ -44,8 +59,7 @@ Status check_unit(const char* name, const Vec3& v) {
 }
 
 Status validate_screen(const Screen& screen) {
-  if (!is_finite(screen.origin))
-    return invalid("screen origin S0 must be finite, got " + to_text(screen.origin));
+  STEREOCAST_RETURN_IF_ERROR(check_position("screen origin S0", screen.origin));
   STEREOCAST_RETURN_IF_ERROR(check_unit("screen right axis", screen.right));
   STEREOCAST_RETURN_IF_ERROR(check_unit("screen down axis", screen.down));
   const double cosine = dot(screen.right, screen.down);
@@ -54,17 +68,22 @@ Status validate_screen(const Screen& screen) {
                    to_text(cosine));
   STEREOCAST_RETURN_IF_ERROR(check_positive("screen width_m", screen.width_m));
   STEREOCAST_RETURN_IF_ERROR(check_positive("screen height_m", screen.height_m));
+  const std::string resolution =
+      std::to_string(screen.width_px) + "x" + std::to_string(screen.height_px);
   if (screen.width_px <= 0 || screen.height_px <= 0)
-    return invalid("screen resolution must be positive, got " + std::to_string(screen.width_px) +
-                   "x" + std::to_string(screen.height_px));
+    return invalid("screen resolution must be positive, got " + resolution);
+  // Each eye image has the screen's size: refused here, before any receiver allocates one.
+  if (!limits::side_ok(screen.width_px, screen.height_px))
+    return Status(ErrorCode::kLimitExceeded, "screen resolution " + resolution +
+                                                 " exceeds the limit of " +
+                                                 std::to_string(limits::kMaxSide) + " a side");
   return Status::Ok();
 }
 
 Status validate_viewer(const Viewer& viewer) {
   STEREOCAST_RETURN_IF_ERROR(check_positive("viewer ipd_m", viewer.ipd_m));
-  if (!is_finite(viewer.receiver_to_eyes_m))
-    return invalid("viewer receiver_to_eyes_m must be finite, got " +
-                   to_text(viewer.receiver_to_eyes_m));
+  STEREOCAST_RETURN_IF_ERROR(
+      check_position("viewer receiver_to_eyes_m", viewer.receiver_to_eyes_m));
   STEREOCAST_RETURN_IF_ERROR(check_unit("viewer eye_axis", viewer.eye_axis));
   return check_positive("viewer nominal_distance_m", viewer.nominal_distance_m);
 }
@@ -134,7 +153,8 @@ Vec3 Display::centre() const {
 Vec3 Display::nominal_eye() const { return centre() - viewer_.nominal_distance_m * normal(); }
 
 Result<View> Display::eye_view(const Vec3& eye) const {
-  if (!is_finite(eye)) return invalid("eye position must be finite, got " + to_text(eye));
+  // An absurd eye (a tracker's 1e300) is reported as such, not as one "behind the screen".
+  STEREOCAST_RETURN_IF_ERROR(check_position("eye", eye));
   const double behind = dot(eye - screen_.origin, normal());
   const auto on_or_behind = [&] {
     return Status(ErrorCode::kEyeBehindScreen,
@@ -170,13 +190,14 @@ Result<Pose> pose_from_matrix(const std::array<double, 16>& row_major) {
         " (tolerance " + to_text(kRotationTolerance) + ")");
   const double det = R.determinant();
   if (det < 0) return invalid("pose rotation is a reflection (det R = " + to_text(det) + ")");
-  return Pose{nearest_rotation(R), {at(0, 3), at(1, 3), at(2, 3)}};
+  const Vec3 p{at(0, 3), at(1, 3), at(2, 3)};
+  STEREOCAST_RETURN_IF_ERROR(check_position("pose position", p));
+  return Pose{nearest_rotation(R), p};
 }
 
 Result<Pose> pose_from_quaternion(const Vec3& position, double qw, double qx, double qy,
                                   double qz) {
-  if (!is_finite(position))
-    return invalid("pose position must be finite, got " + to_text(position));
+  STEREOCAST_RETURN_IF_ERROR(check_position("pose position", position));
   const std::string as_text =
       "(" + to_text(qw) + ", " + to_text(qx) + ", " + to_text(qy) + ", " + to_text(qz) + ")";
   if (!std::isfinite(qw) || !std::isfinite(qx) || !std::isfinite(qy) || !std::isfinite(qz))

@@ -1,13 +1,60 @@
 #include "stereocast/display_file.h"
 
-#include <fstream>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "stereocast/input_file.h"
+#include "stereocast/limits.h"
 
 namespace stereocast {
 namespace {
 
 using nlohmann::json;
+
+// A SAX pass that keeps nothing but where the text stops parsing: nlohmann's message for a
+// number that overflows a double ("1e999", the only way JSON spells an infinity; NaN is not
+// JSON at all) names the number but not its place. (The rig reader has the same.)
+class ErrorLocator final : public nlohmann::json_sax<json> {
+ public:
+  std::size_t end = 0;  // just past the offending token
+  std::string token;
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception&) override {
+    end = position;
+    token = last_token;
+    return false;
+  }
+};
+
+// The message for text nlohmann refuses; `e` is what json::parse threw.
+std::string json_error(std::string_view text, const json::exception& e) {
+  // A syntax error's message already says "at line L, column C".
+  if (!dynamic_cast<const json::out_of_range*>(&e))
+    return std::string("not valid JSON: ") + e.what();
+  ErrorLocator locator;
+  (void)json::sax_parse(text, &locator);
+  const std::size_t start =
+      std::min(locator.end, text.size()) - std::min(locator.end, locator.token.size());
+  const std::string_view before = text.substr(0, start);
+  const std::size_t line_start = before.rfind('\n') + 1;  // 0 on the first line (npos + 1)
+  return "line " + std::to_string(1 + std::count(before.begin(), before.end(), '\n')) +
+         ", column " + std::to_string(start - line_start + 1) + ": the number " + locator.token +
+         " is beyond the range of a double (numbers must be finite)";
+}
 
 // Field readers: each fails with a message naming the field ("screen.size_m").
 class FieldReader {
@@ -72,10 +119,17 @@ Status read_screen(const json& j, const std::string& source, Screen& screen) {
   STEREOCAST_RETURN_IF_ERROR(f.vec3("down", screen.down));
   STEREOCAST_RETURN_IF_ERROR(f.vec("size_m", 2, size));
   STEREOCAST_RETURN_IF_ERROR(f.vec("resolution", 2, resolution));
-  for (double r : resolution)
-    if (!(r >= 1 && r <= 65536) || r != std::floor(r))
-      return Status(ErrorCode::kParseError,
-                    source + ": \"screen.resolution\" must be two integers in 1..65536");
+  // Against the decoder's limit here, as numbers, before anything sized by them exists.
+  const std::string range = source + ": \"screen.resolution\" must be two integers in 1.." +
+                            std::to_string(limits::kMaxSide);
+  for (double r : resolution) {
+    if (!(r >= 1) || r != std::floor(r)) return Status(ErrorCode::kParseError, range);
+    if (r > limits::kMaxSide) {
+      char got[32];
+      std::snprintf(got, sizeof got, "%.9g", r);
+      return Status(ErrorCode::kLimitExceeded, range + " (the decoder's limit), got " + got);
+    }
+  }
   screen.width_m = size[0];
   screen.height_m = size[1];
   screen.width_px = int(resolution[0]);
@@ -115,7 +169,7 @@ Result<DisplaySetup> parse_display(std::string_view json_text, const std::string
   try {
     document = json::parse(json_text);
   } catch (const json::exception& e) {
-    return Status(ErrorCode::kParseError, source + ": not valid JSON: " + e.what());
+    return Status(ErrorCode::kParseError, source + ": " + json_error(json_text, e));
   }
   if (!document.is_object() || !document.contains("screen") || !document["screen"].is_object())
     return Status(ErrorCode::kParseError, source + ": expected an object with a \"screen\" object");
@@ -142,11 +196,9 @@ Result<DisplaySetup> parse_display(std::string_view json_text, const std::string
 }
 
 Result<DisplaySetup> read_display_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(ErrorCode::kIoError, path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_display(text.str(), path);
+  STEREOCAST_ASSIGN_OR_RETURN(const std::string text,
+                              read_text_file(path, "display file", kMaxTextFileBytes));
+  return parse_display(text, path);
 }
 
 }  // namespace stereocast

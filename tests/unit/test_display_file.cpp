@@ -1,10 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
+#include <tuple>
 
 #include "stereocast/display_file.h"
 #include "stereocast/head_track.h"
+#include "stereocast/limits.h"
 
 namespace stereocast {
 namespace {
@@ -122,6 +127,80 @@ TEST(HeadTrack, MalformedLinesAreErrorsNamingTheLine) {
   EXPECT_NE(zero_q.message().find("q.csv:1"), std::string::npos);
   EXPECT_EQ(parse_head_track("# nothing\n", "e.csv").status().code(), ErrorCode::kParseError);
   EXPECT_EQ(read_head_track("/nonexistent.csv").status().code(), ErrorCode::kIoError);
+}
+
+// `read` on a file holding `text`, then on a directory, /dev/zero and a missing path: the
+// file reads, the others are kIoError with a message that starts with the path.
+void expect_reads_only_regular_files(const std::string& name, const std::string& text,
+                                     const std::function<Status(const std::string&)>& read) {
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) / "stereocast_text_inputs";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  const Status good = read(path);
+  EXPECT_TRUE(good.ok()) << good.to_string();
+  for (const auto& [bad, says] : {std::pair{dir.string(), "directory"},
+                                  {std::string("/dev/zero"), "not a regular file"},
+                                  {path + ".missing", "no such file"}}) {
+    const Status status = read(bad);
+    EXPECT_EQ(status.code(), ErrorCode::kIoError) << status.to_string();
+    EXPECT_EQ(status.message().rfind(bad + ": ", 0), 0u) << status.message();
+    EXPECT_NE(status.message().find(says), std::string::npos) << status.message();
+  }
+}
+
+TEST(DisplayFile, ReadsAFileAndRefusesDirectoriesDevicesAndMissingPathsByName) {
+  expect_reads_only_regular_files("desktop.json", kDesktop, [](const std::string& path) {
+    return read_display_file(path).status();
+  });
+}
+
+// kDesktop with its resolution replaced.
+std::string with_resolution(const std::string& resolution) {
+  std::string text = kDesktop;
+  const std::string old = "[1920, 1080]";
+  return text.replace(text.find(old), old.size(), resolution);
+}
+
+TEST(DisplayFile, AResolutionBeyondTheDecodersLimitIsRefusedBeforeAnythingExists) {
+  EXPECT_TRUE(parse_display(with_resolution("[16384, 16384]"), "d.json").ok());
+  for (const char* resolution : {"[65536, 65536]", "[16385, 1080]", "[1920, 1e300]"}) {
+    const Status status = parse_display(with_resolution(resolution), "d.json").status();
+    EXPECT_EQ(status.code(), ErrorCode::kLimitExceeded) << resolution;
+    EXPECT_NE(status.message().find("screen.resolution"), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("16384"), std::string::npos) << status.message();
+  }
+  EXPECT_EQ(parse_display(with_resolution("[1920.5, 1080]"), "d.json").status().code(),
+            ErrorCode::kParseError);
+  // The same limit holds for a display built in code.
+  Screen screen;
+  screen.width_px = screen.height_px = 65536;
+  EXPECT_EQ(Display::create(screen, Viewer{}).status().code(), ErrorCode::kLimitExceeded);
+}
+
+TEST(DisplayFile, ANumberBeyondADoubleIsRefusedWithItsLine) {
+  std::string text = kDesktop;
+  text.replace(text.find("0.299"), 5, "1e999");
+  const Status status = parse_display(text, "d.json").status();
+  EXPECT_EQ(status.code(), ErrorCode::kParseError);
+  EXPECT_NE(status.message().find("d.json: line 3, column"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("1e999"), std::string::npos) << status.message();
+}
+
+TEST(DisplayFile, AbsurdLengthsAndCoordinatesAreRefusedAsSuch) {
+  for (const auto& [from, to, field] :
+       {std::tuple{"[-0.265, 0.149, 0]", "[-0.265, 0.149, 1e300]", "screen origin"},
+        {"[0.531, 0.299]", "[0.531, 2e6]", "height_m"},
+        {"[0, -0.08, 0.02]", "[0, -1e7, 0.02]", "receiver_to_eyes_m"},
+        {"0.65}", "1e300}", "nominal_distance_m"}}) {
+    std::string text = kDesktop;
+    text.replace(text.find(from), std::string(from).size(), to);
+    const Status status = parse_display(text, "d.json").status();
+    EXPECT_EQ(status.code(), ErrorCode::kInvalidArgument) << to;
+    EXPECT_NE(status.message().find(field), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("1000000 m"), std::string::npos) << status.message();
+  }
 }
 
 }  // namespace

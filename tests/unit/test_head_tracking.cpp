@@ -125,5 +125,20 @@ TEST(HeadTracking, AnEyeBehindTheScreenIsAnError) {
   EXPECT_EQ(v.status().code(), ErrorCode::kEyeBehindScreen);
 }
 
+TEST(HeadTracking, AnAbsurdlyFarEyeIsRefusedAsSuchNotAsBehindTheScreen) {
+  const Display display = centred_display(0.531, 0.299, 1920, 1080, 0.6).value();
+  for (const Vec3& eye :
+       {Vec3{0, 0, 1e300}, Vec3{0, 0, -1e300}, Vec3{1e300, 0, 0.6}, Vec3{0, -2e6, 0.6}}) {
+    const Status status = display.eye_view(eye).status();
+    EXPECT_EQ(status.code(), ErrorCode::kInvalidArgument) << status.to_string();
+    EXPECT_NE(status.message().find("not a plausible position"), std::string::npos)
+        << status.message();
+    EXPECT_EQ(status.message().find("behind"), std::string::npos) << status.message();
+  }
+  // Far, but a place an eye can be: the geometry decides.
+  EXPECT_TRUE(display.eye_view({0, 0, 1e5}).ok());
+  EXPECT_EQ(display.eye_view({0, 0, -1e5}).status().code(), ErrorCode::kEyeBehindScreen);
+}
+
 }  // namespace
 }  // namespace stereocast

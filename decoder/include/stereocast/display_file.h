@@ -27,8 +27,10 @@ struct DisplaySetup {
   std::optional<Placement> placement;  // overrides the stream's placement when present
 };
 
-// kIoError (unreadable), kParseError (malformed, naming the file and the field), or the
-// validation errors of Display::create and Placement::create, prefixed with the file name.
+// kIoError (missing, not a regular file, unreadable: see read_text_file), kLimitExceeded (a
+// file beyond kMaxTextFileBytes, a resolution beyond limits::kMaxSide), kParseError
+// (malformed, naming the file and the field, or the line of a number JSON cannot hold), or
+// the validation errors of Display::create and Placement::create, prefixed with the file name.
 Result<DisplaySetup> read_display_file(const std::string& path);
 Result<DisplaySetup> parse_display(std::string_view json_text, const std::string& source);
 
