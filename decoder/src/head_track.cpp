@@ -4,10 +4,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <sstream>
+
+#include "stereocast/input_file.h"
 
 namespace stereocast {
 namespace {
@@ -26,11 +26,29 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   return fields;
 }
 
-std::optional<double> parse_number(std::string_view field) {
+// The number a whole field spells; `out_of_range` tells "1e999" from words.
+std::optional<double> parse_number(std::string_view field, bool& out_of_range) {
   double value = 0;
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  out_of_range = error == std::errc::result_out_of_range;
   if (error != std::errc() || end != field.data() + field.size()) return std::nullopt;
   return value;
+}
+
+// Column names, for messages (spec/track.md).
+std::string column_name(TrackFormat format, std::size_t i) {
+  static constexpr std::array<const char*, 8> kQuaternion = {"t",  "px", "py", "pz",
+                                                             "qw", "qx", "qy", "qz"};
+  static constexpr std::array<const char*, 6> kTrace = {"X", "Y", "Z", "Yaw", "Pitch", "Roll"};
+  switch (format) {
+    case TrackFormat::kMatrix:
+      return i == 0 ? "t" : "m" + std::to_string((i - 1) / 4) + std::to_string((i - 1) % 4);
+    case TrackFormat::kQuaternion:
+      return kQuaternion[i];
+    case TrackFormat::kPoseTrace:
+      return kTrace[i];
+  }
+  return "?";
 }
 
 bool is_pose_trace_header(const std::vector<std::string_view>& fields) {
@@ -57,16 +75,16 @@ Mat3 rotation_z(double a) {
 // Trace axes (X forward, Y left, Z up) -> tracker axes (x right, y up, z backward).
 const Mat3 kTraceToTracker = Mat3::from_rows({0, -1, 0}, {0, 0, 1}, {-1, 0, 0});
 
+// Through pose_from_matrix, so that a trace's poses get the checks the other formats get
+// (a position no head reaches is refused as such).
 Result<Pose> pose_from_trace_row(const std::array<double, 6>& v, const TrackReadOptions& options) {
   constexpr double kDegree = std::numbers::pi / 180;
   const Mat3 R_trace =
       rotation_z(v[3] * kDegree) * rotation_y(-v[4] * kDegree) * rotation_x(v[5] * kDegree);
-  Pose pose;
-  pose.R = kTraceToTracker * R_trace * kTraceToTracker.transposed();
-  pose.p = options.trace_origin + kTraceToTracker * Vec3{v[0], v[1], v[2]};
-  if (!is_finite(pose.p) || !pose.R.is_finite())
-    return Status(ErrorCode::kInvalidArgument, "pose is not finite");
-  return pose;
+  const Mat3 R = kTraceToTracker * R_trace * kTraceToTracker.transposed();
+  const Vec3 p = options.trace_origin + kTraceToTracker * Vec3{v[0], v[1], v[2]};
+  return pose_from_matrix({R(0, 0), R(0, 1), R(0, 2), p.x, R(1, 0), R(1, 1), R(1, 2), p.y, R(2, 0),
+                           R(2, 1), R(2, 2), p.z, 0, 0, 0, 1});
 }
 
 // One data line of a known format; `values` are its numbers.
@@ -137,8 +155,10 @@ Result<HeadTrack> parse_head_track(std::string_view text, const std::string& sou
     }
     std::vector<double> values;
     for (std::string_view f : fields) {
-      const std::optional<double> v = parse_number(f);
+      bool out_of_range = false;
+      const std::optional<double> v = parse_number(f, out_of_range);
       if (!v) {
+        if (out_of_range) return fail("'" + std::string(f) + "' is beyond the range of a double");
         if (!format && data_rows == 0 && values.empty()) break;  // a header line: skip it
         return fail("'" + std::string(f) + "' is not a number");
       }
@@ -157,6 +177,11 @@ Result<HeadTrack> parse_head_track(std::string_view text, const std::string& sou
     if (values.size() != columns_of(*format))
       return fail("expected " + std::to_string(columns_of(*format)) + " columns, got " +
                   std::to_string(values.size()));
+    // from_chars reads "nan" and "inf"; no field of any format may be either.
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!std::isfinite(values[i]))
+        return fail("column " + std::to_string(i + 1) + " (" + column_name(*format, i) + ") is '" +
+                    std::string(fields[i]) + "': every field must be a finite number");
     Result<TrackSample> sample = sample_from_values(*format, values, data_rows, options);
     if (!sample.ok()) return fail(sample.status().message());
     if (!std::isfinite(sample->t)) return fail("time is not finite");
@@ -171,11 +196,9 @@ Result<HeadTrack> parse_head_track(std::string_view text, const std::string& sou
 }
 
 Result<HeadTrack> read_head_track(const std::string& path, const TrackReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(ErrorCode::kIoError, path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_head_track(text.str(), path, options);
+  STEREOCAST_ASSIGN_OR_RETURN(const std::string text,
+                              read_text_file(path, "head track", kMaxTextFileBytes));
+  return parse_head_track(text, path, options);
 }
 
 }  // namespace stereocast

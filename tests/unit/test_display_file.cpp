@@ -203,6 +203,41 @@ TEST(DisplayFile, AbsurdLengthsAndCoordinatesAreRefusedAsSuch) {
   }
 }
 
+TEST(HeadTrack, ReadsAFileAndRefusesDirectoriesDevicesAndMissingPathsByName) {
+  expect_reads_only_regular_files("track.csv", "0,0,0,0.6,1,0,0,0\n", [](const std::string& path) {
+    return read_head_track(path).status();
+  });
+}
+
+TEST(HeadTrack, NonFiniteFieldsAreRefusedNamingTheColumnAndTheLine) {
+  struct Case {
+    const char* text;
+    const char* says;
+  };
+  for (const Case& c : {
+           Case{"0,0,0,0.6,1,0,0,0\n0.1,0,0,0.6,1,0,nan,0\n", "q.csv:2: column 7 (qy) is 'nan'"},
+           Case{"0,0,0,0.6,1,0,0,0\ninf,0,0,0.6,1,0,0,0\n", "q.csv:2: column 1 (t) is 'inf'"},
+           Case{"# m\n0 1 0 0 0 0 1 0 0 0 0 1 -infinity 0 0 0 1\n", "q.csv:2: column 13 (m23)"},
+           Case{"X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0,0,0,NaN,0,0\n", "q.csv:3: column 4 (Yaw)"},
+           Case{"0,0,0,0.6,1,0,0,0\n0.1,1e999,0,0.6,1,0,0,0\n", "q.csv:2: '1e999' is beyond"},
+       }) {
+    const Status status = parse_head_track(c.text, "q.csv").status();
+    EXPECT_EQ(status.code(), ErrorCode::kParseError) << c.text;
+    EXPECT_NE(status.message().find(c.says), std::string::npos) << status.message();
+  }
+}
+
+TEST(HeadTrack, AbsurdPositionsAreRefusedAsSuch) {
+  for (const char* text : {"0,0,0,1e300,1,0,0,0\n", "0 1 0 0 2e6 0 1 0 0 0 0 1 0 0 0 0 1\n",
+                           "X,Y,Z,Yaw,Pitch,Roll\n-1e300,0,0,0,0,0\n"}) {
+    const Status status = parse_head_track(text, "far.csv").status();
+    EXPECT_EQ(status.code(), ErrorCode::kParseError) << text;
+    EXPECT_NE(status.message().find("far.csv:"), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("pose position"), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("1000000 m"), std::string::npos) << status.message();
+  }
+}
+
 }  // namespace
 }  // namespace stereocast
 

@@ -40,9 +40,11 @@ struct TrackReadOptions {
   double frame_rate = 30;  // pose traces: rows per second
 };
 
-// kIoError (unreadable) or kParseError naming the file and the line: a wrong column count,
-// a field that is not a number, a pose that is not valid (see pose_from_matrix and
-// pose_from_quaternion), times that go backwards, or no samples at all.
+// kIoError (missing, not a regular file, unreadable: see read_text_file), kLimitExceeded (a
+// file beyond kMaxTextFileBytes), or kParseError naming the file and the line: a wrong column
+// count, a field that is not a finite number (named by column), a pose that is not valid (see
+// pose_from_matrix and pose_from_quaternion; trace rows go through pose_from_matrix), times
+// that go backwards, or no samples at all.
 Result<HeadTrack> read_head_track(const std::string& path, const TrackReadOptions& options = {});
 Result<HeadTrack> parse_head_track(std::string_view text, const std::string& source,
                                    const TrackReadOptions& options = {});
