@@ -10,7 +10,7 @@ function(stereocast_test name)
 endfunction()
 
 stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/test_status.cpp
-                unit/test_input_file.cpp
+                unit/test_input_file.cpp unit/test_frame_pattern.cpp
                 unit/test_rig_file.cpp)
 target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO ZLIB::ZLIB)
 

@@ -14,10 +14,11 @@ Status check_regular_file(const std::string& path, const std::string& what) {
     return Status(ErrorCode::kIoError, path + ": no such file (" + what + ")");
   if (error) return Status(ErrorCode::kIoError, path + ": " + error.message() + " (" + what + ")");
   if (status.type() == fs::file_type::directory)
-    return Status(ErrorCode::kIoError, path + ": is a directory, not a " + what);
+    return Status(ErrorCode::kIoError, path + ": is a directory; the " + what + " must be a file");
   if (status.type() != fs::file_type::regular)
-    return Status(ErrorCode::kIoError,
-                  path + ": not a regular file (a device, pipe or socket), not a " + what);
+    return Status(
+        ErrorCode::kIoError,
+        path + ": not a regular file (a device, pipe or socket); the " + what + " must be a file");
   return Status::Ok();
 }
 

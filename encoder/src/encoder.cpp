@@ -3,6 +3,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <new>
 #include <string>
 #include <utility>
 
@@ -11,6 +13,7 @@
 #include "parallel_rows.h"
 #include "rectification.h"
 #include "sparse_matching.h"
+#include "stereocast/limits.h"
 
 namespace stereocast {
 
@@ -46,10 +49,41 @@ RigCamera default_camera(const char* name, int width, int height, double x) {
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+// The encoder never writes a stream its decoder would refuse: every view within the sides of
+// limits.h, and a unit's views within its decoded-size budget (spec/bitstream.md §11).
+Status check_unit_budget(const Image& texture, int views) {
+  const std::uint64_t samples = std::uint64_t(texture.width()) * std::uint64_t(texture.height());
+  if (samples * std::uint64_t(views) > limits::kMaxUnitSamples)
+    return Status(ErrorCode::kLimitExceeded,
+                  std::to_string(views) + " views of " +
+                      size_text(texture.width(), texture.height()) + " exceed a unit's " +
+                      std::to_string(limits::kMaxUnitSamples) + " decoded samples");
+  return Status::Ok();
+}
+
+// Matching needs images with room for features and a support window around them: a pair
+// smaller than this has no disparity to estimate (give its δ instead).
+constexpr int kMinMatchSide = 16;
+
+Status check_matchable(const Image& texture) {
+  if (texture.width() < kMinMatchSide || texture.height() < kMinMatchSide)
+    return Status(ErrorCode::kInvalidArgument,
+                  "the images are " + size_text(texture.width(), texture.height()) +
+                      ": matching needs at least " + std::to_string(kMinMatchSide) + "x" +
+                      std::to_string(kMinMatchSide) +
+                      " pixels (give a smaller pair its δ, depth or disparity)");
+  return Status::Ok();
+}
+
 Status check_view(const ViewInput& input, const char* which) {
   const View& v = input.camera.view;
   if (input.texture.empty() || input.texture.channels() != 3)
     return Status(ErrorCode::kInvalidArgument, std::string(which) + " image is empty or not RGB");
+  if (!limits::side_ok(input.texture.width(), input.texture.height()))
+    return Status(ErrorCode::kLimitExceeded,
+                  std::string(which) + " image is " +
+                      size_text(input.texture.width(), input.texture.height()) +
+                      "; a view's sides must be 1.." + std::to_string(limits::kMaxSide));
   if (input.texture.width() != v.width() || input.texture.height() != v.height())
     return Status(ErrorCode::kSizeMismatch,
                   std::string(which) + " image is " +
@@ -91,10 +125,8 @@ ReferenceView reference_of(const ViewInput& input, DeltaMap delta) {
   return ReferenceView{input.camera.name, input.camera.view, input.texture, std::move(delta), {}};
 }
 
-Status fail(EncodeDiagnostics& diagnostics, EncodeFailure failure, Status status) {
-  diagnostics.failure = failure;
-  return status;
-}
+// `status` with its code replaced: a failure kind the caller's exit code depends on.
+Status as(ErrorCode code, const Status& status) { return Status(code, status.message()); }
 
 // The sparse stage: features, matches, RANSAC inliers (reported in `diagnostics`).
 Result<EpipolarFit> sparse_matches(const Image& left, const Image& right,
@@ -104,7 +136,7 @@ Result<EpipolarFit> sparse_matches(const Image& left, const Image& right,
   Result<FeatureMatches> matches =
       match_features(left, right, options.features, kFeatureMaxSide, threads);
   diagnostics.times.features = clock.lap();
-  if (!matches.ok()) return fail(diagnostics, EncodeFailure::kInconsistentInput, matches.status());
+  if (!matches.ok()) return matches.status();
   MatchReport& report = diagnostics.matches;
   report.keypoints_left = matches->keypoints_left;
   report.keypoints_right = matches->keypoints_right;
@@ -133,14 +165,13 @@ Result<DisparityRange> support_range(const std::vector<PointPair>& original,
     report.inlier_pairs.push_back({p.left_x, p.left_y, 1, p.right_x, p.right_y});
   }
   if (static_cast<int>(aligned.size()) < options.min_inliers)
-    return fail(
-        diagnostics, EncodeFailure::kTooFewMatches,
-        Status(ErrorCode::kInvalidArgument,
-               "too few matches: " + std::to_string(report.keypoints_left) + " and " +
-                   std::to_string(report.keypoints_right) + " keypoints, " +
-                   std::to_string(report.matches) + " matches, " + std::to_string(aligned.size()) +
-                   " row-aligned inliers (need " + std::to_string(options.min_inliers) +
-                   "): a textureless pair, or two images of different scenes"));
+    return Status(ErrorCode::kTooFewMatches,
+                  "too few matches: " + std::to_string(report.keypoints_left) + " and " +
+                      std::to_string(report.keypoints_right) + " keypoints, " +
+                      std::to_string(report.matches) + " matches, " +
+                      std::to_string(aligned.size()) + " row-aligned inliers (need " +
+                      std::to_string(options.min_inliers) +
+                      "): a textureless pair, or two images of different scenes");
   const DisparityRange range = disparity_range_from(aligned, width);
   report.disparity_min = static_cast<float>(range.min);
   report.disparity_max = static_cast<float>(range.max);
@@ -204,11 +235,10 @@ Result<DeltaPair> estimate_pair(const ViewInput& first, const ViewInput& second,
     Result<PairRectification> rectification =
         rectify_uncalibrated(fit->inliers, first.camera.view, second.camera.view);
     if (!rectification.ok())
-      return fail(diagnostics, EncodeFailure::kUnsupported,
-                  Status(ErrorCode::kInvalidArgument,
-                         "the pair is not rectified (the inliers' rows differ by a median of " +
-                             std::to_string(fit->median_row_offset_px) + " px) and " +
-                             rectification.status().message()));
+      return Status(ErrorCode::kUnsupportedInput,
+                    "the pair is not rectified (the inliers' rows differ by a median of " +
+                        std::to_string(fit->median_row_offset_px) + " px) and " +
+                        rectification.status().message());
     diagnostics.notes.push_back(
         "the images are not rectified (the inliers' rows differ by a median of " +
         std::to_string(fit->median_row_offset_px) +
@@ -237,8 +267,7 @@ Result<DeltaPair> estimate_calibrated(const ViewInput& first, const ViewInput& s
                                       EncodeDiagnostics& diagnostics) {
   Result<PairRectification> rectification =
       rectify_calibrated(first.camera.view, second.camera.view);
-  if (!rectification.ok())
-    return fail(diagnostics, EncodeFailure::kUnsupported, rectification.status());
+  if (!rectification.ok()) return as(ErrorCode::kUnsupportedInput, rectification.status());
   diagnostics.notes.push_back("the rig's cameras '" + first.camera.name + "' and '" +
                               second.camera.name +
                               "' are not a rectified pair: both images were resampled to a "
@@ -250,12 +279,11 @@ Result<DeltaPair> estimate_calibrated(const ViewInput& first, const ViewInput& s
 }
 
 // A given map, with its unknown samples filled from the background side.
-Result<DeltaMap> given_delta(const ViewInput& input, EncodeDiagnostics& diagnostics) {
+Result<DeltaMap> given_delta(const ViewInput& input) {
   DeltaMap delta = *input.known_delta;
   if (!fill_unknown_from_background(delta))
-    return fail(diagnostics, EncodeFailure::kInconsistentInput,
-                Status(ErrorCode::kInvalidArgument,
-                       "the δ given for '" + input.camera.name + "' has no known sample"));
+    return Status(ErrorCode::kInvalidArgument,
+                  "the δ given for '" + input.camera.name + "' has no known sample");
   return delta;
 }
 
@@ -268,33 +296,33 @@ RigCamera default_right_camera(int width, int height) {
   return default_camera("right", width, height, 1.0);
 }
 
-Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
-                                                const std::optional<ViewInput>& right,
-                                                const EncoderOptions& options,
-                                                EncodeDiagnostics* diagnostics_out) {
+namespace {
+
+Result<std::vector<ReferenceView>> encode_checked(const ViewInput& left,
+                                                  const std::optional<ViewInput>& right,
+                                                  const EncoderOptions& options,
+                                                  EncodeDiagnostics* diagnostics_out) {
   EncodeDiagnostics local;
   EncodeDiagnostics& diagnostics = diagnostics_out ? *diagnostics_out : local;
   diagnostics = EncodeDiagnostics{};
   if (options.threads < 0 || options.min_inliers < 8)
-    return fail(diagnostics, EncodeFailure::kInconsistentInput,
-                Status(ErrorCode::kInvalidArgument, "threads must be >= 0, min_inliers >= 8"));
+    return Status(ErrorCode::kInvalidArgument, "threads must be >= 0, min_inliers >= 8");
   const int threads = resolve_thread_count(options.threads);
-  if (Status s = check_view(left, "left"); !s.ok())
-    return fail(diagnostics, EncodeFailure::kInconsistentInput, s);
+  STEREOCAST_RETURN_IF_ERROR(check_view(left, "left"));
   if (right) {
-    if (Status s = check_view(*right, "right"); !s.ok())
-      return fail(diagnostics, EncodeFailure::kInconsistentInput, s);
+    STEREOCAST_RETURN_IF_ERROR(check_view(*right, "right"));
     if (!left.texture.same_size(right->texture))
-      return fail(diagnostics, EncodeFailure::kInconsistentInput,
-                  Status(ErrorCode::kSizeMismatch,
-                         "left image is " + size_text(left.texture.width(), left.texture.height()) +
-                             " but right image is " +
-                             size_text(right->texture.width(), right->texture.height())));
+      return Status(ErrorCode::kSizeMismatch,
+                    "left image is " + size_text(left.texture.width(), left.texture.height()) +
+                        " but right image is " +
+                        size_text(right->texture.width(), right->texture.height()));
+    STEREOCAST_RETURN_IF_ERROR(check_unit_budget(left.texture, 2));
+    if (!(left.known_delta && right->known_delta))
+      STEREOCAST_RETURN_IF_ERROR(check_matchable(left.texture));
   } else if (!left.known_delta) {
-    return fail(diagnostics, EncodeFailure::kInconsistentInput,
-                Status(ErrorCode::kInvalidArgument,
-                       "a single view needs its δ, depth or disparity: there is no second "
-                       "image to estimate it from"));
+    return Status(ErrorCode::kInvalidArgument,
+                  "a single view needs its δ, depth or disparity: there is no second image to "
+                  "estimate it from");
   }
   std::vector<const ViewInput*> inputs{&left};
   if (right) inputs.push_back(&*right);
@@ -302,7 +330,7 @@ Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
   StageClock clock;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     if (!inputs[i]->known_delta) continue;
-    Result<DeltaMap> given = given_delta(*inputs[i], diagnostics);
+    Result<DeltaMap> given = given_delta(*inputs[i]);
     if (!given.ok()) return given.status();
     deltas[i] = std::move(given).value();
   }
@@ -337,6 +365,23 @@ Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
     }
   }
   return views;
+}
+
+}  // namespace
+
+Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
+                                                const std::optional<ViewInput>& right,
+                                                const EncoderOptions& options,
+                                                EncodeDiagnostics* diagnostics) {
+  // OpenCV is called throughout the dense stages; its exceptions (and allocation failures)
+  // become a Status here rather than escaping to the caller.
+  try {
+    return encode_checked(left, right, options, diagnostics);
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::kLimitExceeded, "out of memory while encoding the frame");
+  } catch (const std::exception& e) {
+    return Status(ErrorCode::kUnsupportedInput, std::string("encoding failed: ") + e.what());
+  }
 }
 
 }  // namespace stereocast

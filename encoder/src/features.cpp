@@ -128,7 +128,7 @@ Result<FeatureMatches> match_features(const Image& left, const Image& right, Fea
       result.pairs.push_back({to_full(a.x), to_full(a.y), to_full(b.x), to_full(b.y)});
     }
     return result;
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and std::length_error from SIFT
     return Status(ErrorCode::kInvalidArgument, std::string("feature matching failed: ") + e.what());
   }
 }

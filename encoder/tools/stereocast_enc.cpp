@@ -2,16 +2,19 @@
 //
 // Exit codes (stable; scripts may rely on them):
 //   0  success
-//   1  usage error (bad or missing options)
-//   2  unreadable input (a file that is missing or not an image/map/rig we read)
+//   1  usage error (bad or missing options, a bad file pattern, an output that would
+//      overwrite an input)
+//   2  unreadable input (a file that is missing, a directory, or not an image/map/rig we read;
+//      an image beyond the size limits)
 //   3  inconsistent input (sizes that differ, a rig that does not fit the images, a pair
-//      that cannot be rectified, a lone view without δ)
+//      that cannot be rectified or is too small to match, a lone view without δ)
 //   4  too few matches (a textureless pair, or two images of different scenes)
 //   5  output failure (the stream or a --dump-* file cannot be written)
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -54,20 +57,44 @@ int report(int code, const Status& status) {
   return code;
 }
 
-int exit_code_of(EncodeFailure failure) {
-  switch (failure) {
-    case EncodeFailure::kTooFewMatches:
+// The exit code a failure's kind gives (the table above).
+int exit_code_of(const Status& status) {
+  switch (status.code()) {
+    case ErrorCode::kIoError:
+    case ErrorCode::kUnsupportedFormat:
+    case ErrorCode::kParseError:
+    case ErrorCode::kLimitExceeded:
+      return kUnreadable;
+    case ErrorCode::kTooFewMatches:
       return kTooFewMatches;
-    case EncodeFailure::kNone:
-    case EncodeFailure::kInconsistentInput:
-    case EncodeFailure::kUnsupported:
-      break;
+    default:
+      return kInconsistent;
   }
-  return kInconsistent;
 }
 
-int exit_code_of(LoadFailure failure) {
-  return failure == LoadFailure::kUnreadable ? kUnreadable : kInconsistent;
+std::string range_text(double low, double high) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g..%g", low, high);
+  return text;
+}
+
+// A CLI11 check that also refuses NaN and infinities (CLI::Range lets NaN through).
+CLI::Validator finite_in(double low, double high) {
+  return CLI::Validator(
+      [low, high](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return "not a number: " + text;
+        } catch (const std::exception&) {
+          return "not a number: " + text;
+        }
+        if (!std::isfinite(v) || v < low || v > high)
+          return text + " is not a finite number in " + range_text(low, high);
+        return {};
+      },
+      "FINITE in " + range_text(low, high));
 }
 
 void add_known_map_options(CLI::App& app, const char* side, KnownMapSource& source) {
@@ -161,15 +188,72 @@ int write_text_file(const std::string& path, const std::string& text) {
   return kOk;
 }
 
+// True when `output` is an existing file that is also `input` (through any path or link).
+bool same_file(const std::string& output, const std::string& input) {
+  std::error_code error;
+  return !input.empty() && std::filesystem::exists(output, error) &&
+         std::filesystem::equivalent(output, input, error);
+}
+
+// Every file the run reads: no output may replace one of them.
+std::vector<std::string> input_files(const ToolOptions& o, const FrameSources& sources) {
+  std::vector<std::string> files = sources.left_frames;
+  for (std::size_t i = 0; i < sources.left_frames.size(); ++i) {
+    const std::int64_t n = sources.first_number + std::int64_t(i);
+    for (const auto* p : {&sources.right, &sources.known_left, &sources.known_right})
+      if (*p) files.push_back((*p)->path(n));
+  }
+  if (!o.input.rig.empty()) files.push_back(o.input.rig);
+  return files;
+}
+
+Status check_not_an_input(const std::string& output, const char* what,
+                          const std::vector<std::string>& inputs) {
+  if (output.empty() || output == "-") return Status::Ok();
+  for (const std::string& input : inputs)
+    if (same_file(output, input))
+      return Status(ErrorCode::kInvalidArgument, std::string(what) + " " + output +
+                                                     " is the input " + input +
+                                                     ": it would be overwritten");
+  return Status::Ok();
+}
+
+#ifdef STEREOCAST_HAVE_BITSTREAM
+// A δ plane whose range needs more than 65536 steps of the requested size gets a coarser step
+// for all its samples (spec/bitstream.md §7): say so, since one extreme sample (a depth near 0
+// in a given map) can cost the whole plane its precision.
+void warn_coarse_delta_steps(int frame, const std::vector<ReferenceView>& views,
+                             double requested_step, double precision_px) {
+  if (requested_step <= 0) return;
+  for (const ReferenceView& v : views) {
+    double low = INFINITY, high = -INFINITY;
+    for (std::size_t i = 0; i < v.delta.size(); ++i) {
+      const float d = v.delta.data()[i];
+      if (std::isfinite(d)) low = std::min(low, double(d)), high = std::max(high, double(d));
+    }
+    const double step = (high - low) / 65535;
+    if (!(step > requested_step)) continue;
+    std::fprintf(stderr,
+                 "stereocast-enc: warning: frame %d, view '%s': δ spans %g..%g, so its step is "
+                 "%g, coarser than the %g that --delta-precision %g asks for (errors up to %.3g "
+                 "px of disparity)\n",
+                 frame, v.name.c_str(), low, high, step, requested_step, precision_px,
+                 precision_px * step / requested_step);
+  }
+}
+#endif
+
 // Encodes every frame and writes the outputs; returns the exit code.
 int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<std::string> left_frames = frame_paths(o.input.left);
-  if (left_frames.empty())
-    return report(kUnreadable, Status(ErrorCode::kIoError, "no frame matches " + o.input.left));
-  const int first = first_frame_number(o.input.left);
-  const bool sequence = left_frames.size() > 1 || o.input.left.find('%') != std::string::npos;
-  LoadFailure failure = LoadFailure::kNone;
+  Result<FrameSources> found = find_frames(o.input);
+  if (!found.ok())
+    return report(found.status().code() == ErrorCode::kInvalidArgument ? kUsage : kUnreadable,
+                  found.status());
+  const FrameSources& sources = *found;
+  const std::vector<std::string> inputs = input_files(o, sources);
+  for (const auto& [output, what] : {std::pair{o.output, "-o"}, {o.dump_matches, "--dump-matches"}})
+    if (Status s = check_not_an_input(output, what, inputs); !s.ok()) return report(kUsage, s);
   Result<Cameras> cameras = Status(ErrorCode::kInvalidArgument, "unreachable");
   EncoderOptions options;
   options.features = features;
@@ -185,14 +269,18 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   RunTotals totals;
   std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
   std::string size_text;
-  for (int index = 0; index < static_cast<int>(left_frames.size()); ++index) {
+  for (int index = 0; index < static_cast<int>(sources.left_frames.size()); ++index) {
     if (index == 0) {
-      // The cameras come from the first frame's size (or the rig).
-      Result<Image> probe = read_image(left_frames[0]);
-      if (!probe.ok()) return report(kUnreadable, probe.status());
-      cameras =
-          load_cameras(o.input, probe->width(), probe->height(), !o.input.right.empty(), failure);
-      if (!cameras.ok()) return report(exit_code_of(failure), cameras.status());
+      // The cameras come from the first frame's size (or the rig), read from its header.
+      Result<ImageFileInfo> probe = probe_image(sources.left_frames[0]);
+      if (!probe.ok()) return report(exit_code_of(probe.status()), probe.status());
+      cameras = load_cameras(o.input, probe->width, probe->height, !o.input.right.empty());
+      if (!cameras.ok()) return report(exit_code_of(cameras.status()), cameras.status());
+      if (probe->has_alpha)
+        std::fprintf(stderr,
+                     "stereocast-enc: %s has an alpha channel: it is ignored (the texture is "
+                     "the colour as stored, not composited over black)\n",
+                     sources.left_frames[0].c_str());
 #ifdef STEREOCAST_HAVE_BITSTREAM
       // δ is quantised so that its error, as disparity between the pair, stays within the
       // requested precision (a lone view has no pair: the finest step that covers its range).
@@ -207,12 +295,12 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                      "width, principal point at the centre, right camera 1 unit to the "
                      "right (rectified from its matches if their rows do not line up)\n");
     }
-    Result<LoadedFrame> frame = load_frame(o.input, *cameras, first, index, failure);
-    if (!frame.ok()) return report(exit_code_of(failure), frame.status());
+    Result<LoadedFrame> frame = load_frame(o.input, sources, *cameras, index);
+    if (!frame.ok()) return report(exit_code_of(frame.status()), frame.status());
     EncodeDiagnostics diagnostics;
     auto views = encode_frame(frame->left, frame->right, options, &diagnostics);
     for (const std::string& note : diagnostics.notes) std::fprintf(stderr, "%s\n", note.c_str());
-    if (!views.ok()) return report(exit_code_of(diagnostics.failure), views.status());
+    if (!views.ok()) return report(exit_code_of(views.status()), views.status());
     report_slow_stages(index, diagnostics.times);
     add_times(totals.times, diagnostics.times);
     if (diagnostics.matches.matches > 0)
@@ -222,13 +310,16 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                    diagnostics.matches.disparity_max);
     append_matches(matches_csv, index, diagnostics.matches);
     if (!o.dump_delta.empty()) {
-      const Status dumped =
-          dump_deltas(o.dump_delta, *views, sequence ? std::optional(index) : std::nullopt);
-      if (!dumped.ok()) return report(kOutputFailure, dumped);
+      const Status dumped = dump_deltas(
+          o.dump_delta, *views, sources.sequence ? std::optional(index) : std::nullopt, inputs);
+      if (!dumped.ok())
+        return report(dumped.code() == ErrorCode::kInvalidArgument ? kUsage : kOutputFailure,
+                      dumped);
     }
     size_text = std::to_string(views->front().texture.width()) + "x" +
                 std::to_string(views->front().texture.height());
 #ifdef STEREOCAST_HAVE_BITSTREAM
+    warn_coarse_delta_steps(index, *views, stream_options.delta_step, o.delta_precision_px);
     AccessUnit unit;
     unit.index = static_cast<std::uint64_t>(index);
     unit.timestamp = std::llround(index / o.fps * stream_options.time_base.denominator /
@@ -261,12 +352,15 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf(
-      "stereocast-enc: %d unit(s), %d view(s) %s, %zu bytes, %.2f s (features %.2f, "
-      "matching %.2f, densification %.2f, conversion %.2f, coding %.2f)\n",
-      totals.units, view_count, size_text.c_str(), totals.bytes, seconds, totals.times.features,
-      totals.times.matching, totals.times.densification, totals.times.conversion, totals.coding);
-  return kOk;
+  // With the stream on standard output, the summary goes to standard error.
+  std::FILE* summary = o.output == "-" ? stderr : stdout;
+  std::fprintf(summary,
+               "stereocast-enc: %d unit(s), %d view(s) %s, %zu bytes, %.2f s (features %.2f, "
+               "matching %.2f, densification %.2f, conversion %.2f, coding %.2f)\n",
+               totals.units, view_count, size_text.c_str(), totals.bytes, seconds,
+               totals.times.features, totals.times.matching, totals.times.densification,
+               totals.times.conversion, totals.coding);
+  return std::fflush(summary) == 0 ? kOk : kOutputFailure;
 }
 
 }  // namespace
@@ -292,13 +386,13 @@ int main(int argc, char** argv) {
   add_known_map_options(app, "right", o.input.known_right);
   app.add_option("--disparity-scale", o.input.disparity_scale,
                  "disparity = file value / S (Middlebury 8-bit maps: 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_in(1e-9, 1e9));
   app.add_option("--disparity-unknown", o.input.disparity_unknown,
                  "file value meaning unknown disparity (default 0)");
   app.add_option("-o,--output", o.output, "output stream (.scast; '-' = standard output)");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
-  app.add_option("--fps", o.fps, "frame rate of sequences")->check(CLI::PositiveNumber);
+  app.add_option("--fps", o.fps, "frame rate of sequences")->check(finite_in(1e-3, 1e6));
   app.add_option("--dump-delta", o.dump_delta, "write DIR/<camera name>.exr (channel 'delta')");
   app.add_option("--dump-matches", o.dump_matches,
                  "write the inlier matches as CSV: frame,left_x,left_y,right_x,right_y");
@@ -307,7 +401,7 @@ int main(int argc, char** argv) {
   app.add_option(
          "--delta-precision", o.delta_precision_px,
          "largest δ quantisation error, as disparity in pixels between the pair (0: finest)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_in(0, 100))
       ->capture_default_str();
   try {
     app.parse(argc, argv);

@@ -127,7 +127,7 @@ TEST(Encoder, TexturelessPairIsTooFewMatches) {
   EncodeDiagnostics diagnostics;
   auto views = encode_frame({l, flat, {}}, ViewInput{r, flat, {}}, {}, &diagnostics);
   ASSERT_FALSE(views.ok());
-  EXPECT_EQ(diagnostics.failure, EncodeFailure::kTooFewMatches);
+  EXPECT_EQ(views.status().code(), ErrorCode::kTooFewMatches);
   EXPECT_NE(views.status().message().find("too few matches"), std::string::npos);
 }
 
@@ -141,7 +141,7 @@ TEST(Encoder, UnrelatedImagesAreTooFewMatches) {
   auto views = encode_frame({default_left_camera(200, 150), a, {}},
                             ViewInput{default_right_camera(200, 150), b, {}}, {}, &diagnostics);
   ASSERT_FALSE(views.ok());
-  EXPECT_EQ(diagnostics.failure, EncodeFailure::kTooFewMatches);
+  EXPECT_EQ(views.status().code(), ErrorCode::kTooFewMatches);
 }
 
 TEST(Encoder, RefusesMismatchedSizes) {
@@ -150,7 +150,34 @@ TEST(Encoder, RefusesMismatchedSizes) {
   auto views = encode_frame({default_left_camera(100, 80), small, {}},
                             ViewInput{default_right_camera(100, 80), large, {}}, {}, &diagnostics);
   EXPECT_EQ(views.status().code(), ErrorCode::kSizeMismatch);
-  EXPECT_EQ(diagnostics.failure, EncodeFailure::kInconsistentInput);
+}
+
+TEST(Encoder, TinyPairsAreAClearErrorNotALibraryException) {
+  // SIFT threw std::length_error on sides of 1-2 px.
+  for (const auto& [w, h] : {std::pair{1, 1}, {2, 2}, {1, 40}, {40, 1}, {15, 64}}) {
+    const Image tiny(w, h, 3, 100);
+    auto views = encode_frame({default_left_camera(w, h), tiny, {}},
+                              ViewInput{default_right_camera(w, h), tiny, {}}, {});
+    ASSERT_FALSE(views.ok()) << w << "x" << h;
+    EXPECT_EQ(views.status().code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(views.status().message().find("at least 16x16"), std::string::npos);
+  }
+  // A 1x1 view with its δ is valid: nothing to match.
+  DeltaMap delta(1, 1);
+  delta.at(0, 0) = 0.5f;
+  auto lone = encode_frame({default_left_camera(1, 1), Image(1, 1, 3, 7), delta}, std::nullopt, {});
+  ASSERT_TRUE(lone.ok()) << lone.status().to_string();
+  EXPECT_EQ(lone->front().delta.at(0, 0), 0.5f);
+}
+
+TEST(Encoder, RefusesViewsItsDecoderWouldRefuse) {
+  // 16400 px wide: beyond the decoder's 16384 (the encoder used to write it anyway).
+  const Image wide(16400, 16, 3, 0);
+  DeltaMap delta(16400, 16, 1, 1.0f);
+  auto views = encode_frame({default_left_camera(16400, 16), wide, delta}, std::nullopt, {});
+  ASSERT_FALSE(views.ok());
+  EXPECT_EQ(views.status().code(), ErrorCode::kLimitExceeded);
+  EXPECT_NE(views.status().message().find("16384"), std::string::npos);
 }
 
 TEST(Encoder, ALoneViewNeedsItsDelta) {

@@ -156,7 +156,7 @@ TEST(NonRectifiedRig, BaselineAlongTheViewIsUnsupported) {
   auto views = encode_frame(input_of("left", p.left, p.left_image.colour),
                             input_of("ahead", ahead, p.right_image.colour), {}, &diagnostics);
   ASSERT_FALSE(views.ok());
-  EXPECT_EQ(diagnostics.failure, EncodeFailure::kUnsupported);
+  EXPECT_EQ(views.status().code(), ErrorCode::kUnsupportedInput);
 }
 
 }  // namespace

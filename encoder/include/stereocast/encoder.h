@@ -76,18 +76,8 @@ struct StageTimes {
   double conversion = 0;     // disparity -> δ, given maps -> δ, background filling
 };
 
-// Why an encode failed, for callers that react differently (the tool's exit codes).
-enum class EncodeFailure {
-  kNone,
-  kInconsistentInput,  // sizes that differ, a rig that does not fit, no δ for a lone view
-  kTooFewMatches,      // a textureless or mismatched pair
-  kUnsupported,        // a valid input this version cannot encode (a rig whose baseline runs
-                       // near an optical axis, a pair no homographies rectify)
-};
-
 // Filled as far as the encode got, also when it fails.
 struct EncodeDiagnostics {
-  EncodeFailure failure = EncodeFailure::kNone;
   MatchReport matches;
   StageTimes times;
   // Facts the caller should show (e.g. "no rig: the pair is taken as rectified ...").
@@ -102,9 +92,12 @@ RigCamera default_right_camera(int width, int height);
 // Encodes one frame. `right` may be absent only when `left.known_delta` is given (the
 // paper's minimal broadcast: one reference image and its disparity image). The result has
 // one ReferenceView per input view, in order, each with δ for every pixel (no NaN) and,
-// for a pair, the sparse inlier correspondences. Errors: kSizeMismatch (images, maps or rig
-// sizes disagree), kInvalidArgument (too few matches, a lone view without δ, bad options);
-// `diagnostics` (optional) says which.
+// for a pair, the sparse inlier correspondences. Errors, by the kind of failure a caller
+// reacts to: kSizeMismatch (images, maps or rig sizes disagree), kInvalidArgument (a lone view
+// without δ, a pair under 16 px a side to match, bad options), kLimitExceeded (a view beyond
+// limits.h, so its stream could not be decoded), kTooFewMatches (a textureless pair, or two
+// different scenes), kUnsupportedInput (a valid rig this version cannot encode: a baseline
+// near an optical axis, a pair no homographies rectify).
 Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
                                                 const std::optional<ViewInput>& right,
                                                 const EncoderOptions& options,
