@@ -1,8 +1,11 @@
 #include "stereocast/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -86,6 +89,20 @@ Status read_error(const std::string& path, oiio::ImageInput& in) {
                 "cannot decode image '" + path + "': " + in.geterror());
 }
 
+// Writes `bytes` to `path`, every step checked (a full disk fails the write or the close).
+Status write_file(const std::string& path, const std::vector<unsigned char>& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return Status(ErrorCode::kIoError, "cannot write '" + path + "': cannot open it");
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed)
+    return Status(ErrorCode::kIoError, "cannot write '" + path + "' (disk full?)");
+  return Status::Ok();
+}
+
+// OpenImageIO's writers do not all check their own writes (a PNG to a full disk "succeeds"),
+// so the file is encoded in memory and written here, where every write is checked. Formats
+// that cannot encode to memory are written directly and their size checked after.
 template <typename T>
 Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDesc type,
                    const std::vector<std::string>& channel_names) {
@@ -97,9 +114,17 @@ Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDes
   oiio::ImageSpec spec(plane.width(), plane.height(), plane.channels(), type);
   if (!channel_names.empty()) spec.channelnames = channel_names;
   spec.attribute("oiio:UnassociatedAlpha", 1);  // a 4th channel is stored as given
+  std::vector<unsigned char> encoded;
+  oiio::Filesystem::IOVecOutput memory(encoded);
+  const bool in_memory = out->supports("ioproxy") != 0;
+  if (in_memory) out->set_ioproxy(&memory);
   if (!out->open(path, spec) || !out->write_image(type, plane.data()) || !out->close()) {
     return Status(ErrorCode::kIoError, "cannot write '" + path + "': " + out->geterror());
   }
+  if (in_memory) return write_file(path, encoded);
+  std::error_code error;
+  if (std::filesystem::file_size(path, error) == 0 || error)
+    return Status(ErrorCode::kIoError, "cannot write '" + path + "' (disk full?)");
   return Status::Ok();
 }
 

@@ -211,6 +211,18 @@ TEST_F(ImageIo, AlphaIsDroppedWithoutDarkeningTheColour) {
   EXPECT_EQ(back->at(3, 1, 2), 50);
 }
 
+TEST_F(ImageIo, AWriteToAFullDiskIsAnError) {
+  // OpenImageIO's PNG writer reported success on a full disk.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const char* name : {"full.png", "full.exr", "full.jpg", "full.tif"}) {
+    fs::create_symlink("/dev/full", path(name));
+    const Status s = std::string(name).ends_with(".exr")
+                         ? write_delta(path(name), DeltaMap(64, 64, 1, 0.5f))
+                         : write_image(path(name), gradient(64, 64));
+    EXPECT_EQ(s.code(), ErrorCode::kIoError) << name;
+  }
+}
+
 std::string png_header_only(std::uint32_t w, std::uint32_t h) {
   const auto be32 = [](std::uint32_t v) {
     return std::string{char(v >> 24), char(v >> 16 & 0xFF), char(v >> 8 & 0xFF), char(v & 0xFF)};
