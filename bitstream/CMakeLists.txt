@@ -12,6 +12,7 @@ add_library(stereocast_bitstream
   src/file_io.cpp
   src/jpeg_decode.cpp
   src/jpeg_encode.cpp
+  src/jpeg_structure.cpp
   src/md5.cpp
   src/plane_digest.cpp
   src/read_stream.cpp
@@ -20,6 +21,7 @@ add_library(stereocast_bitstream
   src/stream_writer.cpp
   src/syntax.cpp
   src/texture_lossless.cpp
+  src/unit_body.cpp
   src/zstd_frame.cpp)
 add_library(stereocast::bitstream ALIAS stereocast_bitstream)
 target_include_directories(stereocast_bitstream PUBLIC

@@ -30,7 +30,8 @@ target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder ste
                       stereocast_warnings)
 
 stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp
-                unit/test_bitstream_conformance.cpp unit/test_bitstream_prediction.cpp)
+                unit/test_bitstream_conformance.cpp unit/test_bitstream_prediction.cpp
+                unit/test_bitstream_process.cpp)
 target_link_libraries(test_bitstream PRIVATE stereocast_bitstream stereocast_conformance_scene
                       nlohmann_json::nlohmann_json)
 # The predictors' plain definition is tested against their fast reconstruction (internal).

@@ -27,6 +27,11 @@ ParseStatus decode_texture_lossless(std::span<const std::uint8_t> data,
 
 // JPEG through libjpeg(-turbo): baseline, 3 components, 4:2:0.
 std::vector<std::uint8_t> encode_texture_jpeg(const Image& texture, int quality);
+// The marker structure of spec §6.3 (SOI, tables, one SOF0/SOF1 frame of the view's size with
+// 3 components, sequential scans coding each component once, restart markers in sequence and
+// as many as the scans need, EOI last), checked without decoding.
+ParseStatus check_jpeg_structure(std::span<const std::uint8_t> data, std::uint32_t width,
+                                 std::uint32_t height);
 // `texture` must already have the view's size: the JPEG's size must match it exactly.
 ParseStatus decode_texture_jpeg(std::span<const std::uint8_t> data, Image& texture);
 

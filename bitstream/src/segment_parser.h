@@ -1,20 +1,32 @@
-// Parsing one segment (spec §2): a SYNC chunk, an optional stream header, one access unit.
+// Parsing one segment (spec §2): a SYNC chunk, an optional stream header, one access unit,
+// with the checks in the order of the decoding process (spec §10.1).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "stereocast/bitstream.h"
 
 namespace stereocast::bitstream_internal {
+
+// What one stream (signature to signature) carries from segment to segment.
+struct StreamState {
+  std::optional<StreamHeader> header;          // the SHDR in force (spec §4.1)
+  std::vector<std::uint8_t> header_payload;    // its payload: repetitions must match it
+  std::optional<std::int64_t> last_timestamp;  // of the last unit decoded (spec §5.1)
+  bool tuning_in = false;  // joined mid-stream: units before the first SHDR are skipped
+};
 
 struct SegmentOutcome {
   enum Kind {
     kUnit,      // `unit` decoded; the segment is `consumed` bytes long
     kNeedMore,  // the segment is not complete in the bytes given (only when not closed)
     kDamaged,   // `error` describes the first violation; resynchronise after the SYNC
-    kFatal,     // `error` makes the whole stream undecodable (version, decoder limits)
+    kRefused,   // `error` refuses the stream (its profile, its header beyond the decoder's
+                // limits): skip to the next stream start
+    kFatal,     // `error` ends decoding (a major version the decoder does not implement)
     kSkipped,   // tuning in: a unit before any stream header, skipped without error
   };
   Kind kind = kNeedMore;
@@ -24,10 +36,9 @@ struct SegmentOutcome {
 };
 
 // `bytes` begins with a SYNC chunk (checked by the caller) and holds whatever follows it.
-// `closed`: no more bytes will follow. `header` is the stream header in force; a valid
-// SHDR in the segment sets it when it is not yet known.
-SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed,
-                             std::optional<StreamHeader>& header, const ReadLimits& limits,
-                             bool tuning_in);
+// `closed`: no more bytes will follow. A valid SHDR in the segment becomes the stream's header
+// in force; the caller records the timestamp of a decoded unit.
+SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, StreamState& stream,
+                             const ReadLimits& limits);
 
 }  // namespace stereocast::bitstream_internal

@@ -1,5 +1,5 @@
-// The incremental reader: buffers input, finds segments (spec §2) and resynchronises on the
-// SYNC pattern after damage (spec §3.3).
+// The incremental reader: buffers input, finds stream starts and segments (spec §2) and
+// resynchronises after damage (spec §3.3).
 #include <algorithm>
 
 #include "chunk.h"
@@ -12,21 +12,26 @@ using namespace bitstream_internal;
 
 struct StreamReader::Impl {
   ReadLimits limits;
-  StartMode mode;
-  enum class State { kSignature, kSegment, kScan, kDead } state;
+  // kSignature: at the very start of the input. kBoundary: where a segment, a new stream's
+  // signature or the end may come. kScan: searching for a SYNC (or a stream start) after
+  // damage or when tuning in. kSkipStream: searching for a stream start only, the stream in
+  // force being refused.
+  enum class State { kSignature, kBoundary, kScan, kSkipStream, kDead } state;
   std::vector<std::uint8_t> buffer;
   std::size_t pos = 0;     // into buffer
   std::uint64_t base = 0;  // stream offset of buffer[0]
   bool closed = false;
-  std::optional<StreamHeader> header;
+  StreamState stream;
+  std::uint64_t stream_count = 0;  // the index of the stream in force (UnitInfo::stream)
   std::vector<StreamError> errors;
 
   Impl(ReadLimits l, StartMode m)
-      : limits(l),
-        mode(m),
-        state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {}
+      : limits(l), state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {
+    stream.tuning_in = m == StartMode::kMidStream;
+  }
 
   std::size_t available() const { return buffer.size() - pos; }
+  const std::uint8_t* here() const { return buffer.data() + pos; }
   void report(StreamErrorId id, std::uint64_t offset, std::string message) {
     errors.push_back({id, offset, std::move(message)});
   }
@@ -38,17 +43,25 @@ struct StreamReader::Impl {
       pos = 0;
     }
   }
-  bool at_sync() const {
-    const auto& sync = sync_chunk_bytes();
-    return available() >= sync.size() &&
-           std::equal(sync.begin(), sync.end(), buffer.begin() + static_cast<std::ptrdiff_t>(pos));
+  // How many of the first bytes at pos agree with `pattern` (at most its size).
+  template <typename Pattern>
+  std::size_t matching(const Pattern& pattern) const {
+    const std::size_t n = std::min(available(), pattern.size());
+    return std::equal(here(), here() + n, pattern.begin()) ? n : 0;
+  }
+  // A signature met where a stream may start (spec §2.2): a new stream with nothing in force.
+  void start_stream() {
+    if (base + pos > 0) ++stream_count;  // the input's first byte starts stream 0
+    pos += kSignatureSize;
+    stream = StreamState{};
+    state = State::kBoundary;
   }
 
   // Each step either produces a unit, consumes bytes, or returns false (needs more input).
   bool step(std::optional<DecodedUnit>& out);
   bool step_signature();
-  bool step_scan();
-  bool step_segment(std::optional<DecodedUnit>& out);
+  bool step_scan(bool stream_start_only);
+  bool step_boundary(std::optional<DecodedUnit>& out);
 };
 
 bool StreamReader::Impl::step_signature() {
@@ -58,28 +71,40 @@ bool StreamReader::Impl::step_signature() {
     state = State::kDead;
     return true;
   }
-  if (!std::equal(kSignature.begin(), kSignature.end(),
-                  buffer.begin() + static_cast<std::ptrdiff_t>(pos))) {
+  if (matching(kSignature) != kSignatureSize) {
     report(StreamErrorId::kBadSignature, base + pos, "not a stereocast stream (no signature)");
     state = State::kScan;
     return true;
   }
   pos += kSignatureSize;
-  state = State::kSegment;
+  state = State::kBoundary;
   return true;
 }
 
-bool StreamReader::Impl::step_scan() {
+// The next SYNC pattern; one directly after a signature starts a new stream (spec §3.3).
+bool StreamReader::Impl::step_scan(bool stream_start_only) {
   const auto& sync = sync_chunk_bytes();
-  const auto begin = buffer.begin() + static_cast<std::ptrdiff_t>(pos);
-  const auto found = std::search(begin, buffer.end(), sync.begin(), sync.end());
-  if (found != buffer.end()) {
-    pos = static_cast<std::size_t>(found - buffer.begin());
-    state = State::kSegment;
-    return true;
+  for (std::size_t from = pos;;) {
+    const auto found = std::search(buffer.begin() + static_cast<std::ptrdiff_t>(from), buffer.end(),
+                                   sync.begin(), sync.end());
+    if (found == buffer.end()) break;
+    const std::size_t at = static_cast<std::size_t>(found - buffer.begin());
+    if (at - pos >= kSignatureSize &&
+        std::equal(kSignature.begin(), kSignature.end(),
+                   buffer.begin() + static_cast<std::ptrdiff_t>(at - kSignatureSize))) {
+      pos = at - kSignatureSize;
+      start_stream();
+      return true;
+    }
+    if (!stream_start_only) {
+      pos = at;
+      state = State::kBoundary;
+      return true;
+    }
+    from = at + 1;
   }
-  // Keep the last sync.size() - 1 bytes: they may start a SYNC that is still arriving.
-  const std::size_t keep = sync.size() - 1;
+  // Keep the bytes that may begin a signature and SYNC still arriving.
+  const std::size_t keep = kSignatureSize + sync.size() - 1;
   if (available() > keep) pos = buffer.size() - keep;
   if (closed) {
     pos = buffer.size();
@@ -89,38 +114,48 @@ bool StreamReader::Impl::step_scan() {
   return false;
 }
 
-bool StreamReader::Impl::step_segment(std::optional<DecodedUnit>& out) {
+bool StreamReader::Impl::step_boundary(std::optional<DecodedUnit>& out) {
   if (available() == 0) {
     if (closed) state = State::kDead;
     return closed;
   }
-  if (!at_sync()) {
-    const auto& sync = sync_chunk_bytes();
-    const std::size_t n = std::min(available(), sync.size());
-    const bool prefix =
-        std::equal(buffer.begin() + static_cast<std::ptrdiff_t>(pos),
-                   buffer.begin() + static_cast<std::ptrdiff_t>(pos + n), sync.begin());
-    if (prefix && !closed) return false;  // a SYNC still arriving
+  const auto& sync = sync_chunk_bytes();
+  if (matching(sync) < sync.size()) {
+    if (matching(kSignature) == kSignatureSize) {
+      start_stream();
+      return true;
+    }
+    const bool prefix = matching(sync) > 0 || matching(kSignature) > 0;
+    if (prefix && !closed) return false;  // a SYNC or a signature still arriving
     report(prefix ? StreamErrorId::kTruncated : StreamErrorId::kMissingSync, base + pos,
-           prefix ? "stream ends inside a SYNC chunk" : "no SYNC chunk where a segment must begin");
-    state = State::kScan;
+           prefix ? "stream ends inside a SYNC chunk or signature"
+                  : "no SYNC chunk where a segment must begin");
     if (prefix) pos = buffer.size();
+    state = State::kScan;
     return true;
   }
-  const std::span<const std::uint8_t> bytes(buffer.data() + pos, available());
-  SegmentOutcome o = parse_segment(bytes, closed, header, limits, mode == StartMode::kMidStream);
+  const std::span<const std::uint8_t> bytes(here(), available());
+  SegmentOutcome o = parse_segment(bytes, closed, stream, limits);
   switch (o.kind) {
     case SegmentOutcome::kNeedMore:
       return false;
     case SegmentOutcome::kUnit:
+      o.unit->info.stream = stream_count;
       o.unit->info.offset = base + pos;
       for (ChunkInfo& c : o.unit->info.chunks) c.offset += base + pos;
+      stream.last_timestamp = o.unit->unit.timestamp;
       out = std::move(o.unit);
       pos += o.consumed;
       return true;
     case SegmentOutcome::kFatal:
       report(o.error.id, base + pos + o.error.offset, o.error.message);
       state = State::kDead;
+      return true;
+    case SegmentOutcome::kRefused:
+      report(o.error.id, base + pos + o.error.offset, o.error.message);
+      stream = StreamState{};
+      pos += 1;
+      state = State::kSkipStream;
       return true;
     case SegmentOutcome::kDamaged:
       report(o.error.id, base + pos + o.error.offset, o.error.message);
@@ -139,9 +174,11 @@ bool StreamReader::Impl::step(std::optional<DecodedUnit>& out) {
     case State::kSignature:
       return step_signature();
     case State::kScan:
-      return step_scan();
-    case State::kSegment:
-      return step_segment(out);
+      return step_scan(false);
+    case State::kSkipStream:
+      return step_scan(true);
+    case State::kBoundary:
+      return step_boundary(out);
     case State::kDead:
       return false;
   }
@@ -169,7 +206,7 @@ std::optional<DecodedUnit> StreamReader::next() {
 }
 
 bool StreamReader::done() const { return impl_->state == Impl::State::kDead; }
-const std::optional<StreamHeader>& StreamReader::header() const { return impl_->header; }
+const std::optional<StreamHeader>& StreamReader::header() const { return impl_->stream.header; }
 const std::vector<StreamError>& StreamReader::errors() const { return impl_->errors; }
 
 }  // namespace stereocast

@@ -2,8 +2,12 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cstring>
+
+#include "conformance_scene.h"
+#include "stereocast/bitstream.h"
 
 namespace stereocast::conformance {
 namespace {
@@ -13,7 +17,80 @@ std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at) {
          std::uint32_t(b[at + 2]) << 8 | b[at + 3];
 }
 
+// The frame header: single segment (no window descriptor), 8-byte content size.
+std::vector<std::uint8_t> zstd_frame_header(std::uint64_t size) {
+  std::vector<std::uint8_t> f = {0x28, 0xB5, 0x2F, 0xFD, 0xE0};
+  for (int i = 0; i < 8; ++i) f.push_back(std::uint8_t(size >> (8 * i)));
+  return f;
+}
+
+// A block header: last-block bit, type (0 raw, 1 RLE), size, 3 bytes little-endian.
+void zstd_block_header(std::vector<std::uint8_t>& f, bool last, unsigned type, std::uint32_t n) {
+  const std::uint32_t h = (last ? 1u : 0u) | type << 1 | n << 3;
+  for (int i = 0; i < 3; ++i) f.push_back(std::uint8_t(h >> (8 * i)));
+}
+
+constexpr std::uint64_t kMaxBlock = 128 * 1024;  // Block_Maximum_Size
+
 }  // namespace
+
+std::vector<std::uint8_t> zstd_raw_frame(std::span<const std::uint8_t> content) {
+  std::vector<std::uint8_t> f = zstd_frame_header(content.size());
+  std::size_t at = 0;
+  do {
+    const std::size_t n = std::min<std::size_t>(kMaxBlock, content.size() - at);
+    zstd_block_header(f, at + n == content.size(), 0, static_cast<std::uint32_t>(n));
+    f.insert(f.end(), content.begin() + static_cast<std::ptrdiff_t>(at),
+             content.begin() + static_cast<std::ptrdiff_t>(at + n));
+    at += n;
+  } while (at < content.size());
+  return f;
+}
+
+std::vector<std::uint8_t> zstd_rle_frame(std::uint64_t size, std::uint8_t byte) {
+  std::vector<std::uint8_t> f = zstd_frame_header(size);
+  for (std::uint64_t at = 0; at < size;) {
+    const std::uint64_t n = std::min(kMaxBlock, size - at);
+    at += n;
+    zstd_block_header(f, at == size, 1, static_cast<std::uint32_t>(n));
+    f.push_back(byte);
+  }
+  return f;
+}
+
+std::vector<std::uint8_t> uniform_stream(std::uint32_t width, std::uint32_t height, int views,
+                                         std::span<const std::uint8_t> delta_content) {
+  StreamOptions o;
+  o.texture_predictor = o.delta_predictor = Predictor::kNone;
+  o.texture_subtract_green = false;
+  StreamWriter w(o);
+  AccessUnit unit = make_unit(16, 8, views, 0, 0);
+  for (ReferenceView& v : unit.views) v.correspondences.clear();
+  [[maybe_unused]] const Status added = w.add(unit);
+  assert(added.ok());
+  EditableStream s = EditableStream::split(w.finish());
+  auto& shdr = s.chunks[static_cast<std::size_t>(s.find("SHDR"))].payload;
+  put_u32(shdr, 12, width);
+  put_u32(shdr, 16, height);
+  const std::uint64_t n = std::uint64_t{width} * height;
+  for (int v = 0; v < views; ++v) {
+    auto& view = s.chunks[static_cast<std::size_t>(s.find("VIEW", v))].payload;
+    put_u32(view, 2, width);
+    put_u32(view, 6, height);
+    auto& txtr = s.chunks[static_cast<std::size_t>(s.find("TXTR", v))].payload;
+    txtr.resize(4);  // lossless, no predictor, no colour transform
+    const auto texture = zstd_rle_frame(3 * n, 0);
+    txtr.insert(txtr.end(), texture.begin(), texture.end());
+    auto& dlta = s.chunks[static_cast<std::size_t>(s.find("DLTA", v))].payload;
+    dlta.resize(20);
+    put_u64(dlta, 4, 0x3FF0000000000000u);  // offset 1: every code 0 is δ = 1
+    const auto delta = delta_content.empty() ? zstd_rle_frame((n + 7) / 8 + 2 * n, 0)
+                                             : zstd_raw_frame(delta_content);
+    dlta.insert(dlta.end(), delta.begin(), delta.end());
+  }
+  s.fix_unit_sizes();
+  return s.join();
+}
 
 void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[at + i] = std::uint8_t(v >> (24 - 8 * i));

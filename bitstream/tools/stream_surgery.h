@@ -31,6 +31,19 @@ struct EditableStream {
   std::size_t offset_of(int i) const;
 };
 
+// zstd frames (RFC 8878) declaring their content size, built without compressing: `content`
+// in raw blocks, or `size` copies of `byte` in RLE blocks (4 bytes per 128 KiB of content), so
+// that planes of any size cost neither time nor memory to write.
+std::vector<std::uint8_t> zstd_raw_frame(std::span<const std::uint8_t> content);
+std::vector<std::uint8_t> zstd_rle_frame(std::uint64_t size, std::uint8_t byte);
+
+// A valid stream of one access unit of `views` views of width x height: black lossless
+// textures and δ = 1 at every sample, without prediction, in RLE frames (a 16384x16384 view
+// takes 42 KB). `delta_content`, when given, replaces the δ planes' zstd content (mask, low
+// and high bytes of spec §7.1), e.g. to set a padding bit.
+std::vector<std::uint8_t> uniform_stream(std::uint32_t width, std::uint32_t height, int views,
+                                         std::span<const std::uint8_t> delta_content = {});
+
 void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v);
 void put_u64(std::vector<std::uint8_t>& b, std::size_t at, std::uint64_t v);
 

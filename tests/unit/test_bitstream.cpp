@@ -169,7 +169,8 @@ TEST(Bitstream, HugeDimensionsAreRefusedBeforeAllocating) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), ErrorCode::kLimitExceeded);
 
-  // Raise the decoder's limits above the header's: the VIEW's own size is then the check.
+  // Raise the decoder's limits above the header's: the VIEW's own size is then the check,
+  // first against the decoded-size budget (10^10 samples) ...
   auto& view = s.chunks[s.find("VIEW")].payload;
   conformance::put_u32(view, 2, 100000);
   conformance::put_u32(view, 6, 100000);
@@ -177,8 +178,14 @@ TEST(Bitstream, HugeDimensionsAreRefusedBeforeAllocating) {
   limits.max_width = limits.max_height = 200000;
   Result<DecodedStream> big = read_stream(s.join(), limits);
   ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.status().message().find("decoded_size_exceeded"), std::string::npos)
+      << big.status().message();
+  // ... and within a budget raised too, against the zstd frame, which declares the true size.
+  limits.max_unit_samples = std::uint64_t{1} << 40;
+  big = read_stream(s.join(), limits);
+  ASSERT_FALSE(big.ok());
   EXPECT_NE(big.status().message().find("plane_decode_failed"), std::string::npos)
-      << big.status().message();  // the zstd frame declares the true, small size
+      << big.status().message();
 }
 
 TEST(Bitstream, StreamingReaderMatchesWholeStreamReadInAnyPieces) {

@@ -17,6 +17,7 @@
 
 #include "stereocast/access_unit.h"
 #include "stereocast/camera.h"
+#include "stereocast/limits.h"
 #include "stereocast/status.h"
 
 namespace stereocast {
@@ -123,15 +124,18 @@ struct StreamError {
   std::string message;
 };
 
-// What a decoder is prepared to allocate. Checked before any plane is allocated: a stream
-// (or view) beyond these is refused with "limit_exceeded".
+// What a decoder is prepared to allocate (spec §11). Checked before any plane is allocated: a
+// stream header beyond them refuses its stream, a unit beyond them costs that unit.
 struct ReadLimits {
-  int max_width = 16384, max_height = 16384, max_views = 16;
+  int max_width = limits::kMaxSide, max_height = limits::kMaxSide;  // of one view
+  int max_views = limits::kMaxViews;                                // views per unit
+  // The decoded-size budget: Σ width·height over the views of one unit ("decoded_size_exceeded").
+  std::uint64_t max_unit_samples = limits::kMaxUnitSamples;
   std::uint64_t max_chunk_bytes = std::uint64_t{1} << 30;  // payload bytes of one chunk
   std::uint64_t max_unit_bytes = std::uint64_t{4} << 30;   // bytes of one access unit
 };
 
-// The stream header (spec §4), as last read.
+// The stream header (spec §4) in force.
 struct StreamHeader {
   int version_major = 1, version_minor = 0;
   int profile = 0;
@@ -160,11 +164,15 @@ struct ViewCodingInfo {
 };
 
 struct UnitInfo {
+  std::uint64_t stream = 0;  // which stream of the input: each signature starts one (spec §2)
   std::uint64_t offset = 0;  // of the unit's SYNC chunk
   std::uint64_t size = 0;    // bytes from SYNC to the end of the unit
   bool has_stream_header = false;
   std::vector<ChunkInfo> chunks;
   std::vector<ViewCodingInfo> views;
+  // Informative: ancillary chunks the reader ignored because they were malformed or out of
+  // place (they never damage a unit, spec §3.2), one line each with the chunk's offset.
+  std::vector<std::string> notes;
 };
 
 struct DecodedUnit {

@@ -1,0 +1,233 @@
+// A flat parser following spec §5-8: chunk by chunk, every length checked against the bytes
+// present and the unit's declared end before it is used; planes are allocated only after the
+// whole unit's structure (every CRC, every size against the limits) is valid.
+#include "unit_body.h"
+
+#include "plane_coding.h"
+
+namespace stereocast::bitstream_internal {
+namespace {
+
+std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at) {
+  return static_cast<std::uint32_t>(b[at]) << 24 | static_cast<std::uint32_t>(b[at + 1]) << 16 |
+         static_cast<std::uint32_t>(b[at + 2]) << 8 | b[at + 3];
+}
+
+StreamError error_at(std::size_t offset, StreamErrorId id, std::string message) {
+  return {id, offset, std::move(message)};
+}
+StreamError error_at(std::size_t offset, const ParseError& e) { return {e.id, offset, e.message}; }
+
+// width, height < 2^31 (VIEW syntax), so the product fits in 64 bits.
+std::uint64_t samples(const ViewHeader& h) { return std::uint64_t{h.width} * h.height; }
+
+}  // namespace
+
+Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_t end,
+                bool end_is_hard, const ReadLimits& limits, RawChunk& out, ParseError& err) {
+  if (end - pos < 8) {
+    if (!end_is_hard) return Take::kNeedMore;
+    err = {StreamErrorId::kChunkOverrunsUnit, "chunk header crosses the end of the access unit"};
+    return Take::kError;
+  }
+  const std::uint32_t length = get_u32(bytes, pos);
+  std::copy(bytes.begin() + static_cast<std::ptrdiff_t>(pos + 4),
+            bytes.begin() + static_cast<std::ptrdiff_t>(pos + 8), out.type.begin());
+  // The limit is judged on the length field alone, before waiting for the payload.
+  if (length > limits.max_chunk_bytes) {
+    err = {StreamErrorId::kLimitExceeded,
+           "chunk " + type_name(out.type) + " of " + std::to_string(length) +
+               " bytes exceeds the decoder's limit of " + std::to_string(limits.max_chunk_bytes)};
+    return Take::kError;
+  }
+  // pos <= end, so end - pos does not wrap; compare without forming pos + length.
+  if (end - pos < kChunkOverhead || end - pos - kChunkOverhead < length) {
+    if (!end_is_hard) return Take::kNeedMore;
+    err = {StreamErrorId::kChunkOverrunsUnit, "chunk " + type_name(out.type) + " of " +
+                                                  std::to_string(length) +
+                                                  " bytes runs past the end of its access unit"};
+    return Take::kError;
+  }
+  out.offset = pos;
+  out.payload = bytes.subspan(pos + 8, length);
+  out.stored_crc = get_u32(bytes, pos + 8 + length);
+  if (!out.crc_ok()) {
+    err = {StreamErrorId::kChunkCrcMismatch, "chunk " + type_name(out.type) + " fails its CRC"};
+    return Take::kError;
+  }
+  return Take::kOk;
+}
+
+bool is_known(const ChunkType& t) {
+  using namespace chunk_type;
+  for (const ChunkType& k :
+       {kSync, kStreamHeader, kUnitHeader, kPlacement, kView, kTexture, kDelta, kCorrespondences})
+    if (t == k) return true;
+  return false;
+}
+
+ChunkInfo info_of(const RawChunk& c) {
+  return {c.offset, type_name(c.type), static_cast<std::uint32_t>(c.payload.size())};
+}
+
+// The chunks of one view, in stream order.
+struct UnitBody::ViewChunks {
+  ViewHeader header;
+  std::optional<View> view;
+  std::size_t texture_offset = 0, delta_offset = 0;
+  TexturePlaneHeader texture;
+  std::span<const std::uint8_t> texture_data;
+  DeltaPlaneHeader delta;
+  std::span<const std::uint8_t> delta_data;
+  std::vector<SparseCorrespondence> correspondences;
+  bool has_correspondences = false;
+};
+
+UnitBody::UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits)
+    : unit_(unit),
+      header_(header),
+      limits_(limits),
+      expect_(unit.has_placement ? Expect::kPlacement : Expect::kView) {}
+UnitBody::~UnitBody() = default;
+
+std::optional<StreamError> UnitBody::accept(const RawChunk& c, UnitInfo& info) {
+  using namespace chunk_type;
+  if (!is_critical(c.type)) {
+    if (c.type == kCorrespondences) accept_correspondences(c, info);
+    return std::nullopt;  // other ancillary chunks: skipped (spec §3.2)
+  }
+  if (!is_known(c.type))
+    return error_at(c.offset, StreamErrorId::kUnknownCriticalChunk,
+                    "unknown critical chunk " + type_name(c.type));
+  const auto unexpected = [&] {
+    return error_at(c.offset, StreamErrorId::kUnexpectedChunk,
+                    "chunk " + type_name(c.type) + " out of order in the access unit");
+  };
+  if (c.type == kPlacement) {
+    if (expect_ != Expect::kPlacement) return unexpected();
+    Placement p;
+    if (auto e = read_placement(c.payload, p)) return error_at(c.offset, *e);
+    placement_ = p;
+    expect_ = Expect::kView;
+  } else if (c.type == kView) {
+    if (!(expect_ == Expect::kView ||
+          (expect_ == Expect::kAfterDelta && views_.size() < unit_.view_count)))
+      return unexpected();
+    return accept_view(c);
+  } else if (c.type == kTexture) {
+    if (expect_ != Expect::kTexture) return unexpected();
+    ViewChunks& v = views_.back();
+    if (auto e = read_texture_plane(c.payload, v.texture, v.texture_data))
+      return error_at(c.offset, *e);
+    // The plane data's own structure, judged without decoding (spec §6.1, §6.3).
+    const ParseStatus e =
+        v.texture.coding == TextureCoding::kLossless
+            ? check_zstd_frame(v.texture_data, texture_raw_bytes(samples(v.header)))
+            : check_jpeg_structure(v.texture_data, v.header.width, v.header.height);
+    if (e) return error_at(c.offset, *e);
+    v.texture_offset = c.offset;
+    expect_ = Expect::kDelta;
+  } else if (c.type == kDelta) {
+    if (expect_ != Expect::kDelta) return unexpected();
+    ViewChunks& v = views_.back();
+    if (auto e = read_delta_plane(c.payload, v.delta, v.delta_data)) return error_at(c.offset, *e);
+    if (auto e = check_zstd_frame(v.delta_data, delta_raw_bytes(samples(v.header))))
+      return error_at(c.offset, *e);
+    v.delta_offset = c.offset;
+    expect_ = Expect::kAfterDelta;
+  } else {
+    return unexpected();  // SYNC, SHDR or AUHD inside a unit body
+  }
+  return std::nullopt;
+}
+
+std::optional<StreamError> UnitBody::accept_view(const RawChunk& c) {
+  ViewChunks v;
+  if (auto e = read_view_header(c.payload, v.header)) return error_at(c.offset, *e);
+  const ViewHeader& h = v.header;
+  const std::string who = "view " + std::to_string(h.view_index);
+  const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
+  if (h.view_index != views_.size())
+    return error_at(c.offset, StreamErrorId::kInvalidField,
+                    "VIEW index " + std::to_string(h.view_index) + " where " +
+                        std::to_string(views_.size()) + " is due");
+  // Sizes, before anything is allocated: the stream's promise, the decoder's limits, the
+  // decoded-size budget of the whole unit (spec §11).
+  if (h.width > static_cast<std::uint32_t>(header_.max_width) ||
+      h.height > static_cast<std::uint32_t>(header_.max_height))
+    return error_at(c.offset, StreamErrorId::kExceedsStreamLimits,
+                    who + " is " + size + ", beyond the stream header's maximum " +
+                        std::to_string(header_.max_width) + "x" +
+                        std::to_string(header_.max_height));
+  if (h.width > static_cast<std::uint32_t>(limits_.max_width) ||
+      h.height > static_cast<std::uint32_t>(limits_.max_height))
+    return error_at(c.offset, StreamErrorId::kLimitExceeded,
+                    who + " is " + size + ", beyond the decoder's limit");
+  samples_ += samples(h);  // at most 16 bits of views times 62 bits: no overflow
+  if (samples_ > limits_.max_unit_samples)
+    return error_at(c.offset, StreamErrorId::kDecodedSizeExceeded,
+                    "views 0.." + std::to_string(h.view_index) + " hold " +
+                        std::to_string(samples_) + " samples, beyond the budget of " +
+                        std::to_string(limits_.max_unit_samples) + " per unit");
+  Result<View> view = View::from_uvo({h.C[0], h.C[1], h.C[2]}, {h.U[0], h.U[1], h.U[2]},
+                                     {h.V[0], h.V[1], h.V[2]}, {h.O[0], h.O[1], h.O[2]},
+                                     static_cast<int>(h.width), static_cast<int>(h.height));
+  if (!view.ok())
+    return error_at(c.offset, StreamErrorId::kInvalidCamera, who + ": " + view.status().message());
+  v.view = *view;
+  views_.push_back(std::move(v));
+  expect_ = Expect::kTexture;
+  return std::nullopt;
+}
+
+// `corr` is ancillary: a decoder that skips it and one that reads it must agree on the
+// unit's validity, so a malformed or misplaced one is ignored, never an error (spec §8).
+void UnitBody::accept_correspondences(const RawChunk& c, UnitInfo& info) {
+  const auto ignore = [&](const std::string& why) {
+    info.notes.push_back("corr at byte " + std::to_string(c.offset) + " ignored: " + why);
+  };
+  if (expect_ != Expect::kAfterDelta || views_.back().has_correspondences)
+    return ignore("not directly after a view's DLTA");
+  ViewChunks& v = views_.back();
+  v.has_correspondences = true;  // the first after a DLTA is the view's, valid or not
+  std::vector<SparseCorrespondence> list;
+  if (auto e = read_correspondences(c.payload, list)) return ignore(e->message);
+  for (const auto& k : list)
+    if (k.other_view >= unit_.view_count)
+      return ignore("names view " + std::to_string(k.other_view) + " of " +
+                    std::to_string(unit_.view_count));
+  v.correspondences = std::move(list);
+}
+
+bool UnitBody::complete() const {
+  return expect_ == Expect::kAfterDelta && views_.size() == unit_.view_count;
+}
+
+std::optional<StreamError> UnitBody::decode(DecodedUnit& out) const {
+  for (const ViewChunks& v : views_) {
+    const View& view = *v.view;
+    ReferenceView rv{v.header.name, view, Image(view.width(), view.height(), 3),
+                     DeltaMap(view.width(), view.height()), v.correspondences};
+    ParseStatus e = v.texture.coding == TextureCoding::kJpeg
+                        ? decode_texture_jpeg(v.texture_data, rv.texture)
+                        : decode_texture_lossless(v.texture_data, v.texture, rv.texture);
+    if (e) return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
+    ViewCodingInfo info;
+    e = decode_delta(v.delta_data, v.delta, rv.delta, info.unknown_samples);
+    if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
+    info.texture_coding = v.texture.coding;
+    info.texture_predictor = v.texture.predictor;
+    info.texture_subtract_green = v.texture.subtract_green;
+    info.texture_bytes = v.texture_data.size() + 4;
+    info.delta_predictor = v.delta.predictor;
+    info.delta_bytes = v.delta_data.size() + 20;
+    info.delta_offset = v.delta.offset;
+    info.delta_step = v.delta.step;
+    out.unit.views.push_back(std::move(rv));
+    out.info.views.push_back(info);
+  }
+  out.unit.placement = placement_;
+  return std::nullopt;
+}
+
+}  // namespace stereocast::bitstream_internal

@@ -1,0 +1,59 @@
+// The chunk reader and the unit body (spec §5-8): the structural checks of every chunk of a
+// body in stream order (phase A of spec §10.1), then the decoding of its planes (phase B).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "chunk.h"
+#include "stereocast/bitstream.h"
+#include "syntax.h"
+
+namespace stereocast::bitstream_internal {
+
+enum class Take { kOk, kNeedMore, kError };
+
+// Reads the chunk at `pos`, which must end by `end`. Past `end`: kNeedMore when `end` is merely
+// where the received bytes stop (`end_is_hard` false), chunk_overruns_unit when it is the
+// unit's end. The checks, in order: framing present, length within the limit, payload present,
+// CRC (spec §10.1). An error is located at the chunk's first byte.
+Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_t end,
+                bool end_is_hard, const ReadLimits& limits, RawChunk& out, ParseError& err);
+
+bool is_known(const ChunkType& t);
+ChunkInfo info_of(const RawChunk& c);
+
+// The body of one unit: [PLAC] (VIEW TXTR DLTA [corr])×view_count, ancillary chunks anywhere.
+// Errors are StreamErrors with offsets relative to the segment.
+class UnitBody {
+ public:
+  UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits);
+  ~UnitBody();
+
+  // Phase A: one CRC-checked chunk of the body, in stream order. Ancillary chunks never fail
+  // here: one that is malformed or out of place is ignored, with a note in `info`.
+  std::optional<StreamError> accept(const RawChunk& c, UnitInfo& info);
+  // True once the PLAC (if flagged) and every view group are complete.
+  bool complete() const;
+  // Phase B: allocates and decodes the planes, view by view, texture before δ.
+  std::optional<StreamError> decode(DecodedUnit& out) const;
+
+ private:
+  struct ViewChunks;
+  enum class Expect { kPlacement, kView, kTexture, kDelta, kAfterDelta };
+
+  std::optional<StreamError> accept_view(const RawChunk& c);
+  void accept_correspondences(const RawChunk& c, UnitInfo& info);
+
+  const UnitHeader& unit_;
+  const StreamHeader& header_;
+  const ReadLimits& limits_;
+  Expect expect_;
+  std::optional<Placement> placement_;
+  std::vector<ViewChunks> views_;
+  std::uint64_t samples_ = 0;  // Σ width·height of the views so far (the decoded-size budget)
+};
+
+}  // namespace stereocast::bitstream_internal
