@@ -84,24 +84,40 @@ struct Suite {
                         {"planes", planes}});
   }
 
+  // Every stream's --log (spec §9.2): its units' lines and its errors, in stream order.
+  void save_log(const std::string& name, const std::vector<DecodedUnit>& units,
+                const std::vector<StreamError>& errors) {
+    std::string log;
+    std::size_t e = 0;
+    for (const DecodedUnit& u : units) {
+      while (e < errors.size() && errors[e].offset < u.info.offset)
+        log += error_log_line(errors[e++]);
+      log += unit_log_lines(u.unit, u.info);
+    }
+    while (e < errors.size()) log += error_log_line(errors[e++]);
+    save(name + ".log", std::vector<std::uint8_t>(log.begin(), log.end()));
+  }
+
   void invalid(const std::string& name, const std::string& what,
                const std::vector<std::uint8_t>& bytes) {
     StreamReader r;
     r.push(bytes);
     r.close();
-    std::size_t units = 0;
-    while (r.next()) ++units;
+    std::vector<DecodedUnit> units;
+    while (auto u = r.next()) units.push_back(std::move(*u));
     if (r.errors().empty()) {
       std::cerr << "conformance-gen: " << name << " is not invalid\n";
       std::exit(2);
     }
     save(name + ".scast", bytes);
+    save_log(name, units, r.errors());
     manifest.push_back({{"file", name + ".scast"},
                         {"valid", false},
                         {"description", what},
                         {"error", stream_error_name(r.errors().front().id)},
                         {"offset", r.errors().front().offset},
-                        {"intact_units", units}});
+                        {"intact_units", units.size()},
+                        {"log", name + ".log"}});
   }
 };
 
@@ -151,6 +167,122 @@ void make_valid(Suite& s) {
   shdr[1] = 7;  // version 1.7, with 4 more header bytes a 1.0 decoder ignores
   shdr.insert(shdr.end(), {1, 2, 3, 4});
   s.valid("v09_higher_minor", "version 1.7 with an extended stream header", minor.join());
+
+  StreamOptions other = o;
+  other.time_base = {1, 30};
+  auto spliced = write(units_of(1, 64, 48, 1), o);
+  const auto second = write(units_of(2, 32, 24, 1), other);
+  spliced.insert(spliced.end(), second.begin(), second.end());
+  s.valid("v10_spliced",
+          "two streams one after the other (cat a b): the second signature "
+          "starts a new stream with its own header and timestamps",
+          spliced);
+
+  EditableStream ign = EditableStream::split(write(units_of(1, 32, 24, 2), o));
+  auto& corr = ign.chunks[ign.find("corr")].payload;
+  conformance::put_u32(corr, 4 + 8, 0x00070000u);  // entry 0 names view 7 of 2 (other_view, x)
+  conformance::EditableChunk note;
+  note.type = {'n', 'o', 't', 'e'};
+  note.payload = {'h', 'e', 'a', 'd'};
+  ign.chunks.insert(ign.chunks.begin() + ign.find("SHDR"), note);
+  s.valid("v11_ancillary_ignored",
+          "an unknown ancillary chunk before the SHDR and a corr naming "
+          "a missing view: ancillary chunks never damage a unit (the corr is ignored)",
+          ign.join());
+}
+
+// The identifiers i01-i12 do not cover, resynchronisation, splicing and duplicated units.
+void make_invalid_more(Suite& s, const std::vector<std::uint8_t>& one,
+                       const std::vector<std::uint8_t>& five) {
+  StreamOptions o;
+  const auto three = write(units_of(3, 32, 24, 1), o);
+  EditableStream gap = EditableStream::split(three);
+  auto garbage = gap.join();
+  const std::size_t at = gap.offset_of(gap.find("SYNC", 1));
+  garbage.insert(garbage.begin() + static_cast<std::ptrdiff_t>(at), {'j', 'u', 'n', 'k'});
+  s.invalid("i13_missing_sync",
+            "four bytes between units 0 and 1: the reader resynchronises at "
+            "unit 1's SYNC and decodes all three units",
+            garbage);
+
+  EditableStream len = EditableStream::split(one);
+  len.chunks[len.find("AUHD")].payload.push_back(0);
+  s.invalid("i14_bad_chunk_length", "an AUHD of 29 bytes", len.join());
+
+  EditableStream order = EditableStream::split(one);
+  std::swap(order.chunks[order.find("TXTR")], order.chunks[order.find("DLTA")]);
+  s.invalid("i15_unexpected_chunk", "DLTA before TXTR", order.join());
+
+  EditableStream missing = EditableStream::split(write(units_of(1, 32, 24, 2), o));
+  missing.chunks.erase(missing.chunks.begin() + missing.find("VIEW", 1), missing.chunks.end());
+  missing.fix_unit_sizes();
+  s.invalid("i16_missing_chunk", "a unit of two views whose body holds one", missing.join());
+
+  StreamOptions every = o;
+  every.header_interval = 1;
+  EditableStream future = EditableStream::split(write(units_of(3, 32, 24, 1), every));
+  for (int i = 0; i < 3; ++i) future.chunks[future.find("SHDR", i)].payload[2] = 1;
+  auto refused = future.join();
+  refused.insert(refused.end(), three.begin(), three.end());
+  s.invalid("i17_unsupported_profile",
+            "a stream of profile 1 (3 units), then a profile 0 "
+            "stream: the first is refused once, the second decodes",
+            refused);
+
+  EditableStream mismatch = EditableStream::split(write(units_of(3, 32, 24, 1), every));
+  conformance::put_u32(mismatch.chunks[mismatch.find("SHDR", 1)].payload, 8, 25);
+  s.invalid("i18_header_mismatch", "unit 1's SHDR has another time base: units 0 and 2 decode",
+            mismatch.join());
+
+  EditableStream field = EditableStream::split(one);
+  field.chunks[field.find("AUHD")].payload[18] = 0x02;  // flags bit 1, reserved
+  s.invalid("i19_invalid_field", "AUHD flag bit 1 set", field.join());
+
+  std::vector<AccessUnit> placed = units_of(1, 32, 24, 1);
+  placed[0].placement = *Placement::create(1.0, Mat3::identity(), Vec3{0, 0, 1});
+  EditableStream plac = EditableStream::split(write(placed, o));
+  plac.chunks[plac.find("PLAC")].payload[0] ^= 0x80;  // scale -1
+  s.invalid("i20_invalid_placement", "placement of scale -1", plac.join());
+
+  s.invalid("i21_decoded_size_exceeded",
+            "two 8192x8192 views, each within the budget of 2^26 "
+            "samples, together twice it: refused at view 1 before any plane is allocated",
+            conformance::uniform_stream(8192, 8192, 2));
+
+  std::vector<AccessUnit> dup = units_of(3, 32, 24, 1);
+  dup.insert(dup.begin() + 2, dup[1]);
+  s.invalid("i22_duplicated_unit",
+            "unit 1 sent twice: the copy's timestamp is not after the "
+            "last unit's, it alone is lost",
+            write(dup, o));
+
+  EditableStream crc = EditableStream::split(five);
+  const int t = crc.find("TXTR", 1);
+  crc.chunks[t].keep_crc = true;
+  crc.chunks[t].crc = 0x12345678u;
+  s.invalid("i23_resync", "five units, unit 1's texture CRC wrong: units 0, 2, 3, 4 decode",
+            crc.join());
+
+  const std::size_t n = 37 * 23, m = (n + 7) / 8;
+  std::vector<std::uint8_t> content(m + 2 * n, 0);
+  content[m - 1] = 0x01;  // the last of the 5 padding bits
+  s.invalid("i24_mask_padding", "a δ mask padding bit set (37x23 view)",
+            conformance::uniform_stream(37, 23, 1, content));
+
+  StreamOptions jpeg = o;
+  jpeg.texture = TextureCoding::kJpeg;
+  EditableStream eoi = EditableStream::split(write(units_of(1, 32, 24, 1), jpeg));
+  eoi.chunks[eoi.find("TXTR")].payload.push_back(0);
+  eoi.fix_unit_sizes();
+  s.invalid("i25_jpeg_after_eoi", "a byte after the JPEG texture's EOI", eoi.join());
+
+  auto cut = three;
+  cut.resize(cut.size() - 100);
+  cut.insert(cut.end(), three.begin(), three.end());
+  s.invalid("i26_cut_then_spliced",
+            "a stream cut inside unit 2, then another stream: unit 2 is "
+            "lost, the second stream decodes",
+            cut);
 }
 
 void make_invalid(Suite& s) {
@@ -223,6 +355,7 @@ void make_invalid(Suite& s) {
   plane.chunks[plane.find("TXTR")].payload.pop_back();
   plane.fix_unit_sizes();
   s.invalid("i12_bad_plane_data", "texture zstd frame one byte short", plane.join());
+  make_invalid_more(s, one, five);
 }
 
 }  // namespace

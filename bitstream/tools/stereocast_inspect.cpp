@@ -126,6 +126,7 @@ void print_text(const std::string& file, const Inspection& in) {
               << (u.unit.placement ? ", placement" : "") << "\n    chunks:";
     for (const ChunkInfo& c : u.info.chunks) std::cout << " " << c.type << "(" << c.length << ")";
     std::cout << "\n";
+    for (const std::string& note : u.info.notes) std::cout << "    note: " << note << "\n";
     for (std::size_t v = 0; v < u.unit.views.size(); ++v) {
       const ReferenceView& rv = u.unit.views[v];
       const ViewCodingInfo& ci = u.info.views[v];

@@ -4,7 +4,7 @@
 #      a change that alters old streams fails here);
 #   2. stereocast-inspect --check accepts every valid stream and rejects every invalid one
 #      with the manifest's error id;
-#   3. stereocast-inspect --log of every valid stream equals the committed .log.
+#   3. stereocast-inspect --log of every stream, valid or not, equals the committed .log.
 # usage: tests/conformance/check.sh BUILD_DIR
 set -euo pipefail
 build=$1
@@ -34,9 +34,12 @@ PY
 n=0
 while IFS=$'\t' read -r file valid error; do
   n=$((n + 1))
+  status=0
+  "$inspect" --log "$suite/$file" >"$tmp/log" || status=$?
+  diff "$tmp/log" "$suite/${file%.scast}.log" || { echo "conformance: $file: --log differs"; exit 1; }
   if [ "$valid" = true ]; then
+    [ "$status" = 0 ] || { echo "conformance: $file: --log exits $status"; exit 1; }
     "$inspect" --check "$suite/$file" >/dev/null
-    "$inspect" --log "$suite/$file" | diff - "$suite/${file%.scast}.log"
     "$inspect" --json "$suite/$file" >"$tmp/inspect.json"
     validate_json "$tmp/inspect.json"
   else

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "stereocast/bitstream.h"
@@ -55,8 +56,19 @@ TEST(BitstreamConformance, ManifestCoversTheSuite) {
   const auto m = manifest();
   int valid = 0, invalid = 0;
   for (const auto& e : m) (e["valid"].get<bool>() ? valid : invalid)++;
-  EXPECT_GE(valid, 9);
-  EXPECT_GE(invalid, 12);
+  EXPECT_GE(valid, 11);
+  EXPECT_GE(invalid, 26);
+}
+
+// spec/conformance.md: the first error of some invalid stream is each identifier of §10.
+TEST(BitstreamConformance, EveryErrorIdentifierHasAStream) {
+  std::set<std::string> first_errors;
+  for (const auto& e : manifest())
+    if (!e["valid"].get<bool>()) first_errors.insert(e["error"].get<std::string>());
+  for (int id = 0; id <= static_cast<int>(StreamErrorId::kTimestampOutOfOrder); ++id) {
+    const std::string name(stream_error_name(static_cast<StreamErrorId>(id)));
+    EXPECT_TRUE(first_errors.count(name)) << name;
+  }
 }
 
 TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
@@ -91,12 +103,25 @@ TEST(BitstreamConformance, InvalidStreamsFailWithTheListedError) {
     StreamReader reader;
     reader.push(load(file));
     reader.close();
-    std::size_t units = 0;
-    while (reader.next()) ++units;
+    std::vector<DecodedUnit> units;
+    while (auto u = reader.next()) units.push_back(std::move(*u));
     ASSERT_FALSE(reader.errors().empty()) << file;
+    // The --log (spec §9.2): unit lines after the errors of the damage before them.
+    const std::vector<StreamError>& errors = reader.errors();
+    std::string log;
+    std::size_t k = 0;
+    for (const DecodedUnit& u : units) {
+      while (k < errors.size() && errors[k].offset < u.info.offset)
+        log += error_log_line(errors[k++]);
+      log += unit_log_lines(u.unit, u.info);
+    }
+    while (k < errors.size()) log += error_log_line(errors[k++]);
+    const auto expected_log = load(e["log"]);
+    EXPECT_EQ(mask_jpeg_crcs(log), mask_jpeg_crcs({expected_log.begin(), expected_log.end()}))
+        << file;
     EXPECT_EQ(stream_error_name(reader.errors().front().id), e["error"].get<std::string>()) << file;
     EXPECT_EQ(reader.errors().front().offset, e["offset"].get<std::uint64_t>()) << file;
-    EXPECT_EQ(units, e["intact_units"].get<std::size_t>()) << file;
+    EXPECT_EQ(units.size(), e["intact_units"].get<std::size_t>()) << file;
   }
 }
 
