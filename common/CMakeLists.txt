@@ -14,3 +14,7 @@ target_include_directories(stereocast_common PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(stereocast_common PRIVATE stereocast_warnings OpenImageIO::OpenImageIO
                       nlohmann_json::nlohmann_json)
+
+# Header-only pieces the command-line tools share (CLI11 checks); not part of the library.
+add_library(stereocast_tool_support INTERFACE)
+target_include_directories(stereocast_tool_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tools)

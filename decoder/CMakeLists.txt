@@ -49,7 +49,7 @@ endif()
 if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-dec tools/stereocast_dec.cpp tools/render_jobs.cpp)
   target_link_libraries(stereocast-dec PRIVATE stereocast_decoder stereocast_bitstream
-                        stereocast_warnings Threads::Threads)
+                        stereocast_warnings stereocast_tool_support Threads::Threads)
   target_compile_definitions(stereocast-dec PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 
   # The interactive viewer, where SDL2 is installed.
@@ -57,7 +57,7 @@ if(STEREOCAST_BUILD_TOOLS)
   if(SDL2_FOUND)
     add_executable(stereocast-view tools/stereocast_view.cpp tools/overlay_text.cpp)
     target_link_libraries(stereocast-view PRIVATE stereocast_decoder stereocast_bitstream
-                          stereocast_warnings SDL2::SDL2)
+                          stereocast_warnings stereocast_tool_support SDL2::SDL2)
     target_compile_definitions(stereocast-view PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
   else()
     message(STATUS "SDL2 not found: stereocast-view is not built")

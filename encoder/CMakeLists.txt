@@ -30,7 +30,8 @@ target_link_libraries(stereocast_encoder PUBLIC stereocast_common
 
 if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp)
-  target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings)
+  target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings
+                        stereocast_tool_support)
   target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
   if(TARGET stereocast_bitstream)
     target_link_libraries(stereocast-enc PRIVATE stereocast_bitstream)

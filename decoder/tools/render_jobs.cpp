@@ -104,6 +104,14 @@ Status write_outputs(const RenderSettings& s, const std::string& stem, const War
   return Status::Ok();
 }
 
+// A view in which no reference surface lands (a camera looking away from the scene, or from
+// behind it) is reported rather than written as an image made wholly by hole filling.
+Status sees_something(const WarpedImage& image, const std::string& what) {
+  if (image.hole_fraction() < 1.0) return Status::Ok();
+  return Status(ErrorCode::kInvalidArgument,
+                what + " sees nothing of the scene (no reference pixel lands in it); not written");
+}
+
 void report_progress(long done, long total, bool verbose) {
   if (!verbose && total < 100) return;
   const long step = std::max(1L, total / 10);
@@ -124,9 +132,16 @@ RenderSummary render_cameras(const std::vector<UnitReferences>& units,
     const RigCamera& camera = cameras[std::size_t(job) % cameras.size()];
     WorkerScratch& w = scratch[worker];
     const double seconds = synthesize(unit, camera.view, settings.synthesis, w);
+    const std::size_t position = std::size_t(job) / cameras.size();
+    if (const Status seen = sees_something(
+            w.image, "camera '" + camera.name + "', unit " + std::to_string(position));
+        !seen.ok())
+      return summary.add_failure(seen);
     summary.add_image(seconds, w.image.hole_fraction());
+    // Named by the unit's position in the stream, not its informative index, which two units
+    // may share.
     const std::string stem =
-        units.size() == 1 ? camera.name : camera.name + "_" + six_digits(unit.index);
+        units.size() == 1 ? camera.name : camera.name + "_" + six_digits(position);
     const Status written = write_outputs(settings, stem, w.image);
     if (!written.ok()) summary.add_failure(written);
   });
@@ -166,6 +181,10 @@ RenderSummary render_track(const std::vector<UnitReferences>& units,
       }
       const double seconds =
           synthesize(units[u], placement.view_to_scene(*eye_view), settings.synthesis, w);
+      if (const Status seen =
+              sees_something(w.image, "track sample " + std::to_string(job) + ", " + side + " eye");
+          !seen.ok())
+        return summary.add_failure(seen);
       summary.add_image(seconds, w.image.hole_fraction());
       const bool separate = settings.layout == StereoLayout::kSeparate;
       Status written = write_outputs(settings, frame + "_" + side, w.image, separate);

@@ -35,7 +35,8 @@ struct RenderSummary {
 };
 
 // Renders every camera for every unit: DIR/<name>.png for one unit, else
-// DIR/<name>_<unit index, 6 digits>.png.
+// DIR/<name>_<the unit's position in the stream, 0-based, 6 digits>.png. A camera that sees
+// nothing of the scene is reported and not written.
 RenderSummary render_cameras(const std::vector<UnitReferences>& units,
                              const std::vector<RigCamera>& cameras, const RenderSettings& settings);
 

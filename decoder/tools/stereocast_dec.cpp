@@ -4,7 +4,8 @@
 // Exit codes (scripts may rely on them):
 //   0 success; 1 usage error; 2 unreadable input (stream, camera, display or track file);
 //   3 damaged stream (the intact units were decoded and rendered, the damage reported);
-//   4 some poses could not be rendered (eye on or behind the screen; the others were);
+//   4 some poses or cameras could not be rendered (an eye on or behind the screen, a view
+//     that sees nothing of the scene; the others were);
 //   5 output failure (a file could not be written).
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -12,9 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "finite_option.h"
 #include "render_jobs.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/display.h"
+#include "stereocast/stream_file.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -54,7 +57,7 @@ struct DecodedInput {
 
 // Reads and decodes the stream; damaged parts are reported and skipped.
 Result<DecodedInput> decode_input(const Options& o) {
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
+  Result<std::vector<std::uint8_t>> bytes = read_stream_file(o.input);
   if (!bytes.ok()) return bytes.status();
   Result<DecodedStream> stream = read_stream(*bytes);
   if (!stream.ok())
@@ -69,11 +72,21 @@ Result<DecodedInput> decode_input(const Options& o) {
     const double seconds = time_base.seconds(unit.timestamp);
     Result<UnitReferences> refs = prepare_references(std::move(unit), !o.no_exposure);
     if (!refs.ok()) return Status(refs.status().code(), o.input + ": " + refs.status().message());
-    if (!in.unit_seconds.empty() && seconds < in.unit_seconds.back())
-      return Status(ErrorCode::kCorruptStream, o.input + ": access unit timestamps go backwards");
+    // A unit earlier than the one before it cannot be placed on the stream's timeline: it
+    // costs only itself (the units around it are intact).
+    if (!in.unit_seconds.empty() && seconds < in.unit_seconds.back()) {
+      std::cerr << "stereocast-dec: " << o.input << ": access unit " << in.units.size()
+                << " (t = " << seconds
+                << " s) is earlier than the one before it (t = " << in.unit_seconds.back()
+                << " s) (skipped)\n";
+      in.damaged = true;
+      continue;
+    }
     in.unit_seconds.push_back(seconds);
     in.units.push_back(std::move(*refs));
   }
+  if (in.units.empty())
+    return Status(ErrorCode::kCorruptStream, o.input + ": no access unit could be decoded");
   if (o.verbose)
     std::cerr << "stereocast-dec: " << in.units.size() << " access units, "
               << in.units.front().references.size() << " reference views\n";
@@ -106,6 +119,13 @@ Result<RenderSettings> settings_from(const Options& o) {
   if (o.real_time) s.synthesis = real_time_synthesis();
   for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
     STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
+  // Hole masks are PNGs named like the colour images: in the same folder they would replace
+  // them.
+  std::error_code error;
+  if (!s.holes_dir.empty() && std::filesystem::equivalent(s.holes_dir, s.output_dir, error))
+    return Status(ErrorCode::kInvalidArgument, "--holes " + s.holes_dir +
+                                                   " is the output folder: the masks would replace "
+                                                   "the colour images; give another folder");
   return s;
 }
 
@@ -138,7 +158,9 @@ int run(const Options& o) {
   Result<DecodedInput> in = decode_input(o);
   if (!in.ok()) return fail(kUnreadable, in.status());
   Result<RenderSettings> settings = settings_from(o);
-  if (!settings.ok()) return fail(kOutput, settings.status());
+  if (!settings.ok())
+    return fail(settings.status().code() == ErrorCode::kInvalidArgument ? kUsage : kOutput,
+                settings.status());
   if (!o.cameras.empty()) {
     Result<std::vector<RigCamera>> cameras = read_rig_file(o.cameras);
     if (!cameras.ok()) return fail(kUnreadable, cameras.status());
@@ -191,12 +213,12 @@ int main(int argc, char** argv) {
       ->excludes(reconstruction)
       ->excludes(colour);
   app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")
-      ->check(CLI::PositiveNumber)
+      ->check(stereocast::tools::finite_in(1e-3, 1e6))
       ->capture_default_str();
   app.add_option("--predict-ms", o.predict_ms,
                  "Predict each head pose this far ahead (the tracker-to-display latency), constant "
                  "velocity")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(stereocast::tools::finite_in(0, 1000))
       ->capture_default_str();
   app.add_option("--delta", o.delta_dir, "Also write each output's δ' (float EXR) here");
   app.add_option("--holes", o.holes_dir, "Also write each output's hole mask (PNG) here");

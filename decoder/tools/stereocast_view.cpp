@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "finite_option.h"
 #include "overlay_text.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/composite.h"
 #include "stereocast/display_file.h"
 #include "stereocast/head_track.h"
 #include "stereocast/stereo_layout.h"
+#include "stereocast/stream_file.h"
 #include "stereocast/unit_references.h"
 
 #ifndef STEREOCAST_VERSION
@@ -54,7 +56,7 @@ struct Viewer {
 };
 
 Result<Viewer> load(const Options& o) {
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(o.input);
+  Result<std::vector<std::uint8_t>> bytes = read_stream_file(o.input);
   if (!bytes.ok()) return bytes.status();
   Result<DecodedStream> stream = read_stream(*bytes);
   if (!stream.ok())
@@ -265,7 +267,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"anaglyph", "side-by-side", "top-bottom"}))
       ->capture_default_str();
   app.add_option("--track", o.track, "Replay this head track (looping) instead of the mouse");
-  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")->capture_default_str();
+  app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")
+      ->check(stereocast::tools::finite_in(1e-3, 1e6))
+      ->capture_default_str();
   app.add_option("--frames", o.frames, "Quit after this many frames (0: when closed)");
   app.footer(
       "Mouse: the head follows it across the window. Arrows: 1 cm steps; W/S: toward/away;\n"

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "enc_inputs.h"
+#include "finite_option.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
@@ -30,6 +31,7 @@ namespace {
 
 using namespace stereocast;
 using namespace stereocast::enc_tool;
+using stereocast::tools::finite_in;
 
 enum ExitCode {
   kOk = 0,
@@ -70,31 +72,6 @@ int exit_code_of(const Status& status) {
     default:
       return kInconsistent;
   }
-}
-
-std::string range_text(double low, double high) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%g..%g", low, high);
-  return text;
-}
-
-// A CLI11 check that also refuses NaN and infinities (CLI::Range lets NaN through).
-CLI::Validator finite_in(double low, double high) {
-  return CLI::Validator(
-      [low, high](std::string& text) -> std::string {
-        double v = 0;
-        try {
-          std::size_t used = 0;
-          v = std::stod(text, &used);
-          if (used != text.size()) return "not a number: " + text;
-        } catch (const std::exception&) {
-          return "not a number: " + text;
-        }
-        if (!std::isfinite(v) || v < low || v > high)
-          return text + " is not a finite number in " + range_text(low, high);
-        return {};
-      },
-      "FINITE in " + range_text(low, high));
 }
 
 void add_known_map_options(CLI::App& app, const char* side, KnownMapSource& source) {
