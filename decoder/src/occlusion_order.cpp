@@ -1,4 +1,5 @@
-// Occlusion-compatible enumeration (McMillan & Bishop §2.2, design note §4).
+// Occlusion-compatible enumeration (McMillan & Bishop §2.2, spec/conventions.md,
+// "Occlusion-compatible order").
 #include <algorithm>
 #include <cmath>
 

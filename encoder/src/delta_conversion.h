@@ -6,8 +6,8 @@
 
 namespace stereocast::encoder_internal {
 
-// δ = D·|U| / baseline at every pixel (design note §2); NaN stays NaN, and negative
-// disparities (behind the rig, i.e. noise) become 0, a point at infinity.
+// δ = D·|U| / baseline at every pixel (spec/conventions.md, "Generalized disparity δ"); NaN stays
+// NaN, and negative disparities (behind the rig, i.e. noise) become 0, a point at infinity.
 DeltaMap delta_from_pair_disparity(const View& view, const DisparityMap& disparity,
                                    double baseline);
 

@@ -1,5 +1,5 @@
 // The head-tracked display: screen and eye views, tracker poses, eyes, and the default
-// placement of the scene in front of the screen (design note §6).
+// placement of the scene in front of the screen (spec/conventions.md, "The head-tracked display").
 #include <gtest/gtest.h>
 
 #include <array>

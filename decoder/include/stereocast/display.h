@@ -1,10 +1,11 @@
 // The head-tracked display (McMillan & Bishop §3): screen, viewer, tracker pose, eyes, and
 // the similarity transform that places the scene in front of the screen.
 //
-// Everything here is in the tracker's frame, in metres. Conventions (design note §6):
-// the screen's pixel (0,0) centre is S0, its unit axes ĥ (right) and v̂ (down); n̂ = ĥ × v̂
-// points into the screen, away from the viewer. For an eye at E the off-axis projection is
-// U' = (W/Nx)·ĥ, V' = (H/Ny)·v̂, O' = S0 − E: both eyes share U', V', only O' follows the eye.
+// Everything here is in the tracker's frame, in metres. Conventions (spec/conventions.md, "The
+// head-tracked display"): the screen's pixel (0,0) centre is S0, its unit axes ĥ (right) and v̂
+// (down); n̂ = ĥ × v̂ points into the screen, away from the viewer. For an eye at E the off-axis
+// projection is U' = (W/Nx)·ĥ, V' = (H/Ny)·v̂, O' = S0 − E: both eyes share U', V', only O' follows
+// the eye.
 #pragma once
 
 #include <array>
@@ -83,10 +84,10 @@ struct EyePair {
 // m = p + R·o; left = m − (IPD/2)·R·â, right = m + (IPD/2)·R·â.
 EyePair eyes_for_pose(const Display& display, const Pose& pose);
 
-// The default placement (design note §6): view 0's centre at the display's nominal eye, its
-// optical axis along n̂ through the screen centre, its image x axis along ĥ, and the scale
-// chosen so that the median depth (along the optical axis) of view 0's known δ samples lies
-// on the screen plane (the lower median, δ = 0 counting as infinitely far). Fails
+// The default placement (spec/conventions.md, "The head-tracked display"): view 0's centre at the
+// display's nominal eye, its optical axis along n̂ through the screen centre, its image x axis along
+// ĥ, and the scale chosen so that the median depth (along the optical axis) of view 0's known δ
+// samples lies on the screen plane (the lower median, δ = 0 counting as infinitely far). Fails
 // (kSizeMismatch) when delta0's size is not view 0's, and (kInvalidArgument) when fewer than
 // half the known samples are at finite depth (δ > 0) or none is known.
 Result<Placement> default_placement(const Display& display, const View& view0,

@@ -54,10 +54,11 @@ struct IndexRun {
   bool operator==(const IndexRun&) const = default;
 };
 
-// The occlusion-compatible enumeration (design note §4) of the reference's pixels or of its
-// 2x2 facets, as runs of columns and rows. Paint order: for each row run, for each row in it,
-// for each column run, for each column in it. Row-major traversal of the two 1-D orders is
-// a linear extension of their product, which is all the painter's algorithm needs.
+// The occlusion-compatible enumeration (spec/conventions.md, "Occlusion-compatible order") of the
+// reference's pixels or of its 2x2 facets, as runs of columns and rows. Paint order: for each row
+// run, for each row in it, for each column run, for each column in it. Row-major traversal of the
+// two 1-D orders is a linear extension of their product, which is all the painter's algorithm
+// needs.
 //   ew > 0: toward the epipole; ew < 0: away from it; ew = 0: toward the direction (ex, ey).
 // Pixels: at most two runs per axis (split at k = ⌊x*⌋, clamped to [−1, n−1]).
 // Facets (cells i = 0..n−2): the cell holding x* is shared by both sides and is its own run,

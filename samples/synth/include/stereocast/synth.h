@@ -4,7 +4,8 @@
 // boxes, spheres). For a View (C, P = [U | V | O]) it renders, at every pixel centre (x, y),
 // the nearest hit X = C + t·d of the ray d = view.ray(x, y) and stores
 //
-//     colour(x, y) = the surface colour at X,     δ(x, y) = 1 / t    (design note §2)
+//     colour(x, y) = the surface colour at X,     δ(x, y) = 1 / t    (spec/conventions.md,
+//     "Generalized disparity δ")
 //
 // so view.point_at(x, y, δ) gives X back (to float precision of δ). A ray that hits nothing
 // sees a point at infinity: δ = 0 and the scene's constant sky colour.
