@@ -15,6 +15,10 @@ double delta_step_for_disparity(const View& view, double baseline, double max_er
   return 2.0 * max_error_px * norm(view.U()) / baseline;
 }
 
+double delta_step_for_plane(const DeltaMap& delta, double requested_step) {
+  return choose_delta_quantisation(delta, requested_step, Predictor::kNone).step;
+}
+
 namespace {
 
 Status check_options(const StreamOptions& o) {

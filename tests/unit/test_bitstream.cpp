@@ -98,6 +98,24 @@ TEST(Bitstream, DeltaStepForDisparityMeetsItsBound) {
   EXPECT_GT(worst, 1.0 / 80);  // the step is as coarse as allowed, not needlessly fine
 }
 
+TEST(Bitstream, DeltaStepForPlaneTellsWhenOneSampleCoarsensThePlane) {
+  AccessUnit unit = make_unit(64, 48, 1, 0, 0);
+  DeltaMap& delta = unit.views[0].delta;
+  const double requested = 1e-5;  // the scene's δ spans 0.125 .. 0.67: range / 65535 < 1e-5
+  EXPECT_EQ(delta_step_for_plane(delta, requested), requested);
+  delta.at(5, 5) = 1000.0f;  // one stray sample
+  const double step = delta_step_for_plane(delta, requested);
+  EXPECT_GT(step, 1000.0 / 65535 * 0.999);
+  StreamOptions o;
+  o.delta_step = requested;
+  Result<DecodedStream> s = read_stream(write_units({unit}, o));
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->unit_info[0].views[0].delta_step, step);  // what the writer used
+  DeltaMap unknown(4, 4);
+  unknown.fill(kUnknownDelta);
+  EXPECT_EQ(delta_step_for_plane(unknown, requested), 1.0);  // every sample unknown
+}
+
 TEST(Bitstream, JpegTextureIsWithinTheStatedBound) {
   const AccessUnit unit = make_unit(64, 48, 1, 0, 0);
   StreamOptions o;

@@ -42,7 +42,9 @@ struct StreamOptions {
   // delta_step is in the δ units of each view's own P. The writer uses
   // step = max(delta_step, (max δ − min δ) / 65535), so the plane's range always fits; 0 means
   // "the finest step that covers the range". The decoded δ is within step/2 of the input
-  // (plus float32 rounding). delta_step_for_disparity() turns a disparity precision into a step.
+  // (plus float32 rounding). delta_step_for_disparity() turns a disparity precision into a step;
+  // delta_step_for_plane() tells the step a plane will get, so that a tool can warn when it is
+  // coarser than requested.
   double delta_step = 0;
 
   // Lossless plane coding choices (all decodable by every decoder; they only trade size).
@@ -56,6 +58,14 @@ struct StreamOptions {
 // rectified partner `baseline` away along U, is at most `max_error_px`: 2·err·|U|/b
 // (δ = D·|U|/b, spec conventions).
 double delta_step_for_disparity(const View& view, double baseline, double max_error_px);
+
+// The δ step the writer will use for `delta` when asked for `requested_step` (spec §7.3):
+// max(requested, (max δ − min δ) / 65535) over the known samples (widened by a few ulps when
+// rounding would put the largest δ past code 65535; 1 when every sample is unknown). A result
+// above the request means the plane's range, often one stray sample far from the rest, makes
+// the whole plane coarser than asked (with a range 10⁴ times the rest's, every other sample
+// lands on code 0): a tool can warn, or clean the map, before writing.
+double delta_step_for_plane(const DeltaMap& delta, double requested_step);
 
 // Accumulates access units and produces the whole stream. Every unit is coded in add(), so
 // finish() only assembles; the stream header's limits are the maxima over all units.
