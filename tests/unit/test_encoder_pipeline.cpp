@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <ostream>
 #include <random>
 
 #include "stereocast/encoder.h"
@@ -53,6 +54,10 @@ struct SceneBound {
   const char* name;
   double bad1, bad2;
 };
+// What gtest prints for a parameter (and so what ctest lists): the scene and its bounds.
+void PrintTo(const SceneBound& b, std::ostream* os) {
+  *os << b.name << " (bad-1 < " << b.bad1 << "%, bad-2 < " << b.bad2 << "%)";
+}
 
 class EncoderOnScene : public testing::TestWithParam<SceneBound> {};
 
@@ -85,7 +90,10 @@ TEST_P(EncoderOnScene, RecoversTheExactDisparityOfBothViews) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EncoderOnScene,
                          testing::Values(SceneBound{"boxes", 19, 14}, SceneBound{"slanted", 6, 5},
-                                         SceneBound{"occluders", 18, 13}));
+                                         SceneBound{"occluders", 18, 13}),
+                         [](const testing::TestParamInfo<SceneBound>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 TEST(Encoder, OutputDoesNotDependOnTheThreadCount) {
   const SyntheticPair p = render_pair("occluders");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "stereocast/encoder.h"
 #include "stereocast/synth.h"
@@ -82,6 +83,10 @@ struct SceneBound {
   const char* name;
   double bad1, bad2;
 };
+// What gtest prints for a parameter (and so what ctest lists): the scene and its bounds.
+void PrintTo(const SceneBound& b, std::ostream* os) {
+  *os << b.name << " (bad-1 < " << b.bad1 << "%, bad-2 < " << b.bad2 << "%)";
+}
 
 class ToedInRig : public testing::TestWithParam<SceneBound> {};
 
@@ -114,7 +119,10 @@ TEST_P(ToedInRig, RecoversTheExactDeltaOfBothOriginalViews) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ToedInRig,
                          testing::Values(SceneBound{"boxes", 22, 16}, SceneBound{"slanted", 5, 3.5},
-                                         SceneBound{"occluders", 20, 13}));
+                                         SceneBound{"occluders", 20, 13}),
+                         [](const testing::TestParamInfo<SceneBound>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
 TEST(ToedInRigSwapped, GivesTheSameMaps) {
   const ToedInPair p = toed_in_pair("slanted", kToeIn);
