@@ -116,8 +116,18 @@ Status StreamWriter::add(const AccessUnit& unit) {
   STEREOCAST_RETURN_IF_ERROR(impl_->options_status);
   if (unit.views.empty() || unit.views.size() > 65535)
     return {ErrorCode::kInvalidArgument, "an access unit needs 1..65535 views"};
+  // The decoded-size budget (spec §11), from the sizes alone: a unit beyond it is one no
+  // default decoder reads.
+  std::uint64_t samples = 0;
+  for (const ReferenceView& rv : unit.views)
+    samples += std::uint64_t(rv.view.width()) * std::uint64_t(rv.view.height());
+  if (samples > limits::kMaxUnitSamples)
+    return {ErrorCode::kLimitExceeded, "the unit's views hold " + std::to_string(samples) +
+                                           " samples, beyond the budget of " +
+                                           std::to_string(limits::kMaxUnitSamples)};
   for (std::size_t v = 0; v < unit.views.size(); ++v)
     STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
+
   std::vector<std::uint8_t> body;
   if (unit.placement) write_chunk(body, chunk_type::kPlacement, write_placement(*unit.placement));
   for (std::size_t v = 0; v < unit.views.size(); ++v) {

@@ -145,6 +145,16 @@ TEST(Bitstream, WriterRejectsMismatchedPlanes) {
   EXPECT_EQ(w.add(unit).code(), ErrorCode::kInvalidArgument);
 }
 
+TEST(Bitstream, WriterRefusesUnitsBeyondTheDecodedSizeBudget) {
+  // Judged from the views' sizes before their planes are looked at (these have none).
+  AccessUnit unit;
+  for (int v = 0; v < 2; ++v)
+    unit.views.push_back(
+        {"cam" + std::to_string(v), *View::pinhole(8192, 8193, 8192, {}), {}, {}, {}});
+  StreamWriter w({});
+  EXPECT_EQ(w.add(unit).code(), ErrorCode::kLimitExceeded);
+}
+
 TEST(Bitstream, StreamHeaderIsRepeatedAtTheInterval) {
   std::vector<AccessUnit> units;
   for (int i = 0; i < 5; ++i) units.push_back(make_unit(16, 12, 1, i, 3000 * i));

@@ -79,7 +79,9 @@ class StreamWriter {
   // Checks and codes one unit: at least one view and at most 65535; each texture 8-bit RGB
   // and each δ map exactly the view's size; names valid rig names; δ samples NaN (unknown)
   // or finite and >= 0; correspondences naming an existing other view. kInvalidArgument or
-  // kSizeMismatch otherwise (the unit is then not added). Options out of range also fail here.
+  // kSizeMismatch otherwise, kLimitExceeded for views holding more than
+  // limits::kMaxUnitSamples samples together (the unit is then not added). Options out of
+  // range also fail here.
   Status add(const AccessUnit& unit);
   // The stream: signature, then every unit, a stream header before unit 0 and every
   // header_interval units. The writer is empty afterwards.
