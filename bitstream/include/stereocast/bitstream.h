@@ -194,13 +194,14 @@ struct DecodedUnit {
 
 // The whole of a stream read at once.
 struct DecodedStream {
-  std::optional<StreamHeader> header;  // the first stream header read
+  std::optional<StreamHeader> header;  // the header in force for the first decoded unit
   std::vector<AccessUnit> units;       // every intact access unit, in stream order
   std::vector<UnitInfo> unit_info;     // parallel to units
   std::vector<StreamError> errors;     // every damaged part, in stream order
 };
 
-// Reads a complete stream that starts with the signature. Decodes every intact access unit
+// Reads a complete input that starts with a signature: one stream, or several one after the
+// other (spec §2.2; UnitInfo::stream tells them apart). Decodes every intact access unit
 // and lists an error for each damaged part (a damaged unit costs only itself). Fails only
 // when no unit can be decoded: then the Status (kCorruptStream, kUnsupportedVersion or
 // kLimitExceeded) names the first error's id and offset.
@@ -213,9 +214,11 @@ enum class StartMode {
                  // first stream header, are skipped without error
 };
 
-// An incremental reader: bytes arrive in pieces of any size (a chunk may straddle pushes);
-// next() returns each access unit as soon as it is complete. After damage it resynchronises
-// at the next SYNC marker. Memory held: at most one unit plus the bytes pushed past it.
+// An incremental reader following the decoding process of spec §10.1: bytes arrive in pieces
+// of any size (a chunk may straddle pushes); next() returns each access unit as soon as it is
+// complete. After damage it resynchronises at the next SYNC marker or stream start; a
+// signature where a segment may begin starts a new stream. Memory held: at most one unit
+// plus the bytes pushed past it.
 class StreamReader {
  public:
   explicit StreamReader(ReadLimits limits = {}, StartMode mode = StartMode::kStreamStart);
@@ -232,6 +235,7 @@ class StreamReader {
   // True after close() once every byte has been consumed, or after a fatal error (an
   // unsupported major version): a fatal error leaves the reader dead.
   bool done() const;
+  // The stream header in force in the current stream (none before its first SHDR).
   const std::optional<StreamHeader>& header() const;
   const std::vector<StreamError>& errors() const;
 
