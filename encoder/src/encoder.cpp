@@ -203,20 +203,20 @@ Result<DeltaPair> estimate_rectified(const ViewInput& first, const ViewInput& se
   const Image a = resample_rectified(first.texture, rectification.to_rectified_first, w, h);
   const Image b = resample_rectified(second.texture, rectification.to_rectified_second, w, h);
   diagnostics.times.densification += clock.lap();
-  Result<DisparityRange> range = support_range(
-      fit.inliers, to_rectified(fit.inliers, rectification), a.width(), options, diagnostics);
-  if (!range.ok()) return range.status();
-  Result<PairDisparities> d = dense_stage(a, b, *range, options, threads, diagnostics);
-  if (!d.ok()) return d.status();
+  STEREOCAST_ASSIGN_OR_RETURN(DisparityRange range,
+                              support_range(fit.inliers, to_rectified(fit.inliers, rectification),
+                                            a.width(), options, diagnostics));
+  STEREOCAST_ASSIGN_OR_RETURN(PairDisparities d,
+                              dense_stage(a, b, range, options, threads, diagnostics));
   clock.lap();
   const View& ra = rectification.first;
   const View& rb = rectification.second;
   DeltaPair deltas{
       delta_for_original(first.camera.view, rectification.to_rectified_first, ra,
-                         delta_from_pair_disparity(ra, d->left, rectification.baseline),
+                         delta_from_pair_disparity(ra, d.left, rectification.baseline),
                          rectification.calibrated),
       delta_for_original(second.camera.view, rectification.to_rectified_second, rb,
-                         delta_from_pair_disparity(rb, d->right, rectification.baseline),
+                         delta_from_pair_disparity(rb, d.right, rectification.baseline),
                          rectification.calibrated)};
   diagnostics.times.conversion += clock.lap();
   return deltas;
@@ -227,36 +227,35 @@ Result<DeltaPair> estimate_rectified(const ViewInput& first, const ViewInput& se
 Result<DeltaPair> estimate_pair(const ViewInput& first, const ViewInput& second,
                                 const RectifiedPair& geometry, const EncoderOptions& options,
                                 int threads, EncodeDiagnostics& diagnostics) {
-  Result<EpipolarFit> fit =
-      sparse_matches(first.texture, second.texture, options, threads, diagnostics);
-  if (!fit.ok()) return fit.status();
-  const bool enough = static_cast<int>(fit->inliers.size()) >= options.min_inliers;
-  if (enough && !rows_are_aligned(*fit)) {
+  STEREOCAST_ASSIGN_OR_RETURN(EpipolarFit fit, sparse_matches(first.texture, second.texture,
+                                                              options, threads, diagnostics));
+  const bool enough = static_cast<int>(fit.inliers.size()) >= options.min_inliers;
+  if (enough && !rows_are_aligned(fit)) {
     Result<PairRectification> rectification =
-        rectify_uncalibrated(fit->inliers, first.camera.view, second.camera.view);
+        rectify_uncalibrated(fit.inliers, first.camera.view, second.camera.view);
     if (!rectification.ok())
       return Status(ErrorCode::kUnsupportedInput,
                     "the pair is not rectified (the inliers' rows differ by a median of " +
-                        std::to_string(fit->median_row_offset_px) + " px) and " +
+                        std::to_string(fit.median_row_offset_px) + " px) and " +
                         rectification.status().message());
     diagnostics.notes.push_back(
         "the images are not rectified (the inliers' rows differ by a median of " +
-        std::to_string(fit->median_row_offset_px) +
+        std::to_string(fit.median_row_offset_px) +
         " px): they were rectified with homographies from the matches "
         "(uncalibrated), and δ is the rectified disparity expressed for the cameras given, "
         "so it is only as metric as those cameras' model");
-    return estimate_rectified(first, second, *rectification, *fit, options, threads, diagnostics);
+    return estimate_rectified(first, second, *rectification, fit, options, threads, diagnostics);
   }
-  Result<DisparityRange> range =
-      support_range(fit->inliers, fit->inliers, first.texture.width(), options, diagnostics);
-  if (!range.ok()) return range.status();
-  Result<PairDisparities> disparities =
-      dense_stage(first.texture, second.texture, *range, options, threads, diagnostics);
-  if (!disparities.ok()) return disparities.status();
+  STEREOCAST_ASSIGN_OR_RETURN(
+      DisparityRange range,
+      support_range(fit.inliers, fit.inliers, first.texture.width(), options, diagnostics));
+  STEREOCAST_ASSIGN_OR_RETURN(
+      PairDisparities disparities,
+      dense_stage(first.texture, second.texture, range, options, threads, diagnostics));
   StageClock clock;
   DeltaPair deltas{
-      delta_from_pair_disparity(first.camera.view, disparities->left, geometry.baseline),
-      delta_from_pair_disparity(second.camera.view, disparities->right, geometry.baseline)};
+      delta_from_pair_disparity(first.camera.view, disparities.left, geometry.baseline),
+      delta_from_pair_disparity(second.camera.view, disparities.right, geometry.baseline)};
   diagnostics.times.conversion += clock.lap();
   return deltas;
 }
@@ -272,10 +271,9 @@ Result<DeltaPair> estimate_calibrated(const ViewInput& first, const ViewInput& s
                               second.camera.name +
                               "' are not a rectified pair: both images were resampled to a "
                               "common orientation (x along the baseline) for matching");
-  Result<EpipolarFit> fit =
-      sparse_matches(first.texture, second.texture, options, threads, diagnostics);
-  if (!fit.ok()) return fit.status();
-  return estimate_rectified(first, second, *rectification, *fit, options, threads, diagnostics);
+  STEREOCAST_ASSIGN_OR_RETURN(EpipolarFit fit, sparse_matches(first.texture, second.texture,
+                                                              options, threads, diagnostics));
+  return estimate_rectified(first, second, *rectification, fit, options, threads, diagnostics);
 }
 
 // A given map, with its unknown samples filled from the background side.
@@ -330,9 +328,8 @@ Result<std::vector<ReferenceView>> encode_checked(const ViewInput& left,
   StageClock clock;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     if (!inputs[i]->known_delta) continue;
-    Result<DeltaMap> given = given_delta(*inputs[i]);
-    if (!given.ok()) return given.status();
-    deltas[i] = std::move(given).value();
+    STEREOCAST_ASSIGN_OR_RETURN(DeltaMap given, given_delta(*inputs[i]));
+    deltas[i] = std::move(given);
   }
   diagnostics.times.conversion = clock.lap();
   bool swapped = false;  // the sparse stage saw the right image first

@@ -111,29 +111,26 @@ Status run(const std::string& scene_name, const std::string& dir) {
   const auto in_dir = [&](const std::string& f) {
     return (std::filesystem::path(dir) / f).string();
   };
-  Result<synth::Scene> scene = synth::make_scene(scene_name);
-  if (!scene.ok()) return scene.status();
-  const synth::Rig rig = synth::default_rig(*scene, 480, 360);
-  const synth::Rendering l = synth::render(*scene, rig.left), r = synth::render(*scene, rig.right);
+  STEREOCAST_ASSIGN_OR_RETURN(synth::Scene scene, synth::make_scene(scene_name));
+  const synth::Rig rig = synth::default_rig(scene, 480, 360);
+  const synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
   // Encode from the exact δ (rendered content is never re-estimated), stream, decode.
   EncodeDiagnostics diagnostics;
   ViewInput left{RigCamera{"left", rig.left, {}, {}}, l.colour, l.delta};
   ViewInput right{RigCamera{"right", rig.right, {}, {}}, r.colour, r.delta};
   auto t = Clock::now();
-  Result<std::vector<ReferenceView>> views =
-      encode_frame(left, right, EncoderOptions{}, &diagnostics);
-  if (!views.ok()) return views.status();
+  STEREOCAST_ASSIGN_OR_RETURN(std::vector<ReferenceView> views,
+                              encode_frame(left, right, EncoderOptions{}, &diagnostics));
   AccessUnit unit;
-  unit.views = std::move(*views);
+  unit.views = std::move(views);
   StreamWriter writer{StreamOptions{}};
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
   const std::vector<std::uint8_t> bytes = writer.finish();
   const double encode_s = seconds_since(t);
   t = Clock::now();
-  Result<DecodedStream> stream = read_stream(bytes);
-  if (!stream.ok()) return stream.status();
-  Result<UnitReferences> refs = prepare_references(std::move(stream->units.front()));
-  if (!refs.ok()) return refs.status();
+  STEREOCAST_ASSIGN_OR_RETURN(DecodedStream stream, read_stream(bytes));
+  STEREOCAST_ASSIGN_OR_RETURN(UnitReferences refs,
+                              prepare_references(std::move(stream.units.front())));
   const double decode_s = seconds_since(t);
   // The same pair with δ estimated from the images, for the encoder's stage times.
   EncodeDiagnostics estimated;
@@ -143,9 +140,9 @@ Status run(const std::string& scene_name, const std::string& dir) {
   for (int i = 0; i < 2; ++i) {
     const char* side = i == 0 ? "left" : "right";
     STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("reference_") + side + ".png"),
-                                           refs->references[i].colour()));
+                                           refs.references[i].colour()));
     STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("delta_") + side + ".png"),
-                                           delta_picture(refs->references[i].delta())));
+                                           delta_picture(refs.references[i].delta())));
   }
   const Display display = centred_display(0.531, 0.299, 480, 270, 0.6).value();
   const Placement placement = default_placement(display, rig.left, l.delta).value();
@@ -165,14 +162,14 @@ Status run(const std::string& scene_name, const std::string& dir) {
       for (int e = 0; e < 2; ++e) {
         const View desired =
             placement.view_to_scene(display.eye_view(e ? eyes.right : eyes.left).value());
-        const Reference* ptrs[] = {&refs->references[0], &refs->references[1]};
+        const Reference* ptrs[] = {&refs.references[0], &refs.references[1]};
         t = Clock::now();
         synthesize_view({ptrs, std::size_t(refs_used)}, desired, WarpOptions{}, eye, scratch);
         if (refs_used == 2) synth_s += seconds_since(t), ++synth_n;
         t = Clock::now();
-        const WarpedImage warped = warp(refs->references[0], desired);
+        const WarpedImage warped = warp(refs.references[0], desired);
         warp_s += refs_used == 2 ? seconds_since(t) : 0;
-        worst = std::min(worst, psnr(eye.colour, synth::render(*scene, desired).colour));
+        worst = std::min(worst, psnr(eye.colour, synth::render(scene, desired).colour));
         if (refs_used == 2 && (k == 0 || k == 2)) {
           const std::string stem = "eye_" + std::to_string(k) + (e ? "_right" : "_left");
           STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(stem + ".png"), eye.colour));

@@ -77,13 +77,12 @@ Result<std::vector<RigCamera>> rig_cameras(const synth::Rig& rig) {
   for (const auto& [name, view] : sides) {
     const double w = view.width(), h = view.height();
     const Mat3 K = Mat3::from_rows({w, 0, (w - 1) / 2}, {0, w, (h - 1) / 2}, {0, 0, 1});
-    Result<View> rebuilt =
-        View::from_krc(K, Mat3::identity(), view.C(), view.width(), view.height());
-    if (!rebuilt.ok()) return rebuilt.status();
-    if (stereocast::max_abs_difference(rebuilt->P(), view.P()) > 1e-12)
+    STEREOCAST_ASSIGN_OR_RETURN(
+        View rebuilt, View::from_krc(K, Mat3::identity(), view.C(), view.width(), view.height()));
+    if (stereocast::max_abs_difference(rebuilt.P(), view.P()) > 1e-12)
       return Status(ErrorCode::kInvalidArgument,
                     "the default rig is not the centred pinhole pair synth.h states");
-    named.push_back({name, *rebuilt, K, Mat3::identity()});
+    named.push_back({name, rebuilt, K, Mat3::identity()});
   }
   return named;
 }
@@ -91,15 +90,14 @@ Result<std::vector<RigCamera>> rig_cameras(const synth::Rig& rig) {
 Status run_pair(const PairOptions& options) {
   int width = 0, height = 0;
   STEREOCAST_RETURN_IF_ERROR(parse_size(options.size, width, height));
-  Result<synth::Scene> scene = synth::make_scene(options.scene);
-  if (!scene.ok()) return scene.status();
-  Result<std::vector<RigCamera>> named = rig_cameras(synth::default_rig(*scene, width, height));
-  if (!named.ok()) return named.status();
+  STEREOCAST_ASSIGN_OR_RETURN(synth::Scene scene, synth::make_scene(options.scene));
+  STEREOCAST_ASSIGN_OR_RETURN(std::vector<RigCamera> named,
+                              rig_cameras(synth::default_rig(scene, width, height)));
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
-  for (const RigCamera& camera : *named)
-    STEREOCAST_RETURN_IF_ERROR(render_to_files(*scene, camera, options.output));
+  for (const RigCamera& camera : named)
+    STEREOCAST_RETURN_IF_ERROR(render_to_files(scene, camera, options.output));
   const std::string rig_path = (std::filesystem::path(options.output) / "rig.json").string();
-  STEREOCAST_RETURN_IF_ERROR(stereocast::write_rig_file(rig_path, *named));
+  STEREOCAST_RETURN_IF_ERROR(stereocast::write_rig_file(rig_path, named));
   std::cout << "rig -> " << rig_path << '\n';
   return Status::Ok();
 }
@@ -128,13 +126,12 @@ struct TruthOptions {
 };
 
 Status run_truth(const TruthOptions& options) {
-  Result<synth::Scene> scene = synth::make_scene(options.scene);
-  if (!scene.ok()) return scene.status();
-  Result<std::vector<RigCamera>> cameras = stereocast::read_rig_file(options.cameras);
-  if (!cameras.ok()) return cameras.status();
+  STEREOCAST_ASSIGN_OR_RETURN(synth::Scene scene, synth::make_scene(options.scene));
+  STEREOCAST_ASSIGN_OR_RETURN(std::vector<RigCamera> cameras,
+                              stereocast::read_rig_file(options.cameras));
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
-  for (const RigCamera& camera : *cameras)
-    STEREOCAST_RETURN_IF_ERROR(render_to_files(*scene, camera, options.output));
+  for (const RigCamera& camera : cameras)
+    STEREOCAST_RETURN_IF_ERROR(render_to_files(scene, camera, options.output));
   return Status::Ok();
 }
 

@@ -44,17 +44,15 @@ Status run_demo(const DemoOptions& options) {
   int width = 0, height = 0;
   STEREOCAST_RETURN_IF_ERROR(parse_size(options.size, width, height));
   if (options.frames < 1) return Status(ErrorCode::kInvalidArgument, "--frames must be at least 1");
-  const Result<synth::Scene> scene = synth::make_scene(options.scene);
-  if (!scene.ok()) return scene.status();
-  const synth::Rig rig = synth::default_rig(*scene, width, height);
-  Result<Reference> left = render_reference(*scene, rig.left);
-  Result<Reference> right = render_reference(*scene, rig.right);
+  STEREOCAST_ASSIGN_OR_RETURN(const synth::Scene scene, synth::make_scene(options.scene));
+  const synth::Rig rig = synth::default_rig(scene, width, height);
+  Result<Reference> left = render_reference(scene, rig.left);
+  Result<Reference> right = render_reference(scene, rig.right);
   if (!left.ok()) return left.status();
   if (!right.ok()) return right.status();
-  const Result<Display> display = desktop_display();
-  if (!display.ok()) return display.status();
-  const Result<Placement> placement = default_placement(*display, rig.left, left->delta());
-  if (!placement.ok()) return placement.status();
+  STEREOCAST_ASSIGN_OR_RETURN(const Display display, desktop_display());
+  STEREOCAST_ASSIGN_OR_RETURN(const Placement placement,
+                              default_placement(display, rig.left, left->delta()));
 
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
   const std::string dir = options.output;
@@ -68,20 +66,19 @@ Status run_demo(const DemoOptions& options) {
   for (int frame = 0; frame < options.frames; ++frame) {
     const double phase = 2 * std::numbers::pi * frame / options.frames;
     Pose head;
-    head.p = display->nominal_eye() + display->screen().right * (options.sway_m * std::sin(phase));
-    const EyePair eyes = eyes_for_pose(*display, head);
+    head.p = display.nominal_eye() + display.screen().right * (options.sway_m * std::sin(phase));
+    const EyePair eyes = eyes_for_pose(display, head);
     for (const auto& [eye, suffix] :
          {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
-      const Result<View> eye_view = display->eye_view(eye);
-      if (!eye_view.ok()) return eye_view.status();
-      const View desired = placement->view_to_scene(*eye_view);
+      STEREOCAST_ASSIGN_OR_RETURN(const View eye_view, display.eye_view(eye));
+      const View desired = placement.view_to_scene(eye_view);
       const auto start = std::chrono::steady_clock::now();
       synthesize_view(references, desired, WarpOptions{}, eye_image, scratch);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       hole_sum += eye_image.hole_fraction();
       STEREOCAST_RETURN_IF_ERROR(write_image(frame_path(dir, frame, suffix), eye_image.colour));
       if (options.truth) {
-        const synth::Rendering truth = synth::render(*scene, desired);
+        const synth::Rendering truth = synth::render(scene, desired);
         psnr_sum += psnr(eye_image.colour, truth.colour);
         STEREOCAST_RETURN_IF_ERROR(write_image(
             frame_path(dir, frame, (std::string(suffix) + "_truth").c_str()), truth.colour));
@@ -91,10 +88,10 @@ Status run_demo(const DemoOptions& options) {
   const int eyes_written = 2 * options.frames;
   std::printf("demo: scene '%s', references %dx%d, baseline %.0f mm on the display (IPD %.0f mm)\n",
               options.scene.c_str(), width, height,
-              1000 * placement->scale * norm(rig.right.C() - rig.left.C()),
-              1000 * display->viewer().ipd_m);
+              1000 * placement.scale * norm(rig.right.C() - rig.left.C()),
+              1000 * display.viewer().ipd_m);
   std::printf("demo: %d stereo frames %dx%d per eye -> %s/NNNNNN_{left,right}.png\n",
-              options.frames, display->screen().width_px, display->screen().height_px, dir.c_str());
+              options.frames, display.screen().width_px, display.screen().height_px, dir.c_str());
   std::printf("demo: %.2f%% of each eye synthesised by hole filling; %.1f ms per eye view\n",
               100 * hole_sum / eyes_written, 1000 * seconds / eyes_written);
   if (options.truth)

@@ -83,19 +83,17 @@ struct Pair {
 Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
   ViewInput left{pair.left_camera, pair.left, pair.delta_left};
   ViewInput right{pair.right_camera, pair.right, pair.delta_right};
-  Result<std::vector<ReferenceView>> views =
-      encode_frame(left, right, EncoderOptions{}, &diagnostics);
-  if (!views.ok()) return views.status();
+  STEREOCAST_ASSIGN_OR_RETURN(std::vector<ReferenceView> views,
+                              encode_frame(left, right, EncoderOptions{}, &diagnostics));
   AccessUnit unit;
-  unit.views = std::move(*views);
+  unit.views = std::move(views);
   StreamWriter writer{StreamOptions{}};
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
   const std::vector<std::uint8_t> bytes = writer.finish();
-  Result<DecodedStream> stream = read_stream(bytes);
-  if (!stream.ok()) return stream.status();
-  if (stream->units.size() != 1 || !stream->errors.empty())
+  STEREOCAST_ASSIGN_OR_RETURN(DecodedStream stream, read_stream(bytes));
+  if (stream.units.size() != 1 || !stream.errors.empty())
     return Status(ErrorCode::kCorruptStream, "the stream did not read back whole");
-  return prepare_references(std::move(stream->units.front()));
+  return prepare_references(std::move(stream.units.front()));
 }
 
 WarpedImage synthesized(const UnitReferences& refs, const View& desired, SynthesisOptions options) {
@@ -216,40 +214,36 @@ Status evaluate(const char* scene, const char* label, const Pair& pair,
                 const std::vector<std::pair<std::string, double>>& targets,
                 const std::string& dir) {
   EncodeDiagnostics diagnostics;
-  Result<UnitReferences> refs = broadcast(pair, diagnostics);
-  if (!refs.ok()) return refs.status();
+  STEREOCAST_ASSIGN_OR_RETURN(UnitReferences refs, broadcast(pair, diagnostics));
   for (const auto& [file, alpha] : targets) {
-    const Result<Image> truth = read_image(dir + "/" + file);
-    if (!truth.ok()) return truth.status();
+    STEREOCAST_ASSIGN_OR_RETURN(const Image truth, read_image(dir + "/" + file));
     const View desired =
-        View::pinhole(truth->width(), truth->height(), truth->width(), {alpha, 0, 0}).value();
-    print_row(scene, file.c_str(), label, measure(stereocast_view(*refs, desired), *truth));
-    diagnose(scene, file, *refs, desired, *truth);
+        View::pinhole(truth.width(), truth.height(), truth.width(), {alpha, 0, 0}).value();
+    print_row(scene, file.c_str(), label, measure(stereocast_view(refs, desired), truth));
+    diagnose(scene, file, refs, desired, truth);
     print_row(scene, file.c_str(), "naive decoder, same stream",
-              measure(naive_view(*refs, desired), *truth));
+              measure(naive_view(refs, desired), truth));
   }
   return Status::Ok();
 }
 
 Result<Pair> load_pair(const std::string& dir, const std::string& left, const std::string& right) {
-  Result<Image> l = read_image(dir + "/" + left), r = read_image(dir + "/" + right);
-  if (!l.ok()) return l.status();
-  if (!r.ok()) return r.status();
-  const int w = l->width(), h = l->height();
+  STEREOCAST_ASSIGN_OR_RETURN(Image l, read_image(dir + "/" + left));
+  STEREOCAST_ASSIGN_OR_RETURN(Image r, read_image(dir + "/" + right));
+  const int w = l.width(), h = l.height();
   return Pair{
-      *l, *r, std::nullopt, std::nullopt, camera_at("left", w, h, 0), camera_at("right", w, h, 1)};
+      l, r, std::nullopt, std::nullopt, camera_at("left", w, h, 0), camera_at("right", w, h, 1)};
 }
 
 Status with_ground_truth(Pair& pair, const std::string& dir) {
   for (auto [file, camera, out] :
        {std::tuple{"disp2.pgm", &pair.left_camera, &pair.delta_left},
         std::tuple{"disp6.pgm", &pair.right_camera, &pair.delta_right}}) {
-    Result<Plane<float>> raw = read_scalar_map(dir + "/" + file);
-    if (!raw.ok()) return raw.status();
-    Result<DeltaMap> delta = delta_from_disparity_map(camera->view, *raw, 1.0, 4.0, 0.0f);
-    if (!delta.ok()) return delta.status();
-    fill_unknown_from_background(*delta);
-    *out = *delta;
+    STEREOCAST_ASSIGN_OR_RETURN(Plane<float> raw, read_scalar_map(dir + "/" + file));
+    STEREOCAST_ASSIGN_OR_RETURN(DeltaMap delta,
+                                delta_from_disparity_map(camera->view, raw, 1.0, 4.0, 0.0f));
+    fill_unknown_from_background(delta);
+    *out = delta;
   }
   return Status::Ok();
 }
