@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "stereocast/input_file.h"
 #include "stereocast/limits.h"
@@ -20,31 +21,66 @@ ordered_json mat3_json(const Mat3& m) {
   return ordered_json::array({vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))});
 }
 
-// A SAX pass that keeps nothing but where the text stops parsing: nlohmann's message for a
-// number that overflows a double ("1e999", the only way JSON spells an infinity; NaN is not
-// JSON at all) names the number but not its place.
+// A SAX pass that keeps nothing but where the text stops parsing, as a place and a field path:
+// nlohmann's message for a number that overflows a double ("1e999", the only way JSON spells
+// an infinity; NaN is not JSON at all) names the number but neither.
 class ErrorLocator final : public nlohmann::json_sax<json> {
  public:
   std::size_t end = 0;  // just past the offending token
   std::string token;
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(string_t&) override { return true; }
-  bool end_object() override { return true; }
-  bool start_array(std::size_t) override { return true; }
-  bool end_array() override { return true; }
+  std::string field;  // e.g. cameras[1].O[2]
+
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    value();
+    levels_.push_back({"", kObject});
+    return true;
+  }
+  bool key(string_t& name) override {
+    levels_.back().key = name;
+    return true;
+  }
+  bool end_object() override {
+    levels_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    value();
+    levels_.push_back({"", -1});
+    return true;
+  }
+  bool end_array() override {
+    levels_.pop_back();
+    return true;
+  }
   bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception&) override {
     end = position;
     token = last_token;
+    value();  // the value that failed takes its place in its array
+    for (const Level& level : levels_)
+      field += level.index == kObject ? (field.empty() ? "" : ".") + level.key
+                                      : "[" + std::to_string(level.index) + "]";
     return false;
   }
+
+ private:
+  struct Level {
+    std::string key;  // objects: the current key
+    long index;       // arrays: the current element (-1 before the first); objects: kObject
+  };
+  static constexpr long kObject = -2;
+  bool value() {
+    if (!levels_.empty() && levels_.back().index != kObject) ++levels_.back().index;
+    return true;
+  }
+  std::vector<Level> levels_;
 };
 
 // The message for text nlohmann refuses; `e` is what json::parse threw.
@@ -59,8 +95,9 @@ std::string json_error(std::string_view text, const json::exception& e) {
   const std::string_view before = text.substr(0, start);
   const std::size_t line_start = before.rfind('\n') + 1;  // 0 on the first line (npos + 1)
   return "line " + std::to_string(1 + std::count(before.begin(), before.end(), '\n')) +
-         ", column " + std::to_string(start - line_start + 1) + ": the number " + locator.token +
-         " is beyond the range of a double (numbers must be finite)";
+         ", column " + std::to_string(start - line_start + 1) + ": " +
+         (locator.field.empty() ? "the value" : "\"" + locator.field + "\"") + " is " +
+         locator.token + ", beyond the range of a double (numbers must be finite)";
 }
 
 bool read_vec3(const json& value, Vec3& out) {

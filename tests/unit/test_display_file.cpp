@@ -185,7 +185,11 @@ TEST(DisplayFile, ANumberBeyondADoubleIsRefusedWithItsLine) {
   const Status status = parse_display(text, "d.json").status();
   EXPECT_EQ(status.code(), ErrorCode::kParseError);
   EXPECT_NE(status.message().find("d.json: line 3, column"), std::string::npos) << status.message();
-  EXPECT_NE(status.message().find("1e999"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("\"screen.size_m[1]\" is 1e999"), std::string::npos)
+      << status.message();
+  // A document that is nothing but the number has no field to name.
+  EXPECT_NE(parse_display("-1e999", "d.json").status().message().find("the value is -1e999"),
+            std::string::npos);
 }
 
 TEST(DisplayFile, AbsurdLengthsAndCoordinatesAreRefusedAsSuch) {

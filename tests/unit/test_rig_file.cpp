@@ -138,7 +138,8 @@ TEST(RigFile, ANumberBeyondADoubleIsRefusedWithItsLine) {
   EXPECT_EQ(status.code(), ErrorCode::kParseError);
   EXPECT_NE(status.message().find("bad.json"), std::string::npos) << status.message();
   EXPECT_NE(status.message().find("line 3"), std::string::npos) << status.message();
-  EXPECT_NE(status.message().find("1e999"), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("\"cameras[0].O[1]\" is 1e999"), std::string::npos)
+      << status.message();
 }
 
 }  // namespace
