@@ -27,6 +27,10 @@ void Receiver::set_references(std::span<const Reference* const> references) {
   state_->references.assign(references.begin(), references.end());
 }
 
+void Receiver::set_exposure(std::vector<ExposureCorrection> exposure) {
+  state_->options.exposure = std::move(exposure);
+}
+
 void Receiver::render(std::span<const View> desired, std::span<WarpedImage> out) {
   assert(desired.size() == out.size());
   State& s = *state_;

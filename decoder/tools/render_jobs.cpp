@@ -1,21 +1,27 @@
 #include "render_jobs.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <mutex>
 #include <thread>
 
-#include "stereocast/composite.h"
 #include "stereocast/image_io.h"
 #include "stereocast/pose_prediction.h"
 
 namespace stereocast::dec {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 std::string six_digits(std::uint64_t n) {
   char text[32];
@@ -33,14 +39,18 @@ Image hole_picture(const Mask& holes) {
   return out;
 }
 
-// Shared bookkeeping of the workers; every job writes its own files, so the output does not
-// depend on which worker ran it.
+// Bookkeeping shared by the rendering loop and the writer thread.
 class SummaryCollector {
  public:
-  void add_image(double seconds, double holes) {
+  void add_frame(double seconds) {
+    std::lock_guard lock(mutex_);
+    ++summary_.frames;
+    summary_.synthesis_seconds += seconds;
+    summary_.worst_frame_seconds = std::max(summary_.worst_frame_seconds, seconds);
+  }
+  void add_image(double holes) {
     std::lock_guard lock(mutex_);
     ++summary_.images;
-    summary_.seconds += seconds;
     summary_.hole_fraction += holes;
   }
   void add_failure(const Status& status) {
@@ -49,8 +59,9 @@ class SummaryCollector {
     std::cerr << "stereocast-dec: " << status.to_string() << '\n';
     if (summary_.first_error.ok()) summary_.first_error = status;
   }
-  RenderSummary take() {
+  RenderSummary take(double wall_seconds) {
     if (summary_.images > 0) summary_.hole_fraction /= double(summary_.images);
+    summary_.wall_seconds = wall_seconds;
     return summary_;
   }
 
@@ -59,36 +70,51 @@ class SummaryCollector {
   RenderSummary summary_;
 };
 
-// Runs job(i, worker) for i in [0, count) on `threads` workers, each with its own scratch.
-template <typename Job>
-void run_jobs(long count, int threads, Job&& job) {
-  const int workers = std::max(1, std::min<int>(threads, int(std::max(1L, count))));
-  std::atomic<long> next{0};
-  const auto work = [&](int worker) {
-    for (long i = next++; i < count; i = next++) job(i, worker);
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (std::thread& t : pool) t.join();
-}
+// Runs file-writing jobs on one thread of its own, in order, at most `capacity` queued (the
+// renderer waits beyond that, so memory stays bounded when the disk is the slower part).
+class FileWriter {
+ public:
+  FileWriter(SummaryCollector& summary, std::size_t capacity)
+      : summary_(summary), capacity_(capacity), thread_([this] { work(); }) {}
+  ~FileWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  void add(std::function<Status()> job) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return jobs_.size() < capacity_; });
+    jobs_.push_back(std::move(job));
+    changed_.notify_all();
+  }
 
-struct WorkerScratch {
-  WarpedImage image;
-  SynthesisScratch synthesis;
+ private:
+  void work() {
+    while (true) {
+      std::function<Status()> job;
+      {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return closing_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      changed_.notify_all();
+      if (const Status written = job(); !written.ok()) summary_.add_failure(written);
+    }
+  }
+
+  SummaryCollector& summary_;
+  const std::size_t capacity_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<std::function<Status()>> jobs_;
+  bool closing_ = false;
+  std::thread thread_;  // last: started once the rest is built
 };
-
-// Synthesises `desired` from the unit's references into `scratch.image`; returns seconds.
-// The unit's exposure corrections return the output to the exposure at the desired view.
-double synthesize(const UnitReferences& unit, const View& desired, SynthesisOptions options,
-                  WorkerScratch& scratch) {
-  options.exposure = unit.exposure;
-  std::vector<const Reference*> refs;
-  for (const Reference& r : unit.references) refs.push_back(&r);
-  const auto start = std::chrono::steady_clock::now();
-  synthesize_view(refs, desired, options, scratch.image, scratch.synthesis);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Writes the colour (unless the layout combines the eyes) and the optional δ' and hole files
 // under `stem`.
@@ -112,6 +138,14 @@ Status sees_something(const WarpedImage& image, const std::string& what) {
                 what + " sees nothing of the scene (no reference pixel lands in it); not written");
 }
 
+void report_errors(Decoder& decoder, bool& damaged) {
+  for (const StreamError& e : decoder.take_errors()) {
+    std::cerr << "stereocast-dec: " << stream_error_name(e.id) << " at byte " << e.offset << ": "
+              << e.message << " (skipped)\n";
+    damaged = true;
+  }
+}
+
 void report_progress(long done, long total, bool verbose) {
   if (!verbose && total < 100) return;
   const long step = std::max(1L, total / 10);
@@ -121,82 +155,107 @@ void report_progress(long done, long total, bool verbose) {
 
 }  // namespace
 
-RenderSummary render_cameras(const std::vector<UnitReferences>& units,
-                             const std::vector<RigCamera>& cameras,
+RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cameras,
                              const RenderSettings& settings) {
+  const auto start = Clock::now();
   SummaryCollector summary;
-  std::vector<WorkerScratch> scratch(std::max(1, settings.threads));
-  const long count = long(units.size() * cameras.size());
-  run_jobs(count, settings.threads, [&](long job, int worker) {
-    const UnitReferences& unit = units[std::size_t(job) / cameras.size()];
-    const RigCamera& camera = cameras[std::size_t(job) % cameras.size()];
-    WorkerScratch& w = scratch[worker];
-    const double seconds = synthesize(unit, camera.view, settings.synthesis, w);
-    const std::size_t position = std::size_t(job) / cameras.size();
-    if (const Status seen = sees_something(
-            w.image, "camera '" + camera.name + "', unit " + std::to_string(position));
-        !seen.ok())
-      return summary.add_failure(seen);
-    summary.add_image(seconds, w.image.hole_fraction());
-    // Named by the unit's position in the stream, not its informative index, which two units
-    // may share.
-    const std::string stem =
-        units.size() == 1 ? camera.name : camera.name + "_" + six_digits(position);
-    const Status written = write_outputs(settings, stem, w.image);
-    if (!written.ok()) summary.add_failure(written);
-  });
-  return summary.take();
+  bool damaged = false;
+  {
+    FileWriter writer(summary, 4 * std::max<std::size_t>(1, cameras.size()));
+    std::vector<View> desired;
+    for (const RigCamera& c : cameras) desired.push_back(c.view);
+    std::vector<WarpedImage> images(cameras.size());
+    Result<bool> next = decoder.has_unit();
+    while (next.ok() && *next) {
+      report_errors(decoder, damaged);
+      const std::uint64_t position = decoder.unit_position();
+      const auto frame_start = Clock::now();
+      decoder.render(desired, images);
+      summary.add_frame(seconds_since(frame_start));
+      // A lone unit's images are named after the camera alone: look one unit ahead.
+      next = decoder.next_unit();
+      const bool single = position == 0 && next.ok() && !*next;
+      for (std::size_t c = 0; c < cameras.size(); ++c) {
+        const std::string& name = cameras[c].name;
+        const Status seen =
+            sees_something(images[c], "camera '" + name + "', unit " + std::to_string(position));
+        if (!seen.ok()) {
+          summary.add_failure(seen);
+          continue;
+        }
+        summary.add_image(images[c].hole_fraction());
+        const std::string stem = single ? name : name + "_" + six_digits(position);
+        writer.add([&settings, stem, image = std::move(images[c])] {
+          return write_outputs(settings, stem, image);
+        });
+        images[c] = WarpedImage{};
+      }
+    }
+    report_errors(decoder, damaged);
+    if (!next.ok()) summary.add_failure(next.status());
+  }
+  RenderSummary result = summary.take(seconds_since(start));
+  result.damaged = damaged;
+  return result;
 }
 
-RenderSummary render_track(const std::vector<UnitReferences>& units,
-                           const std::vector<double>& unit_seconds, const Display& display,
-                           const Placement& placement, const HeadTrack& track,
+RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
                            const RenderSettings& settings) {
+  const auto start = Clock::now();
   SummaryCollector summary;
-  std::vector<WorkerScratch> scratch(std::max(1, settings.threads));
-  std::vector<Image> left_eye(scratch.size());
-  std::atomic<long> frames_done{0};
-  const long count = long(track.samples.size());
-  run_jobs(count, settings.threads, [&](long job, int worker) {
-    const TrackSample& sample = track.samples[std::size_t(job)];
-    // The latest unit not after the sample (unit times are non-decreasing in the stream).
-    const auto later = std::upper_bound(unit_seconds.begin(), unit_seconds.end(), sample.t);
-    const std::size_t u =
-        later == unit_seconds.begin() ? 0 : std::size_t(later - unit_seconds.begin()) - 1;
-    const Pose pose = settings.predict_s > 0
-                          ? predict_pose({track.samples.data(), std::size_t(job) + 1},
-                                         sample.t + settings.predict_s)
-                          : sample.pose;
-    const EyePair eyes = eyes_for_pose(display, pose);
-    WorkerScratch& w = scratch[worker];
-    const std::string frame = six_digits(std::uint64_t(job));
-    for (const auto& [eye, side] : {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
-      const Result<View> eye_view = display.eye_view(eye);
-      if (!eye_view.ok()) {
-        summary.add_failure(Status(eye_view.status().code(),
-                                   "track sample " + std::to_string(job) +
-                                       " (t = " + std::to_string(sample.t) + " s), " + side +
-                                       " eye: " + eye_view.status().message() + "; frame skipped"));
-        return;
+  bool damaged = false;
+  {
+    FileWriter writer(summary, 4);
+    const long count = long(track.samples.size());
+    std::vector<StereoFrame> frame(1);
+    for (long job = 0; job < count; ++job) {
+      const TrackSample& sample = track.samples[std::size_t(job)];
+      const Result<bool> unit = decoder.advance_to(sample.t);
+      report_errors(decoder, damaged);
+      if (!unit.ok() || !*unit) {
+        summary.add_failure(
+            unit.ok() ? Status(ErrorCode::kCorruptStream, "no access unit could be decoded")
+                      : unit.status());
+        break;
       }
-      const double seconds =
-          synthesize(units[u], placement.view_to_scene(*eye_view), settings.synthesis, w);
-      if (const Status seen =
-              sees_something(w.image, "track sample " + std::to_string(job) + ", " + side + " eye");
-          !seen.ok())
-        return summary.add_failure(seen);
-      summary.add_image(seconds, w.image.hole_fraction());
-      const bool separate = settings.layout == StereoLayout::kSeparate;
-      Status written = write_outputs(settings, frame + "_" + side, w.image, separate);
-      if (!separate && std::string_view(side) == "left") left_eye[worker] = w.image.colour;
-      if (!separate && std::string_view(side) == "right" && written.ok())
-        written = write_image(in_dir(settings.output_dir, frame + ".png"),
-                              compose_stereo(left_eye[worker], w.image.colour, settings.layout));
-      if (!written.ok()) summary.add_failure(written);
+      const Pose pose = settings.predict_s > 0
+                            ? predict_pose({track.samples.data(), std::size_t(job) + 1},
+                                           sample.t + settings.predict_s)
+                            : sample.pose;
+      const auto frame_start = Clock::now();
+      const std::vector<Status> rendered = decoder.render_eyes({&pose, 1}, frame);
+      const std::string what =
+          "track sample " + std::to_string(job) + " (t = " + std::to_string(sample.t) + " s)";
+      if (!rendered[0].ok()) {
+        summary.add_failure(
+            Status(rendered[0].code(), what + ": " + rendered[0].message() + "; frame skipped"));
+        continue;
+      }
+      summary.add_frame(seconds_since(frame_start));
+      StereoFrame& f = frame[0];
+      Status seen = sees_something(f.left, what + ", left eye");
+      if (seen.ok()) seen = sees_something(f.right, what + ", right eye");
+      if (!seen.ok()) {
+        summary.add_failure(seen);
+        continue;
+      }
+      summary.add_image(f.left.hole_fraction());
+      summary.add_image(f.right.hole_fraction());
+      writer.add([&settings, name = six_digits(std::uint64_t(job)), eyes = std::move(f)] {
+        const bool separate = settings.layout == StereoLayout::kSeparate;
+        STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_left", eyes.left, separate));
+        STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_right", eyes.right, separate));
+        if (separate) return Status::Ok();
+        return write_image(in_dir(settings.output_dir, name + ".png"),
+                           compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout));
+      });
+      frame[0] = StereoFrame{};
+      report_progress(job + 1, count, settings.verbose);
     }
-    report_progress(++frames_done, count, settings.verbose);
-  });
-  return summary.take();
+  }
+  RenderSummary result = summary.take(seconds_since(start));
+  result.damaged = damaged;
+  return result;
 }
 
 }  // namespace stereocast::dec

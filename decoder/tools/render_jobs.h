@@ -1,25 +1,23 @@
-// The two rendering modes of stereocast-dec, over a decoded stream.
+// The two rendering modes of stereocast-dec, over a Decoder: each unit is rendered as soon as
+// it is decoded, and the files are written on a thread of their own, so writing overlaps the
+// synthesis of the next frame.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "stereocast/composite.h"
-#include "stereocast/display_file.h"
+#include "stereocast/decoder.h"
 #include "stereocast/head_track.h"
 #include "stereocast/rig_file.h"
 #include "stereocast/stereo_layout.h"
-#include "stereocast/unit_references.h"
 
 namespace stereocast::dec {
 
 struct RenderSettings {
   std::string output_dir;
-  std::string delta_dir;       // empty: no δ' files
-  std::string holes_dir;       // empty: no hole masks
-  SynthesisOptions synthesis;  // its `exposure` is taken from each unit
+  std::string delta_dir;  // empty: no δ' files
+  std::string holes_dir;  // empty: no hole masks
   StereoLayout layout = StereoLayout::kSeparate;
-  int threads = 1;
   // Each track sample's pose is predicted this far ahead (seconds) from the samples up to it:
   // the latency from tracker to display (0: the samples as they are).
   double predict_s = 0;
@@ -27,24 +25,29 @@ struct RenderSettings {
 };
 
 struct RenderSummary {
-  long images = 0;           // eye or camera images synthesised
-  long skipped = 0;          // samples or cameras that could not be rendered (reported)
-  double seconds = 0;        // synthesis only (not decoding or file writing)
+  long images = 0;               // eye or camera images synthesised
+  long frames = 0;               // units (cameras) or track samples (stereo frames) rendered
+  long skipped = 0;              // samples or cameras that could not be rendered (reported)
+  double synthesis_seconds = 0;  // synthesis only, every frame (not decoding or writing)
+  double worst_frame_seconds = 0;
+  double wall_seconds = 0;   // the whole run: decoding, synthesis and writing
   double hole_fraction = 0;  // mean over images, before hole filling
   Status first_error;        // the first rendering or output error, if any
+  bool damaged = false;      // the stream had damaged units (reported, skipped)
 };
 
-// Renders every camera for every unit: DIR/<name>.png for one unit, else
+// Both start from the decoder's current unit (the caller has made the first one current).
+
+// Renders every camera for every unit: DIR/<name>.png when the stream has one unit, else
 // DIR/<name>_<the unit's position in the stream, 0-based, 6 digits>.png. A camera that sees
 // nothing of the scene is reported and not written.
-RenderSummary render_cameras(const std::vector<UnitReferences>& units,
-                             const std::vector<RigCamera>& cameras, const RenderSettings& settings);
+RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cameras,
+                             const RenderSettings& settings);
 
-// One stereo frame per track sample, from the latest unit whose time is not after the
-// sample's (the first unit for samples before it), seen through `placement`.
-RenderSummary render_track(const std::vector<UnitReferences>& units,
-                           const std::vector<double>& unit_seconds, const Display& display,
-                           const Placement& placement, const HeadTrack& track,
+// One stereo frame per track sample (DIR/<sample, 6 digits>_left.png and _right.png, or
+// DIR/<sample>.png for a combined layout), from the latest unit whose time is not after the
+// sample's (the first unit for samples before it). The decoder's display must be set.
+RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
                            const RenderSettings& settings);
 
 }  // namespace stereocast::dec

@@ -15,9 +15,7 @@
 
 #include "finite_option.h"
 #include "render_jobs.h"
-#include "stereocast/bitstream.h"
-#include "stereocast/display.h"
-#include "stereocast/stream_file.h"
+#include "stereocast/decoder.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -49,50 +47,6 @@ int fail(ExitCode code, const Status& status) {
   return code;
 }
 
-struct DecodedInput {
-  std::vector<UnitReferences> units;
-  std::vector<double> unit_seconds;
-  bool damaged = false;
-};
-
-// Reads and decodes the stream; damaged parts are reported and skipped.
-Result<DecodedInput> decode_input(const Options& o) {
-  Result<std::vector<std::uint8_t>> bytes = read_stream_file(o.input);
-  if (!bytes.ok()) return bytes.status();
-  Result<DecodedStream> stream = read_stream(*bytes);
-  if (!stream.ok())
-    return Status(stream.status().code(), o.input + ": " + stream.status().message());
-  DecodedInput in;
-  for (const StreamError& e : stream->errors)
-    std::cerr << "stereocast-dec: " << o.input << ": " << stream_error_name(e.id) << " at byte "
-              << e.offset << ": " << e.message << " (skipped)\n";
-  in.damaged = !stream->errors.empty();
-  const TimeBase time_base = stream->header ? stream->header->time_base : TimeBase{};
-  for (AccessUnit& unit : stream->units) {
-    const double seconds = time_base.seconds(unit.timestamp);
-    Result<UnitReferences> refs = prepare_references(std::move(unit), !o.no_exposure);
-    if (!refs.ok()) return Status(refs.status().code(), o.input + ": " + refs.status().message());
-    // A unit earlier than the one before it cannot be placed on the stream's timeline: it
-    // costs only itself (the units around it are intact).
-    if (!in.unit_seconds.empty() && seconds < in.unit_seconds.back()) {
-      std::cerr << "stereocast-dec: " << o.input << ": access unit " << in.units.size()
-                << " (t = " << seconds
-                << " s) is earlier than the one before it (t = " << in.unit_seconds.back()
-                << " s) (skipped)\n";
-      in.damaged = true;
-      continue;
-    }
-    in.unit_seconds.push_back(seconds);
-    in.units.push_back(std::move(*refs));
-  }
-  if (in.units.empty())
-    return Status(ErrorCode::kCorruptStream, o.input + ": no access unit could be decoded");
-  if (o.verbose)
-    std::cerr << "stereocast-dec: " << in.units.size() << " access units, "
-              << in.units.front().references.size() << " reference views\n";
-  return in;
-}
-
 Status make_directory(const std::string& dir) {
   if (dir.empty()) return Status::Ok();
   std::error_code error;
@@ -102,51 +56,55 @@ Status make_directory(const std::string& dir) {
   return Status::Ok();
 }
 
+DecoderOptions decoder_options(const Options& o) {
+  DecoderOptions d;
+  d.threads = o.threads;
+  d.compensate_exposure = !o.no_exposure;
+  d.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
+                                    : o.reconstruction == "splats" ? Reconstruction::kSplats
+                                                                   : Reconstruction::kFacets;
+  d.synthesis.fetch =
+      o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
+  if (o.real_time) d.synthesis = real_time_synthesis();
+  return d;
+}
+
 Result<RenderSettings> settings_from(const Options& o) {
   RenderSettings s;
   s.output_dir = o.output_dir;
   s.delta_dir = o.delta_dir;
   s.holes_dir = o.holes_dir;
-  s.threads = o.threads;
   s.predict_s = o.predict_ms / 1000;
   s.verbose = o.verbose;
   s.layout = *parse_stereo_layout(o.layout);
-  s.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
-                                    : o.reconstruction == "splats" ? Reconstruction::kSplats
-                                                                   : Reconstruction::kFacets;
-  s.synthesis.fetch =
-      o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
-  if (o.real_time) s.synthesis = real_time_synthesis();
   for (const std::string* dir : {&s.output_dir, &s.delta_dir, &s.holes_dir})
     STEREOCAST_RETURN_IF_ERROR(make_directory(*dir));
   // Hole masks are PNGs named like the colour images: in the same folder they would replace
   // them.
   std::error_code error;
   if (!s.holes_dir.empty() && std::filesystem::equivalent(s.holes_dir, s.output_dir, error))
-    return Status(ErrorCode::kInvalidArgument, "--holes " + s.holes_dir +
-                                                   " is the output folder: the masks would replace "
-                                                   "the colour images; give another folder");
+    return Status(ErrorCode::kInvalidArgument,
+                  "--holes " + s.holes_dir +
+                      " is the output folder: the masks would replace the colour images; give "
+                      "another folder");
   return s;
 }
 
-// The placement: the display file's, else the stream's, else the default from the first
-// unit's view 0 (kept for the whole stream, so the scene does not move between frames).
-Result<Placement> choose_placement(const DisplaySetup& display, const DecodedInput& in) {
-  if (display.placement) return *display.placement;
-  if (in.units.front().placement) return *in.units.front().placement;
-  const Reference& view0 = in.units.front().references.front();
-  return default_placement(display.display, view0.view(), view0.delta());
-}
-
-int report(const RenderSummary& summary, bool damaged, const std::string& what) {
+int report(const RenderSummary& summary, const std::string& what, bool verbose) {
   std::cout << "stereocast-dec: " << summary.images << " " << what << ", "
-            << (summary.images ? 1000 * summary.seconds / double(summary.images) : 0.0)
-            << " ms each, " << 100 * summary.hole_fraction << "% synthesised by hole filling";
+            << (summary.frames ? 1000 * summary.synthesis_seconds / double(summary.frames) : 0.0)
+            << " ms of synthesis per frame, " << 100 * summary.hole_fraction
+            << "% synthesised by hole filling";
   if (summary.skipped) std::cout << ", " << summary.skipped << " skipped";
   std::cout << '\n';
+  if (verbose)
+    std::cerr << "stereocast-dec: " << summary.frames << " frames, synthesis "
+              << 1000 * summary.synthesis_seconds << " ms in all (worst frame "
+              << 1000 * summary.worst_frame_seconds << " ms), " << summary.wall_seconds
+              << " s wall time with decoding and writing\n";
   if (!summary.first_error.ok())
     return summary.first_error.code() == ErrorCode::kIoError ? kOutput : kBadPose;
-  return damaged ? kDamaged : kSuccess;
+  return summary.damaged ? kDamaged : kSuccess;
 }
 
 int run(const Options& o) {
@@ -155,29 +113,59 @@ int run(const Options& o) {
                                "give either --cameras or --display with --track"));
   if (!o.display.empty() && o.track.empty())
     return fail(kUsage, Status(ErrorCode::kInvalidArgument, "--display needs --track"));
-  Result<DecodedInput> in = decode_input(o);
-  if (!in.ok()) return fail(kUnreadable, in.status());
+  Result<StreamFile> file = StreamFile::open(o.input);
+  if (!file.ok()) return fail(kUnreadable, file.status());
+  // The other inputs are read before the stream, so that a mistake in them costs no decoding.
+  std::vector<RigCamera> cameras;
+  std::optional<DisplaySetup> display;
+  HeadTrack track;
+  if (!o.cameras.empty()) {
+    Result<std::vector<RigCamera>> read = read_rig_file(o.cameras);
+    if (!read.ok()) return fail(kUnreadable, read.status());
+    cameras = std::move(read).value();
+  } else {
+    Result<DisplaySetup> read = read_display_file(o.display);
+    if (!read.ok()) return fail(kUnreadable, read.status());
+    display = std::move(read).value();
+    TrackReadOptions track_options;
+    track_options.trace_origin = display->display.nominal_eye();
+    track_options.frame_rate = o.fps;
+    Result<HeadTrack> read_track = read_head_track(o.track, track_options);
+    if (!read_track.ok()) return fail(kUnreadable, read_track.status());
+    track = std::move(read_track).value();
+  }
   Result<RenderSettings> settings = settings_from(o);
   if (!settings.ok())
     return fail(settings.status().code() == ErrorCode::kInvalidArgument ? kUsage : kOutput,
                 settings.status());
-  if (!o.cameras.empty()) {
-    Result<std::vector<RigCamera>> cameras = read_rig_file(o.cameras);
-    if (!cameras.ok()) return fail(kUnreadable, cameras.status());
-    return report(render_cameras(in->units, *cameras, *settings), in->damaged, "camera images");
+
+  Decoder decoder(decoder_options(o));
+  decoder.read_from(std::move(file).value());
+  const Result<bool> first = decoder.next_unit();
+  bool damaged = false;
+  for (const StreamError& e : decoder.take_errors()) {
+    std::cerr << "stereocast-dec: " << o.input << ": " << stream_error_name(e.id) << " at byte "
+              << e.offset << ": " << e.message << " (skipped)\n";
+    damaged = true;
   }
-  Result<DisplaySetup> display = read_display_file(o.display);
-  if (!display.ok()) return fail(kUnreadable, display.status());
-  TrackReadOptions track_options;
-  track_options.trace_origin = display->display.nominal_eye();
-  track_options.frame_rate = o.fps;
-  Result<HeadTrack> track = read_head_track(o.track, track_options);
-  if (!track.ok()) return fail(kUnreadable, track.status());
-  Result<Placement> placement = choose_placement(*display, *in);
-  if (!placement.ok()) return fail(kUnreadable, placement.status());
-  return report(
-      render_track(in->units, in->unit_seconds, display->display, *placement, *track, *settings),
-      in->damaged, "eye images");
+  if (!first.ok()) return fail(kUnreadable, first.status());
+  if (!*first)
+    return fail(kUnreadable,
+                Status(ErrorCode::kCorruptStream, o.input + ": no access unit could be decoded"));
+  if (o.verbose)
+    std::cerr << "stereocast-dec: first access unit, " << decoder.unit().references.size()
+              << " reference views\n";
+  RenderSummary summary;
+  if (display) {
+    decoder.set_display(*display);
+    if (Result<Placement> placed = decoder.placement(); !placed.ok())
+      return fail(kUnreadable, placed.status());
+    summary = render_track(decoder, track, *settings);
+  } else {
+    summary = render_cameras(decoder, cameras, *settings);
+  }
+  summary.damaged = summary.damaged || damaged;
+  return report(summary, display ? "eye images" : "camera images", o.verbose);
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ class Receiver {
   // The current access unit's references. They are borrowed: they must stay alive and
   // unchanged until the next set_references() or the Receiver's end.
   void set_references(std::span<const Reference* const> references);
+  // Their exposure corrections (UnitReferences::exposure, in the same order; empty: none),
+  // which replace SynthesisOptions::exposure from the next render() on.
+  void set_exposure(std::vector<ExposureCorrection> exposure);
 
   // Synthesises out[i] for desired[i] (e.g. the left and right eye of each viewer); the
   // spans have one size (asserted). `out` keeps its storage from call to call, as does the

@@ -1,0 +1,190 @@
+#include "stereocast/decoder.h"
+
+#include <algorithm>
+#include <cassert>
+#include <utility>
+
+#include "stereocast/receiver.h"
+
+namespace stereocast {
+
+struct Decoder::State {
+  explicit State(DecoderOptions o)
+      : options(std::move(o)),
+        reader(options.limits, options.start),
+        receiver(options.threads, options.synthesis) {}
+
+  DecoderOptions options;
+  StreamReader reader;
+  std::optional<StreamFile> file;
+  std::vector<std::uint8_t> piece = std::vector<std::uint8_t>(std::size_t{1} << 16);
+  Receiver receiver;
+  std::vector<StreamError> errors;  // not yet taken
+  std::size_t reader_errors_seen = 0;
+
+  // The current unit and, for advance_to(), the one after it (decoded ahead).
+  std::optional<UnitReferences> current, ahead;
+  double current_seconds = 0, ahead_seconds = 0;
+  std::uint64_t position = 0;
+  bool any_unit = false;
+
+  std::optional<DisplaySetup> display;
+  std::optional<Placement> placement;  // chosen once
+
+  void collect_reader_errors() {
+    const std::vector<StreamError>& all = reader.errors();
+    for (; reader_errors_seen < all.size(); ++reader_errors_seen)
+      errors.push_back(all[reader_errors_seen]);
+  }
+
+  // The next decodable unit from the input, prepared for warping, or nothing at the end (or
+  // when pushed input needs more bytes).
+  Result<std::optional<std::pair<UnitReferences, double>>> decode_next() {
+    while (true) {
+      std::optional<DecodedUnit> unit = reader.next();
+      collect_reader_errors();
+      if (unit) {
+        const TimeBase time_base = reader.header() ? reader.header()->time_base : TimeBase{};
+        const double seconds = time_base.seconds(unit->unit.timestamp);
+        const std::uint64_t offset = unit->info.offset;
+        Result<UnitReferences> refs =
+            prepare_references(std::move(unit->unit), options.compensate_exposure);
+        if (!refs.ok()) {
+          // Planes that do not fit their views cost the unit, as any other damage.
+          errors.push_back({StreamErrorId::kInvalidField, offset, refs.status().message()});
+          continue;
+        }
+        return std::optional<std::pair<UnitReferences, double>>(
+            std::pair{std::move(refs).value(), seconds});
+      }
+      if (reader.done() || !file) return std::optional<std::pair<UnitReferences, double>>();
+      STEREOCAST_ASSIGN_OR_RETURN(const std::size_t got, file->read(piece));
+      if (got == 0 && file->at_end())
+        reader.close();
+      else
+        reader.push({piece.data(), got});
+    }
+  }
+
+  void make_current(UnitReferences refs, double seconds) {
+    if (any_unit) ++position;
+    any_unit = true;
+    current = std::move(refs);
+    current_seconds = seconds;
+    std::vector<const Reference*> pointers;
+    for (const Reference& r : current->references) pointers.push_back(&r);
+    receiver.set_references(pointers);
+    receiver.set_exposure(current->exposure);
+  }
+};
+
+Decoder::Decoder(DecoderOptions options) : state_(std::make_unique<State>(std::move(options))) {}
+Decoder::~Decoder() = default;
+Decoder::Decoder(Decoder&&) noexcept = default;
+Decoder& Decoder::operator=(Decoder&&) noexcept = default;
+
+void Decoder::read_from(StreamFile file) { state_->file.emplace(std::move(file)); }
+void Decoder::push(std::span<const std::uint8_t> bytes) { state_->reader.push(bytes); }
+void Decoder::close() { state_->reader.close(); }
+
+Result<bool> Decoder::next_unit() {
+  State& s = *state_;
+  if (s.ahead) {
+    s.make_current(std::move(*s.ahead), s.ahead_seconds);
+    s.ahead.reset();
+    return true;
+  }
+  STEREOCAST_ASSIGN_OR_RETURN(auto next, s.decode_next());
+  if (!next) return false;
+  s.make_current(std::move(next->first), next->second);
+  return true;
+}
+
+Result<bool> Decoder::advance_to(double seconds) {
+  State& s = *state_;
+  if (!s.current) {
+    STEREOCAST_ASSIGN_OR_RETURN(const bool first, next_unit());
+    if (!first) return false;
+  }
+  while (true) {
+    if (!s.ahead) {
+      STEREOCAST_ASSIGN_OR_RETURN(auto next, s.decode_next());
+      if (!next) return true;
+      s.ahead = std::move(next->first);
+      s.ahead_seconds = next->second;
+    }
+    if (s.ahead_seconds > seconds) return true;
+    STEREOCAST_ASSIGN_OR_RETURN(const bool moved, next_unit());
+    assert(moved);
+    (void)moved;
+  }
+}
+
+bool Decoder::done() const { return !state_->ahead && state_->reader.done(); }
+
+std::vector<StreamError> Decoder::take_errors() { return std::exchange(state_->errors, {}); }
+
+bool Decoder::has_unit() const { return state_->current.has_value(); }
+const UnitReferences& Decoder::unit() const { return *state_->current; }
+std::uint64_t Decoder::unit_position() const { return state_->position; }
+double Decoder::unit_seconds() const { return state_->current_seconds; }
+int Decoder::threads() const { return state_->receiver.threads(); }
+
+void Decoder::render(std::span<const View> desired, std::span<WarpedImage> out) {
+  assert(has_unit());
+  state_->receiver.render(desired, out);
+}
+
+void Decoder::set_display(const DisplaySetup& setup) {
+  state_->display = setup;
+  state_->placement.reset();
+}
+
+Result<Placement> Decoder::placement() {
+  State& s = *state_;
+  if (s.placement) return *s.placement;
+  if (!s.display) return Status(ErrorCode::kInvalidArgument, "no display set");
+  if (s.display->placement) return *(s.placement = s.display->placement);
+  if (!s.current) return Status(ErrorCode::kInvalidArgument, "no access unit decoded yet");
+  if (s.current->placement) return *(s.placement = s.current->placement);
+  const Reference& view0 = s.current->references.front();
+  STEREOCAST_ASSIGN_OR_RETURN(const Placement p,
+                              default_placement(s.display->display, view0.view(), view0.delta()));
+  return *(s.placement = p);
+}
+
+std::vector<Status> Decoder::render_eyes(std::span<const Pose> poses, std::span<StereoFrame> out) {
+  assert(poses.size() == out.size());
+  State& s = *state_;
+  std::vector<Status> result(poses.size());
+  const Result<Placement> placed = placement();
+  if (!placed.ok() || !s.current) {
+    const Status why =
+        placed.ok() ? Status(ErrorCode::kInvalidArgument, "no access unit") : placed.status();
+    std::fill(result.begin(), result.end(), why);
+    return result;
+  }
+  // Every renderable eye becomes one task of one Receiver::render call.
+  std::vector<View> views;
+  std::vector<WarpedImage*> targets;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const EyePair eyes = eyes_for_pose(s.display->display, poses[i]);
+    const Result<View> left = s.display->display.eye_view(eyes.left);
+    const Result<View> right = s.display->display.eye_view(eyes.right);
+    if (!left.ok() || !right.ok()) {
+      result[i] = left.ok() ? right.status() : left.status();
+      continue;
+    }
+    views.push_back(placed->view_to_scene(*left));
+    views.push_back(placed->view_to_scene(*right));
+    targets.push_back(&out[i].left);
+    targets.push_back(&out[i].right);
+  }
+  std::vector<WarpedImage> images(targets.size());
+  for (std::size_t i = 0; i < targets.size(); ++i) images[i] = std::move(*targets[i]);
+  s.receiver.render(views, images);
+  for (std::size_t i = 0; i < targets.size(); ++i) *targets[i] = std::move(images[i]);
+  return result;
+}
+
+}  // namespace stereocast
