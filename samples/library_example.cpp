@@ -1,18 +1,20 @@
-// stereocast as a library: encode a rectified pair into a stream, receive it, and synthesise
-// the view of a camera half-way between the two. The README shows this program.
+// stereocast as a library: encode a rectified pair into a stream, receive it through the
+// Decoder, and synthesise the view of a camera half-way between the two. The README shows
+// this program; ctest `library_example.matches_decoder` checks that its image is, bit for bit,
+// what stereocast-dec renders from the same stream.
 //
-//   library_example LEFT.png RIGHT.png OUT.png
+//   library_example LEFT.png RIGHT.png OUT.png [STREAM.scast]
 #include <cstdio>
 
 #include "stereocast/bitstream.h"
-#include "stereocast/composite.h"
+#include "stereocast/decoder.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
-#include "stereocast/unit_references.h"
 using namespace stereocast;
 
 int main(int argc, char** argv) {
-  if (argc != 4) return std::fprintf(stderr, "usage: %s LEFT RIGHT OUT.png\n", argv[0]), 2;
+  if (argc != 4 && argc != 5)
+    return std::fprintf(stderr, "usage: %s LEFT RIGHT OUT.png [STREAM.scast]\n", argv[0]), 2;
   Result<Image> left_image = read_image(argv[1]), right_image = read_image(argv[2]);
   if (!left_image.ok() || !right_image.ok())
     return std::fprintf(stderr, "cannot read the pair\n"), 2;
@@ -28,18 +30,17 @@ int main(int argc, char** argv) {
   StreamWriter writer{StreamOptions{}};
   if (!writer.add(unit).ok()) return 1;
   const std::vector<std::uint8_t> stream = writer.finish();
+  if (argc == 5 && !write_stream_file(argv[4], stream).ok()) return 1;
 
   // Receive it: the view of a camera half-way between the two.
-  Result<DecodedStream> decoded = read_stream(stream);
-  if (!decoded.ok()) return 1;
-  Result<UnitReferences> refs = prepare_references(std::move(decoded->units.front()));
-  if (!refs.ok()) return 1;
-  const Reference* references[] = {&refs->references[0], &refs->references[1]};
-  WarpedImage eye;
-  SynthesisScratch scratch;
-  synthesize_view(references, View::pinhole(w, h, w, {0.5, 0, 0}).value(), WarpOptions{}, eye,
-                  scratch);
+  Decoder decoder;
+  decoder.push(stream);
+  decoder.close();
+  if (!decoder.next_unit().value_or(false)) return std::fprintf(stderr, "no unit\n"), 1;
+  const View halfway[] = {View::pinhole(w, h, w, {0.5, 0, 0}).value()};
+  WarpedImage eye[1];
+  decoder.render(halfway, eye);
   std::printf("%zu stream bytes; %.2f%% of the view filled from the background side\n",
-              stream.size(), 100 * eye.hole_fraction());
-  return write_image(argv[3], eye.colour).ok() ? 0 : 1;
+              stream.size(), 100 * eye[0].hole_fraction());
+  return write_image(argv[3], eye[0].colour).ok() ? 0 : 1;
 }

@@ -56,6 +56,8 @@ target_include_directories(test_warp_fast PRIVATE ${PROJECT_SOURCE_DIR}/decoder/
 if(STEREOCAST_BUILD_TOOLS)
   add_test(NAME cli.pipeline
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  add_test(NAME library_example.matches_decoder
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/library_example.sh ${PROJECT_BINARY_DIR})
   add_test(NAME cli.hostile
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
