@@ -16,13 +16,9 @@
 
 #include "finite_option.h"
 #include "overlay_text.h"
-#include "stereocast/bitstream.h"
-#include "stereocast/composite.h"
-#include "stereocast/display_file.h"
+#include "stereocast/decoder.h"
 #include "stereocast/head_track.h"
 #include "stereocast/stereo_layout.h"
-#include "stereocast/stream_file.h"
-#include "stereocast/unit_references.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -44,65 +40,46 @@ struct HeadOffset {
 
 struct Viewer {
   DisplaySetup setup;
-  Placement placement;
-  UnitReferences references;
+  Decoder decoder;
   std::optional<HeadTrack> track;
   StereoLayout layout = StereoLayout::kAnaglyph;
   HeadOffset head;
-  SynthesisOptions synthesis;
-  WarpedImage eye;
-  SynthesisScratch scratch;
-  Image left;
+  StereoFrame frame;
 };
 
+// Live rendering favours speed: the real-time configuration (splats, forward colours, the
+// other references only filling; stereocast-dec defaults to facets with colours read back
+// bicubically, for the best stills), both eyes at once on two threads.
+DecoderOptions live_options() {
+  DecoderOptions options;
+  options.threads = 2;
+  options.synthesis = real_time_synthesis();
+  return options;
+}
+
 Result<Viewer> load(const Options& o) {
-  Result<std::vector<std::uint8_t>> bytes = read_stream_file(o.input);
-  if (!bytes.ok()) return bytes.status();
-  Result<DecodedStream> stream = read_stream(*bytes);
-  if (!stream.ok())
-    return Status(stream.status().code(), o.input + ": " + stream.status().message());
-  for (const StreamError& e : stream->errors)
-    std::cerr << "stereocast-view: " << o.input << ": " << stream_error_name(e.id) << " at byte "
-              << e.offset << " (skipped)\n";
-  Result<UnitReferences> refs = prepare_references(std::move(stream->units.front()));
-  if (!refs.ok()) return refs.status();
+  STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, StreamFile::open(o.input));
   Result<DisplaySetup> setup = o.display.empty()
                                    ? Result<DisplaySetup>(DisplaySetup{
                                          centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
                                    : read_display_file(o.display);
   if (!setup.ok()) return setup.status();
-  Viewer v{*setup,
-           Placement{},
-           std::move(*refs),
-           std::nullopt,
-           *parse_stereo_layout(o.layout),
-           {},
-           {},
-           {},
-           {},
-           {}};
-  // Live rendering favours speed: the real-time configuration (splats, forward colours, the
-  // other references only filling; stereocast-dec defaults to facets with colours read back
-  // bicubically, for the best stills).
-  v.synthesis = real_time_synthesis();
-  v.synthesis.exposure = v.references.exposure;
-  if (v.setup.placement)
-    v.placement = *v.setup.placement;
-  else if (v.references.placement)
-    v.placement = *v.references.placement;
-  else {
-    const Reference& r0 = v.references.references.front();
-    Result<Placement> p = default_placement(v.setup.display, r0.view(), r0.delta());
-    if (!p.ok()) return p.status();
-    v.placement = *p;
-  }
+  Viewer v{*setup, Decoder(live_options()), std::nullopt, *parse_stereo_layout(o.layout), {}, {}};
+  v.decoder.read_from(std::move(file));
+  const Result<bool> first = v.decoder.next_unit();
+  for (const StreamError& e : v.decoder.take_errors())
+    std::cerr << "stereocast-view: " << o.input << ": " << stream_error_name(e.id) << " at byte "
+              << e.offset << " (skipped)\n";
+  if (!first.ok()) return first.status();
+  if (!*first)
+    return Status(ErrorCode::kCorruptStream, o.input + ": no access unit could be decoded");
+  v.decoder.set_display(v.setup);
+  STEREOCAST_RETURN_IF_ERROR(v.decoder.placement().status());
   if (!o.track.empty()) {
     TrackReadOptions t;
     t.trace_origin = v.setup.display.nominal_eye();
     t.frame_rate = o.fps;
-    Result<HeadTrack> track = read_head_track(o.track, t);
-    if (!track.ok()) return track.status();
-    v.track = *track;
+    STEREOCAST_ASSIGN_OR_RETURN(v.track, read_head_track(o.track, t));
   }
   return v;
 }
@@ -126,23 +103,12 @@ Pose head_pose(const Viewer& v, double seconds) {
 // Both eyes for the current head, composed in the current layout; "eye behind the screen"
 // leaves the previous frame (and says so on screen).
 Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
-  const EyePair eyes = eyes_for_pose(v.setup.display, head_pose(v, seconds));
-  std::vector<const Reference*> refs;
-  for (const Reference& r : v.references.references) refs.push_back(&r);
-  Image frame;
-  eye_ok = true;
-  for (int e = 0; e < 2; ++e) {
-    const Result<View> tracker_view = v.setup.display.eye_view(e == 0 ? eyes.left : eyes.right);
-    if (!tracker_view.ok()) {
-      eye_ok = false;
-      break;
-    }
-    synthesize_view(refs, v.placement.view_to_scene(*tracker_view), v.synthesis, v.eye, v.scratch);
-    if (e == 0) v.left = v.eye.colour;
-  }
+  const Pose pose = head_pose(v, seconds);
+  eye_ok = v.decoder.render_eyes({&pose, 1}, {&v.frame, 1}).front().ok();
   if (!eye_ok) return {};
-  frame =
-      v.layout == StereoLayout::kSeparate ? v.left : compose_stereo(v.left, v.eye.colour, v.layout);
+  Image frame = v.layout == StereoLayout::kSeparate
+                    ? v.frame.left.colour
+                    : compose_stereo(v.frame.left.colour, v.frame.right.colour, v.layout);
   char text[64];
   std::snprintf(text, sizeof text, "%.1f MS %s", last_ms,
                 std::string(stereo_layout_name(v.layout)).c_str());
