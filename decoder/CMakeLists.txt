@@ -40,7 +40,10 @@ target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bit
 set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
                             src/warp_facets_fast.cpp src/warp_facet_cells_fast.cpp
                             src/composite.cpp
-                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+                            PROPERTIES COMPILE_OPTIONS
+                            "-fno-trapping-math;-ffp-contract=off;$<$<CXX_COMPILER_ID:Clang>:-Wno-bitwise-instead-of-logical;-Wno-bitwise-conditional-parentheses>")
+# (The row kernels combine bools with & and | on purpose, so that both sides are evaluated and
+# the loop vectorises; clang warns about exactly that.)
 # The receiver's task pool.
 target_link_libraries(stereocast_decoder PRIVATE Threads::Threads)
 if(STEREOCAST_FAST_PATHS)

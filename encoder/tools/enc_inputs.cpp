@@ -99,6 +99,11 @@ Result<Cameras> load_cameras(const InputSpec& spec, int width, int height, bool 
   Cameras cameras{rig[0], std::nullopt, 1.0, true};
   if (pair) cameras.right = rig[1];
   if (rig.size() >= 2) cameras.baseline = norm(rig[1].view.C() - rig[0].view.C());
+  // A pair needs a baseline: δ's quantisation and every disparity are relative to it.
+  if (pair && !(cameras.baseline > 0))
+    return Status(ErrorCode::kInvalidArgument,
+                  spec.rig + ": cameras '" + rig[0].name + "' and '" + rig[1].name +
+                      "' have the same centre: a stereo pair needs a baseline (spec/rig.md)");
   return cameras;
 }
 
