@@ -28,6 +28,26 @@ struct Decoder::State {
   std::uint64_t position = 0;
   bool any_unit = false;
 
+  // One timeline across the streams of the input (spec/track.md): a new stream's clock
+  // restarts, so its units are shifted to follow the last unit of the one before by the
+  // interval between that stream's last two units.
+  std::optional<std::uint64_t> stream;
+  double shift = 0, last_seconds = 0, last_interval = 0;
+  bool first_of_stream = true;
+
+  double on_timeline(std::uint64_t unit_stream, double seconds) {
+    if (stream != unit_stream) {
+      if (stream) shift = last_seconds + last_interval - seconds;
+      stream = unit_stream;
+      first_of_stream = true;
+    }
+    const double t = seconds + shift;
+    if (!first_of_stream) last_interval = t - last_seconds;
+    first_of_stream = false;
+    last_seconds = t;
+    return t;
+  }
+
   std::optional<DisplaySetup> display;
   std::optional<Placement> placement;  // chosen once
 
@@ -45,7 +65,8 @@ struct Decoder::State {
       collect_reader_errors();
       if (unit) {
         const TimeBase time_base = reader.header() ? reader.header()->time_base : TimeBase{};
-        const double seconds = time_base.seconds(unit->unit.timestamp);
+        const double seconds =
+            on_timeline(unit->info.stream, time_base.seconds(unit->unit.timestamp));
         const std::uint64_t offset = unit->info.offset;
         Result<UnitReferences> refs =
             prepare_references(std::move(unit->unit), options.compensate_exposure);

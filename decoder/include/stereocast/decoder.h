@@ -79,7 +79,10 @@ class Decoder {
   bool has_unit() const;
   const UnitReferences& unit() const;
   std::uint64_t unit_position() const;  // 0-based among the units this decoder made current
-  double unit_seconds() const;          // its timestamp in seconds, in its stream's time base
+  // Its time in seconds on the input's timeline: its timestamp in its stream's time base, and
+  // for a later stream of the same input (streams one after another), shifted to follow the
+  // previous stream's last unit (spec/track.md).
+  double unit_seconds() const;
 
   // ---- Rendering from the current unit.
   // out[i] = the view of desired[i] (a camera in the scene frame); spans of one size.

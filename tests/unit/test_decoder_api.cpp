@@ -1,0 +1,147 @@
+// The Decoder, the receiver's entry point: incremental input, damage, timeline, and that it
+// renders what the plain synthesis of the same references renders.
+#include <gtest/gtest.h>
+
+#include "stereocast/decoder.h"
+#include "stereocast/synth.h"
+
+namespace stereocast {
+namespace {
+
+// A stream of `units` units of the occluders pair at 25 frames/s.
+std::vector<std::uint8_t> pair_stream(int units, int width = 160, int height = 120) {
+  const synth::Scene scene = synth::make_scene("occluders").value();
+  const synth::Rig rig = synth::default_rig(scene, width, height);
+  StreamWriter writer{StreamOptions{}};
+  for (int u = 0; u < units; ++u) {
+    AccessUnit unit;
+    unit.index = std::uint64_t(u);
+    unit.timestamp = u * 3600;  // 1/25 s in 1/90000 s ticks
+    for (const auto& [name, view] : {std::pair{"left", rig.left}, {"right", rig.right}}) {
+      synth::Rendering r = synth::render(scene, view);
+      unit.views.push_back({name, view, std::move(r.colour), std::move(r.delta), {}});
+    }
+    EXPECT_TRUE(writer.add(unit).ok());
+  }
+  return writer.finish();
+}
+
+View middle_camera(int width = 160, int height = 120) {
+  const synth::Scene scene = synth::make_scene("occluders").value();
+  const synth::Rig rig = synth::default_rig(scene, width, height);
+  return View::from_p((rig.left.C() + rig.right.C()) * 0.5, rig.left.P(), width, height).value();
+}
+
+TEST(DecoderApi, AUnitDecodesAsSoonAsItsLastByteIsIn) {
+  const std::vector<std::uint8_t> bytes = pair_stream(2);
+  Decoder decoder;
+  // Every byte but the last: the first unit is complete, the second is not.
+  decoder.push({bytes.data(), bytes.size() - 1});
+  ASSERT_TRUE(decoder.next_unit().value());
+  EXPECT_EQ(decoder.unit_position(), 0u);
+  EXPECT_FALSE(decoder.next_unit().value()) << "the second unit is not complete yet";
+  EXPECT_FALSE(decoder.done());
+  decoder.push({bytes.data() + bytes.size() - 1, 1});
+  decoder.close();
+  ASSERT_TRUE(decoder.next_unit().value());
+  EXPECT_EQ(decoder.unit_position(), 1u);
+  EXPECT_NEAR(decoder.unit_seconds(), 0.04, 1e-9);
+  EXPECT_FALSE(decoder.next_unit().value());
+  EXPECT_TRUE(decoder.done());
+  EXPECT_TRUE(decoder.take_errors().empty());
+}
+
+TEST(DecoderApi, RendersWhatThePlainSynthesisRendersWithTheUnitsExposure) {
+  const std::vector<std::uint8_t> bytes = pair_stream(1);
+  DecoderOptions options;
+  options.threads = 2;
+  Decoder decoder(options);
+  decoder.push(bytes);
+  decoder.close();
+  ASSERT_TRUE(decoder.next_unit().value());
+  const View desired[] = {middle_camera(), middle_camera()};
+  WarpedImage out[2];
+  decoder.render(desired, out);
+
+  DecodedStream stream = read_stream(bytes).value();
+  UnitReferences refs = prepare_references(std::move(stream.units.front())).value();
+  SynthesisOptions plain;
+  plain.exposure = refs.exposure;
+  const Reference* pointers[] = {&refs.references[0], &refs.references[1]};
+  WarpedImage expected;
+  SynthesisScratch scratch;
+  synthesize_view(pointers, desired[0], plain, expected, scratch);
+  EXPECT_EQ(out[0].colour.size(), expected.colour.size());
+  EXPECT_TRUE(std::equal(out[0].colour.data(), out[0].colour.data() + out[0].colour.size(),
+                         expected.colour.data()));
+  EXPECT_TRUE(std::equal(out[1].colour.data(), out[1].colour.data() + out[1].colour.size(),
+                         expected.colour.data()))
+      << "the same view on the other thread";
+}
+
+TEST(DecoderApi, ADamagedUnitCostsOnlyItselfAndIsReported) {
+  std::vector<std::uint8_t> bytes = pair_stream(3);
+  // Flip a byte in the middle of the stream: the unit holding it is lost.
+  bytes[bytes.size() / 2] ^= 0x5A;
+  Decoder decoder;
+  decoder.push(bytes);
+  decoder.close();
+  int units = 0;
+  while (decoder.next_unit().value()) ++units;
+  EXPECT_EQ(units, 2);
+  const std::vector<StreamError> errors = decoder.take_errors();
+  ASSERT_FALSE(errors.empty());
+  EXPECT_TRUE(decoder.take_errors().empty()) << "errors are handed out once";
+}
+
+TEST(DecoderApi, StreamsOneAfterAnotherMakeOneTimeline) {
+  std::vector<std::uint8_t> bytes = pair_stream(2);
+  const std::vector<std::uint8_t> second = pair_stream(2);
+  bytes.insert(bytes.end(), second.begin(), second.end());
+  Decoder decoder;
+  decoder.push(bytes);
+  decoder.close();
+  std::vector<double> times;
+  while (decoder.next_unit().value()) times.push_back(decoder.unit_seconds());
+  ASSERT_EQ(times.size(), 4u);
+  // The second stream's clock restarts at 0: it is shifted to follow the first.
+  EXPECT_NEAR(times[2], 0.08, 1e-9);
+  EXPECT_NEAR(times[3], 0.12, 1e-9);
+}
+
+TEST(DecoderApi, AdvanceToTakesTheLatestUnitNotAfterTheTime) {
+  const std::vector<std::uint8_t> bytes = pair_stream(3);
+  Decoder decoder;
+  decoder.push(bytes);
+  decoder.close();
+  ASSERT_TRUE(decoder.advance_to(-1.0).value());
+  EXPECT_EQ(decoder.unit_position(), 0u) << "the first unit for times before it";
+  ASSERT_TRUE(decoder.advance_to(0.05).value());
+  EXPECT_EQ(decoder.unit_position(), 1u);
+  ASSERT_TRUE(decoder.advance_to(10).value());
+  EXPECT_EQ(decoder.unit_position(), 2u);
+}
+
+TEST(DecoderApi, EyesOfAPoseBehindTheScreenAreAnErrorForThatPoseOnly) {
+  const std::vector<std::uint8_t> bytes = pair_stream(1);
+  Decoder decoder;
+  decoder.push(bytes);
+  decoder.close();
+  ASSERT_TRUE(decoder.next_unit().value());
+  const Display display = centred_display(0.531, 0.299, 160, 90, 0.6).value();
+  decoder.set_display(DisplaySetup{display, std::nullopt});
+  ASSERT_TRUE(decoder.placement().ok());
+  Pose good, behind;
+  good.p = display.nominal_eye();
+  behind.p = display.nominal_eye() + display.normal() * 1.0;  // 0.4 m past the screen
+  const Pose poses[] = {good, behind};
+  StereoFrame frames[2];
+  const std::vector<Status> result = decoder.render_eyes(poses, frames);
+  EXPECT_TRUE(result[0].ok());
+  EXPECT_EQ(result[1].code(), ErrorCode::kEyeBehindScreen);
+  EXPECT_EQ(frames[0].left.colour.width(), 160);
+  EXPECT_LT(frames[0].left.hole_fraction(), 0.5);
+}
+
+}  // namespace
+}  // namespace stereocast
