@@ -27,6 +27,7 @@
 
 #include "stereocast/bitstream.h"
 #include "stereocast/composite.h"
+#include "stereocast/decoder.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
 #include "stereocast/unit_references.h"
@@ -79,8 +80,8 @@ struct Pair {
   RigCamera left_camera, right_camera;
 };
 
-// Encoded, written as a lossless stream and read back: what a receiver gets.
-Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
+// Encoded and written as a lossless stream: what a receiver gets.
+Result<std::vector<std::uint8_t>> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
   ViewInput left{pair.left_camera, pair.left, pair.delta_left};
   ViewInput right{pair.right_camera, pair.right, pair.delta_right};
   STEREOCAST_ASSIGN_OR_RETURN(std::vector<ReferenceView> views,
@@ -89,11 +90,32 @@ Result<UnitReferences> broadcast(const Pair& pair, EncodeDiagnostics& diagnostic
   unit.views = std::move(views);
   StreamWriter writer{StreamOptions{}};
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
-  const std::vector<std::uint8_t> bytes = writer.finish();
+  return writer.finish();
+}
+
+// The stream's references, for the naive decoder and the diagnostics (which take the
+// synthesis apart stage by stage).
+Result<UnitReferences> references_of(const std::vector<std::uint8_t>& bytes) {
   STEREOCAST_ASSIGN_OR_RETURN(DecodedStream stream, read_stream(bytes));
   if (stream.units.size() != 1 || !stream.errors.empty())
     return Status(ErrorCode::kCorruptStream, "the stream did not read back whole");
   return prepare_references(std::move(stream.units.front()));
+}
+
+// What a receiver shows: the stream through the Decoder, as stereocast-dec decodes it.
+Result<Image> decoded_view(const std::vector<std::uint8_t>& bytes, const View& desired,
+                           const SynthesisOptions& synthesis) {
+  DecoderOptions options;
+  options.synthesis = synthesis;
+  Decoder decoder(options);
+  decoder.push(bytes);
+  decoder.close();
+  STEREOCAST_ASSIGN_OR_RETURN(const bool unit, decoder.next_unit());
+  if (!unit) return Status(ErrorCode::kCorruptStream, "the stream has no unit");
+  const View views[] = {desired};
+  WarpedImage out[1];
+  decoder.render(views, out);
+  return std::move(out[0].colour);
 }
 
 WarpedImage synthesized(const UnitReferences& refs, const View& desired, SynthesisOptions options) {
@@ -103,12 +125,6 @@ WarpedImage synthesized(const UnitReferences& refs, const View& desired, Synthes
   SynthesisScratch scratch;
   synthesize_view(ptrs, desired, options, out, scratch);
   return out;
-}
-
-Image stereocast_view(const UnitReferences& refs, const View& desired) {
-  SynthesisOptions options;
-  options.exposure = refs.exposure;
-  return synthesized(refs, desired, options).colour;
 }
 
 // The share of the interior's squared error in the pixels no forward warp covered.
@@ -208,18 +224,46 @@ void print_row(const char* scene, const char* target, const char* method, const 
               q.ssim, q.psnr_interior, q.ssim_interior);
 }
 
+// With STEREOCAST_EVAL_CONFIGURATIONS set, the table also has these receiver configurations
+// (what each costs is in bench_warp's table).
+std::vector<std::pair<std::string, SynthesisOptions>> other_configurations() {
+  SynthesisOptions splats, splats_forward, facets_forward, splats_fill;
+  splats.warp.reconstruction = Reconstruction::kSplats;
+  splats_forward = splats;
+  splats_forward.fetch = ColourFetch::kForwardWarp;
+  facets_forward.fetch = ColourFetch::kForwardWarp;
+  splats_fill = splats;
+  splats_fill.blend_references = false;
+  return {{"splats, bicubic read-back, blended", splats},
+          {"splats, forward colours, blended", splats_forward},
+          {"facets, forward colours, blended", facets_forward},
+          {"splats, bicubic read-back, second reference filling only", splats_fill}};
+}
+
 // Evaluates one pair at the held-out views, by stereocast and by the naive decoder; `label`
 // names the stream in the table.
 Status evaluate(const char* scene, const char* label, const Pair& pair,
                 const std::vector<std::pair<std::string, double>>& targets,
                 const std::string& dir) {
   EncodeDiagnostics diagnostics;
-  STEREOCAST_ASSIGN_OR_RETURN(UnitReferences refs, broadcast(pair, diagnostics));
+  STEREOCAST_ASSIGN_OR_RETURN(const std::vector<std::uint8_t> bytes, broadcast(pair, diagnostics));
+  STEREOCAST_ASSIGN_OR_RETURN(const UnitReferences refs, references_of(bytes));
   for (const auto& [file, alpha] : targets) {
     STEREOCAST_ASSIGN_OR_RETURN(const Image truth, read_image(dir + "/" + file));
     const View desired =
         View::pinhole(truth.width(), truth.height(), truth.width(), {alpha, 0, 0}).value();
-    print_row(scene, file.c_str(), label, measure(stereocast_view(refs, desired), truth));
+    STEREOCAST_ASSIGN_OR_RETURN(const Image best, decoded_view(bytes, desired, {}));
+    print_row(scene, file.c_str(), label, measure(best, truth));
+    STEREOCAST_ASSIGN_OR_RETURN(const Image live,
+                                decoded_view(bytes, desired, real_time_synthesis()));
+    print_row(scene, file.c_str(), (std::string(label) + ", real-time configuration").c_str(),
+              measure(live, truth));
+    if (std::getenv("STEREOCAST_EVAL_CONFIGURATIONS"))
+      for (const auto& [name, synthesis] : other_configurations()) {
+        STEREOCAST_ASSIGN_OR_RETURN(const Image other, decoded_view(bytes, desired, synthesis));
+        print_row(scene, file.c_str(), (std::string(label) + ", " + name).c_str(),
+                  measure(other, truth));
+      }
     diagnose(scene, file, refs, desired, truth);
     print_row(scene, file.c_str(), "naive decoder, same stream",
               measure(naive_view(refs, desired), truth));
