@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -117,16 +119,37 @@ bool read_mat3(const json& value, Mat3& out) {
   return true;
 }
 
-bool has_distortion(const json& cam) {
-  if (!cam.contains("distortion")) return false;
+// The "distortion" entry, if any: absent, null and all zeros are no lens model (v1 files wrote
+// zeros for a pinhole camera). Its validity against the camera is check_lens's business.
+Result<std::optional<LensDistortion>> read_distortion(const json& cam) {
+  if (!cam.contains("distortion") || cam["distortion"].is_null())
+    return std::optional<LensDistortion>();
   const json& d = cam["distortion"];
-  if (d.is_null()) return false;
-  if (d.is_array()) {
-    for (const json& k : d)
-      if (!k.is_number() || k.get<double>() != 0) return true;
-    return false;
+  const Status bad(ErrorCode::kParseError,
+                   "\"distortion\" must be [k1, k2, p1, p2] or [k1, k2, p1, p2, k3] (OpenCV's "
+                   "radial-tangential model)");
+  if (!d.is_array() || (d.size() != 4 && d.size() != 5)) return bad;
+  double k[5] = {0, 0, 0, 0, 0};
+  bool zero = true;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (!d[i].is_number()) return bad;
+    k[i] = d[i].get<double>();
+    zero = zero && k[i] == 0;
   }
-  return true;
+  if (zero) return std::optional<LensDistortion>();
+  return std::optional<LensDistortion>(LensDistortion{k[0], k[1], k[2], k[3], k[4], d.size() == 5});
+}
+
+std::string coefficients_text(const LensDistortion& lens) {
+  char text[160];
+  std::snprintf(text, sizeof text, "[%g, %g, %g, %g%s", lens.k1, lens.k2, lens.p1, lens.p2,
+                lens.has_k3 ? "" : "]");
+  std::string out = text;
+  if (lens.has_k3) {
+    std::snprintf(text, sizeof text, ", %g]", lens.k3);
+    out += text;
+  }
+  return out;
 }
 
 // The view of one camera entry, from "K", "R", "C" or from "C", "U", "V", "O" (spec/rig.md).
@@ -152,14 +175,21 @@ Result<RigCamera> parse_view(const json& cam, const std::string& name, int width
     if (!cam.contains("R") || !read_mat3(cam["R"], R))
       return bad("R", "a 3x3 row-major matrix (with \"K\")");
     STEREOCAST_ASSIGN_OR_RETURN(const View view, View::from_krc(K, R, C, width, height));
-    return RigCamera{name, view, K, R};
+    STEREOCAST_ASSIGN_OR_RETURN(const std::optional<LensDistortion> lens, read_distortion(cam));
+    if (lens) STEREOCAST_RETURN_IF_ERROR(check_lens(*lens, K, width, height));
+    return RigCamera{name, view, K, R, lens};
   }
+  // The model acts on K⁻¹'s normalised coordinates, which P = [U | V | O] does not separate.
+  STEREOCAST_ASSIGN_OR_RETURN(const std::optional<LensDistortion> lens, read_distortion(cam));
+  if (lens)
+    return Status(ErrorCode::kParseError,
+                  R"("distortion" needs the "K", "R", "C" form (it acts on K⁻¹'s coordinates))");
   Vec3 U, V, O;
   for (auto [key, out] : {std::pair{"U", &U}, std::pair{"V", &V}, std::pair{"O", &O}})
     if (!cam.contains(key) || !read_vec3(cam[key], *out))
       return bad(key, "[x, y, z] (with the other two of \"U\", \"V\", \"O\")");
   STEREOCAST_ASSIGN_OR_RETURN(const View view, View::from_uvo(C, U, V, O, width, height));
-  return RigCamera{name, view, std::nullopt, std::nullopt};
+  return RigCamera{name, view, std::nullopt, std::nullopt, std::nullopt};
 }
 
 // One entry of "cameras"; `where` names it in messages, e.g. "cams.json: cameras[1]".
@@ -183,11 +213,6 @@ Result<RigCamera> parse_camera(const json& cam, const std::string& where) {
       return Status(ErrorCode::kLimitExceeded,
                     where + ": " + range + ", got " + std::to_string(cam[key].get<long long>()));
   }
-  if (has_distortion(cam))
-    return Status(ErrorCode::kUnsupportedFormat,
-                  where + " (\"" + name +
-                      "\"): lens distortion is not supported; undistort the "
-                      "images first and give the undistorted camera");
   Result<RigCamera> camera =
       parse_view(cam, name, cam["width"].get<int>(), cam["height"].get<int>());
   if (!camera.ok())
@@ -197,6 +222,76 @@ Result<RigCamera> parse_camera(const json& cam, const std::string& where) {
 }
 
 }  // namespace
+
+Status check_lens(const LensDistortion& lens, const Mat3& K, int width, int height) {
+  const std::string what = "\"distortion\" " + coefficients_text(lens);
+  for (const double k : {lens.k1, lens.k2, lens.p1, lens.p2, lens.k3})
+    if (!std::isfinite(k))
+      return Status(ErrorCode::kInvalidArgument, what + ": coefficients must be finite");
+  const std::optional<Mat3> K_inverse = inverse(K);
+  if (!K_inverse) return Status(ErrorCode::kSingularCamera, "\"K\" is singular");
+  // The imaged (distorted) radius of the farthest corner: the ideal points up to the radius
+  // that images there are the ones the undistorted image can need.
+  double corner = 0;
+  for (const double x : {-0.5, width - 0.5})
+    for (const double y : {-0.5, height - 0.5}) {
+      const Vec3 n = *K_inverse * Vec3{x, y, 1};
+      corner = std::max(corner, std::hypot(n.x / n.z, n.y / n.z));
+    }
+  const double f = 1 / norm(Vec3{(*K_inverse)(0, 0), (*K_inverse)(1, 0), 0});  // px per unit
+  char text[256];
+  // Radial map and its derivative; r up to 50 is 88.9° off axis, beyond any lens this
+  // model describes.
+  const double step = std::max(corner, 1e-3) / 4000;
+  double reach = 0;
+  for (double r = step; r <= 50; r += step) {
+    const double r2 = r * r;
+    const double imaged = r * (1 + r2 * (lens.k1 + r2 * (lens.k2 + r2 * lens.k3)));
+    const double slope = 1 + r2 * (3 * lens.k1 + r2 * (5 * lens.k2 + r2 * 7 * lens.k3));
+    if (!(slope > 0)) {
+      std::snprintf(text, sizeof text,
+                    ": the radial map stops increasing at radius %.4g (about %.0f px from the "
+                    "principal point), inside the image (its farthest corner images at %.4g, "
+                    "%.0f px): the lens model folds there and cannot be undone",
+                    r, r * f, corner, corner * f);
+      return Status(ErrorCode::kInvalidArgument, what + text);
+    }
+    if (imaged >= corner) {
+      reach = r;
+      break;
+    }
+  }
+  if (reach == 0)
+    return Status(ErrorCode::kInvalidArgument,
+                  what +
+                      ": the lens model images nothing at the image's corners within 88° "
+                      "of the axis");
+  // The whole map, tangential terms included, must keep its orientation over that disc.
+  constexpr int kGrid = 64;
+  const double h = 1e-6 * std::max(1.0, reach);
+  for (int i = 0; i <= kGrid; ++i)
+    for (int j = 0; j <= kGrid; ++j) {
+      const double x = reach * (2.0 * i / kGrid - 1), y = reach * (2.0 * j / kGrid - 1);
+      if (x * x + y * y > reach * reach) continue;
+      double ax, ay, bx, by, cx, cy, dx, dy;
+      lens.distort(x + h, y, ax, ay);
+      lens.distort(x - h, y, bx, by);
+      lens.distort(x, y + h, cx, cy);
+      lens.distort(x, y - h, dx, dy);
+      const double det = (ax - bx) * (cy - dy) - (ay - by) * (cx - dx);
+      if (!(det > 0)) {
+        double xd, yd;
+        lens.distort(x, y, xd, yd);
+        const Vec3 pixel = K * Vec3{xd, yd, 1};
+        std::snprintf(text, sizeof text,
+                      ": the lens model folds near pixel (%.0f, %.0f), inside the image, and "
+                      "cannot be undone there",
+                      pixel.x / pixel.z, pixel.y / pixel.z);
+        return Status(ErrorCode::kInvalidArgument, what + text);
+      }
+    }
+  return Status::Ok();
+}
 
 bool is_valid_camera_name(std::string_view name) {
   if (name.empty()) return false;
@@ -244,6 +339,11 @@ std::string rig_to_json(const std::vector<RigCamera>& cameras) {
       cam["K"] = mat3_json(*c.K);
       cam["R"] = mat3_json(*c.R);
       cam["C"] = vec3_json(c.view.C());
+      if (c.distortion) {
+        const LensDistortion& d = *c.distortion;
+        cam["distortion"] = ordered_json::array({d.k1, d.k2, d.p1, d.p2});
+        if (d.has_k3) cam["distortion"].push_back(d.k3);
+      }
     } else {
       cam["C"] = vec3_json(c.view.C());
       cam["U"] = vec3_json(c.view.U());

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -53,9 +54,12 @@ TEST(RigFile, ErrorsNameTheFileTheCameraAndTheProblem) {
       R"({"cameras": [{"name": "s", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [2,0,0], "O": [0,0,1]}]})");
   EXPECT_EQ(singular.code(), ErrorCode::kSingularCamera);
   EXPECT_NE(singular.message().find("\"s\""), std::string::npos);
+  // Distortion acts on K⁻¹'s coordinates: the U, V, O form cannot carry it.
   const Status distorted = parse_error(
       R"({"cameras": [{"name": "d", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0.1, 0, 0, 0]}]})");
-  EXPECT_EQ(distorted.code(), ErrorCode::kUnsupportedFormat);
+  EXPECT_EQ(distorted.code(), ErrorCode::kParseError);
+  EXPECT_NE(distorted.message().find("\"K\", \"R\", \"C\" form"), std::string::npos)
+      << distorted.message();
   EXPECT_TRUE(
       parse_rig(
           R"({"cameras": [{"name": "z", "width": 4, "height": 4, "C": [0,0,0], "U": [1,0,0], "V": [0,1,0], "O": [0,0,1], "distortion": [0, 0, 0, 0]}]})",
@@ -140,6 +144,81 @@ TEST(RigFile, ANumberBeyondADoubleIsRefusedWithItsLine) {
   EXPECT_NE(status.message().find("line 3"), std::string::npos) << status.message();
   EXPECT_NE(status.message().find("\"cameras[0].O[1]\" is 1e999"), std::string::npos)
       << status.message();
+}
+
+}  // namespace
+}  // namespace stereocast
+
+namespace stereocast {
+namespace {
+
+// EuRoC's left camera (752x480, the published radial-tangential calibration).
+std::string euroc_camera(const std::string& distortion) {
+  return camera(R"("width": 752, "height": 480, "C": [0, 0, 0],
+      "K": [[458.654, 0, 367.215], [0, 457.296, 248.375], [0, 0, 1]],
+      "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "distortion": )" +
+                distortion);
+}
+
+TEST(RigFile, ReadsAndWritesLensDistortion) {
+  for (const char* coefficients : {"[-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05]",
+                                   "[-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05, 0]"}) {
+    const Result<std::vector<RigCamera>> rig = parse_rig(euroc_camera(coefficients), "euroc");
+    ASSERT_TRUE(rig.ok()) << rig.status().to_string();
+    const std::optional<LensDistortion>& lens = (*rig)[0].distortion;
+    ASSERT_TRUE(lens.has_value());
+    EXPECT_DOUBLE_EQ(lens->k1, -0.28340811);
+    EXPECT_DOUBLE_EQ(lens->p2, 1.76187114e-05);
+    const Result<std::vector<RigCamera>> again = parse_rig(rig_to_json(*rig), "again");
+    ASSERT_TRUE(again.ok()) << again.status().to_string();
+    ASSERT_TRUE((*again)[0].distortion.has_value());
+    EXPECT_EQ((*again)[0].distortion->has_k3, lens->has_k3);
+    EXPECT_DOUBLE_EQ((*again)[0].distortion->k2, lens->k2);
+  }
+  // Zeros are a pinhole camera, as v1 files wrote it.
+  const Result<std::vector<RigCamera>> zero = parse_rig(euroc_camera("[0, 0, 0, 0]"), "zero");
+  ASSERT_TRUE(zero.ok());
+  EXPECT_FALSE((*zero)[0].distortion.has_value());
+  EXPECT_EQ(rig_to_json(*zero).find("distortion"), std::string::npos);
+}
+
+TEST(RigFile, LensDistortionIsTheModelOpenCvUses) {
+  const LensDistortion lens{-0.2, 0.05, 0.001, -0.002, 0.01, true};
+  double xd, yd;
+  lens.distort(0.3, -0.4, xd, yd);
+  // r² = 0.25: radial = 1 - 0.05 + 0.003125 + 0.00015625.
+  const double radial = 1 + 0.25 * (-0.2 + 0.25 * (0.05 + 0.25 * 0.01));
+  EXPECT_NEAR(xd, 0.3 * radial + 2 * 0.001 * 0.3 * -0.4 + -0.002 * (0.25 + 2 * 0.09), 1e-15);
+  EXPECT_NEAR(yd, -0.4 * radial + 0.001 * (0.25 + 2 * 0.16) + 2 * -0.002 * 0.3 * -0.4, 1e-15);
+}
+
+TEST(RigFile, ALensThatFoldsWithinTheImageIsRefused) {
+  // k1 alone at EuRoC's strength peaks at radius 1/sqrt(3·0.283) ≈ 1.08, imaging 0.72: short
+  // of the corners (about 1.0), so two ideal points would share a pixel there.
+  const Status folds = parse_error(euroc_camera("[-0.2834, 0, 0, 0]"));
+  EXPECT_EQ(folds.code(), ErrorCode::kInvalidArgument) << folds.to_string();
+  for (const char* part : {"cameras[0]", "\"c\"", "folds", "-0.2834"})
+    EXPECT_NE(folds.message().find(part), std::string::npos) << folds.message();
+  // The same lens on a sensor a third the size never reaches its fold.
+  EXPECT_TRUE(parse_rig(camera(R"("width": 250, "height": 160, "C": [0, 0, 0],
+      "K": [[458.654, 0, 124.5], [0, 457.296, 79.5], [0, 0, 1]],
+      "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "distortion": [-0.2834, 0, 0, 0])"),
+                        "small")
+                  .ok());
+  // Tangential terms strong enough to turn the map over.
+  EXPECT_EQ(parse_error(euroc_camera("[0, 0, 2, 0]")).code(), ErrorCode::kInvalidArgument);
+  // Not a lens model at all.
+  for (const char* bad : {"[0.1, 0.2]", "[0.1, 0, 0, 0, 0, 0]", "\"barrel\"", "[0, \"a\", 0, 0]"})
+    EXPECT_EQ(parse_error(euroc_camera(bad)).code(), ErrorCode::kParseError) << bad;
+  EXPECT_EQ(parse_error(euroc_camera("[1e999, 0, 0, 0]")).code(), ErrorCode::kParseError);
+  // Coefficients that are not finite (JSON cannot spell them; the check is the library's).
+  const Mat3 K = Mat3::from_rows({458.654, 0, 367.215}, {0, 457.296, 248.375}, {0, 0, 1});
+  EXPECT_EQ(check_lens(LensDistortion{NAN, 0, 0, 0, 0, false}, K, 752, 480).code(),
+            ErrorCode::kInvalidArgument);
+  EXPECT_TRUE(
+      check_lens(LensDistortion{-0.28340811, 0.07395907, 0.00019359, 1.76187114e-05, 0, false}, K,
+                 752, 480)
+          .ok());
 }
 
 }  // namespace
