@@ -189,7 +189,7 @@ Result<RigCamera> parse_view(const json& cam, const std::string& name, int width
     if (!cam.contains(key) || !read_vec3(cam[key], *out))
       return bad(key, "[x, y, z] (with the other two of \"U\", \"V\", \"O\")");
   STEREOCAST_ASSIGN_OR_RETURN(const View view, View::from_uvo(C, U, V, O, width, height));
-  return RigCamera{name, view, std::nullopt, std::nullopt, std::nullopt};
+  return RigCamera{name, view, std::nullopt, std::nullopt};
 }
 
 // One entry of "cameras"; `where` names it in messages, e.g. "cams.json: cameras[1]".

@@ -45,7 +45,7 @@ struct RigCamera {
   std::optional<Mat3> K, R;
   // Present (with K and R) when the images are those of a distorting lens: `view` is then the
   // ideal pinhole camera the undistorted images have. An all-zero entry reads as absent.
-  std::optional<LensDistortion> distortion;
+  std::optional<LensDistortion> distortion = std::nullopt;
 };
 
 // kIoError when the file is missing, not a regular file or unreadable, kLimitExceeded when it
