@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "jpeg_markers.h"
 #include "stereocast/input_file.h"
 #include "stereocast/limits.h"
 
@@ -39,33 +40,11 @@ Status check_header(const std::string& path, const oiio::ImageSpec& spec) {
   return Status::Ok();
 }
 
-// A JPEG's marker structure: the segments up to the first scan (SOS) must be whole, and an end
-// of image (EOI) must follow it. libjpeg decodes a truncated file to grey rows with only a
-// warning, which OpenImageIO drops; entropy-coded data stuffs every 0xFF, so FF D9 after the
-// first SOS is the real EOI.
 Status check_jpeg_structure(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  const auto damaged = [&](const std::string& why) {
-    return Status(ErrorCode::kUnsupportedFormat, "JPEG '" + path + "' is damaged: " + why);
-  };
-  std::size_t at = 2;  // after SOI
-  while (true) {
-    while (at < bytes.size() && bytes[at] == 0xFF && at + 1 < bytes.size() && bytes[at + 1] == 0xFF)
-      ++at;  // fill bytes
-    if (at + 4 > bytes.size()) return damaged("it ends inside its headers");
-    if (bytes[at] != 0xFF) return damaged("no marker at byte " + std::to_string(at));
-    const unsigned char marker = bytes[at + 1];
-    const std::size_t length = std::size_t(bytes[at + 2]) << 8 | bytes[at + 3];
-    if (length < 2 || at + 2 + length > bytes.size())
-      return damaged("a segment runs past the end of the file");
-    at += 2 + length;
-    if (marker == 0xDA) break;  // SOS: entropy-coded data follows
-  }
-  for (std::size_t i = at; i + 1 < bytes.size(); ++i)
-    if (bytes[i] == 0xFF && bytes[i + 1] == 0xD9) return Status::Ok();
-  return damaged("it is truncated (no end-of-image marker after its data)");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  return common_internal::check_jpeg_markers(bytes, path);
 }
 
 // Opens `path` for reading its header: a regular file (not a directory, device or pipe) whose
