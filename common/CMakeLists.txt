@@ -6,6 +6,7 @@ add_library(stereocast_common
   src/image_io.cpp
   src/image_metrics.cpp
   src/input_file.cpp
+  src/json_error.cpp
   src/jpeg_markers.cpp
   src/placement.cpp
   src/rig_file.cpp

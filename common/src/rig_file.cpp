@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stereocast/input_file.h"
+#include "stereocast/json_error.h"
 #include "stereocast/limits.h"
 
 namespace stereocast {
@@ -21,85 +22,6 @@ ordered_json vec3_json(const Vec3& v) { return ordered_json::array({v.x, v.y, v.
 
 ordered_json mat3_json(const Mat3& m) {
   return ordered_json::array({vec3_json(m.row(0)), vec3_json(m.row(1)), vec3_json(m.row(2))});
-}
-
-// A SAX pass that keeps nothing but where the text stops parsing, as a place and a field path:
-// nlohmann's message for a number that overflows a double ("1e999", the only way JSON spells
-// an infinity; NaN is not JSON at all) names the number but neither.
-class ErrorLocator final : public nlohmann::json_sax<json> {
- public:
-  std::size_t end = 0;  // just past the offending token
-  std::string token;
-  std::string field;  // e.g. cameras[1].O[2]
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override {
-    value();
-    levels_.push_back({"", kObject});
-    return true;
-  }
-  bool key(string_t& name) override {
-    levels_.back().key = name;
-    return true;
-  }
-  bool end_object() override {
-    levels_.pop_back();
-    return true;
-  }
-  bool start_array(std::size_t) override {
-    value();
-    levels_.push_back({"", -1});
-    return true;
-  }
-  bool end_array() override {
-    levels_.pop_back();
-    return true;
-  }
-  bool parse_error(std::size_t position, const std::string& last_token,
-                   const nlohmann::detail::exception&) override {
-    end = position;
-    token = last_token;
-    value();  // the value that failed takes its place in its array
-    for (const Level& level : levels_)
-      field += level.index == kObject ? (field.empty() ? "" : ".") + level.key
-                                      : "[" + std::to_string(level.index) + "]";
-    return false;
-  }
-
- private:
-  struct Level {
-    std::string key;  // objects: the current key
-    long index;       // arrays: the current element (-1 before the first); objects: kObject
-  };
-  static constexpr long kObject = -2;
-  bool value() {
-    if (!levels_.empty() && levels_.back().index != kObject) ++levels_.back().index;
-    return true;
-  }
-  std::vector<Level> levels_;
-};
-
-// The message for text nlohmann refuses; `e` is what json::parse threw.
-std::string json_error(std::string_view text, const json::exception& e) {
-  // A syntax error's message already says "at line L, column C".
-  if (!dynamic_cast<const json::out_of_range*>(&e))
-    return std::string("not valid JSON: ") + e.what();
-  ErrorLocator locator;
-  (void)json::sax_parse(text, &locator);
-  const std::size_t start =
-      std::min(locator.end, text.size()) - std::min(locator.end, locator.token.size());
-  const std::string_view before = text.substr(0, start);
-  const std::size_t line_start = before.rfind('\n') + 1;  // 0 on the first line (npos + 1)
-  return "line " + std::to_string(1 + std::count(before.begin(), before.end(), '\n')) +
-         ", column " + std::to_string(start - line_start + 1) + ": " +
-         (locator.field.empty() ? "the value" : "\"" + locator.field + "\"") + " is " +
-         locator.token + ", beyond the range of a double (numbers must be finite)";
 }
 
 bool read_vec3(const json& value, Vec3& out) {
@@ -306,7 +228,7 @@ Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::
     document = json::parse(json_text);
   } catch (const json::exception& e) {
     // e.what() says where: "[json.exception.parse_error.101] parse error at line 3, ...".
-    return Status(ErrorCode::kParseError, source + ": " + json_error(json_text, e));
+    return Status(ErrorCode::kParseError, source + ": " + detail::json_error_message(json_text, e));
   }
   if (!document.is_object() || !document.contains("cameras") || !document["cameras"].is_array() ||
       document["cameras"].empty())

@@ -40,7 +40,9 @@ struct Viewer {
 class Display {
  public:
   // Validates: finite values, positive sizes and resolution, unit and orthogonal screen axes
-  // (to 1e-6), a unit eye axis, a positive IPD and nominal distance.
+  // (to 1e-6), a unit eye axis, a positive IPD and nominal distance (kInvalidArgument), lengths
+  // and coordinates within 1e6 m (beyond: implausible, kInvalidArgument), and a resolution
+  // within limits::kMaxSide (kLimitExceeded), so no eye image beyond the limits can exist.
   static Result<Display> create(const Screen& screen, const Viewer& viewer);
 
   const Screen& screen() const { return screen_; }
@@ -49,7 +51,8 @@ class Display {
   Vec3 centre() const;       // the screen's centre point
   Vec3 nominal_eye() const;  // centre − nominal_distance · n̂
   // The off-axis view of an eye at E (kEyeBehindScreen when (E − S0)·n̂ >= 0,
-  // kInvalidArgument when E is not finite). Its size is the screen's resolution.
+  // kInvalidArgument when E is not finite or more than 1e6 m from the origin). Its size is the
+  // screen's resolution.
   Result<View> eye_view(const Vec3& eye) const;
 
  private:
@@ -69,12 +72,13 @@ struct Pose {
   Vec3 p;
 };
 
-// From a row-major 4x4 matrix. Fails on NaN/inf, a last row other than (0 0 0 1), or an
-// upper-left 3x3 that is not a rotation (to 1e-4, trackers are not exact). The pose's R is
-// the rotation nearest to that 3x3 (its polar factor), so the eyes stay exactly IPD apart.
+// From a row-major 4x4 matrix. Fails on NaN/inf, a position beyond 1e6 m, a last row other
+// than (0 0 0 1), or an upper-left 3x3 that is not a rotation (to 1e-4, trackers are not exact).
+// The pose's R is the rotation nearest to that 3x3 (its polar factor), so the eyes stay exactly IPD
+// apart.
 Result<Pose> pose_from_matrix(const std::array<double, 16>& row_major);
 // From a position and a unit quaternion (w, x, y, z); the quaternion is normalised, and a
-// zero or non-finite one is an error.
+// zero or non-finite one, or a position beyond 1e6 m, is an error.
 Result<Pose> pose_from_quaternion(const Vec3& position, double qw, double qx, double qy, double qz);
 
 struct EyePair {
