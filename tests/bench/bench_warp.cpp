@@ -140,12 +140,14 @@ void register_all() {
         one_reference(st, s, m, detail::plain_warp_kernels());
       });
     }
-    // Facets blended (the default but for the colour fetch), facets with the bicubic
-    // read-back (the default), splats blended, and the real-time configuration.
+    // The default of stereocast-dec and the Decoder (facets, colours read back bicubically,
+    // references blended), the same with forward colours, splats blended with either fetch,
+    // and the real-time configuration.
     const std::pair<std::string, SynthesisOptions> configurations[] = {
-        {"", synthesis(false)},
-        {"_backward_fetch", synthesis(true)},
-        {"_splats", synthesis(false, Reconstruction::kSplats)},
+        {"_default", SynthesisOptions{}},
+        {"_facets_forward", synthesis(false)},
+        {"_splats_backward", synthesis(true, Reconstruction::kSplats)},
+        {"_splats_forward", synthesis(false, Reconstruction::kSplats)},
         {"_real_time", real_time()}};
     for (const auto& [suffix, options] : configurations) {
       const SynthesisOptions o = options;
