@@ -16,7 +16,8 @@ add_library(stereocast_encoder
   src/segment_plane_repair.cpp
   src/features.cpp
   src/sgm.cpp
-  src/sgm_reference.cpp)
+  src/sgm_reference.cpp
+  src/undistortion.cpp)
 add_library(stereocast::encoder ALIAS stereocast_encoder)
 target_include_directories(stereocast_encoder
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
