@@ -2,7 +2,11 @@
 add_library(stereocast_synth
   synth/src/scene.cpp
   synth/src/texture.cpp
-  synth/src/render.cpp)
+  synth/src/render.cpp
+  synth/src/photo.cpp
+  synth/src/motion.cpp
+  synth/src/sequence.cpp
+  synth/src/sequence_files.cpp)
 add_library(stereocast::synth ALIAS stereocast_synth)
 target_include_directories(stereocast_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/synth/include)
 target_link_libraries(stereocast_synth PUBLIC stereocast_common PRIVATE stereocast_warnings)

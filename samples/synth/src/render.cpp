@@ -190,7 +190,7 @@ Mask resolved_pixels(const Scene& scene, const View& view, const Rendering& rend
   for (int y = 1; y + 1 < h; ++y) {
     for (int x = 1; x + 1 < w; ++x) {
       const int surface = rendering.surface.at(x, y);
-      if (surface < 0) continue;
+      if (surface < 0 || scene.surfaces[surface].photo) continue;
       bool one_surface = true;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)

@@ -99,7 +99,9 @@ Colour shade(const Scene& scene, const Hit& hit) {
   // function of the surface point alone, so every view sees the same colour.
   constexpr double kAmbient = 0.72, kDiffuse = 0.28;
   const double light = kAmbient + kDiffuse * std::abs(dot(hit.normal, scene.light_direction));
-  const Colour c = evaluate(scene.surfaces[hit.surface].texture, hit.point);
+  const Surface& surface = scene.surfaces[hit.surface];
+  const Colour c = surface.photo ? evaluate(*surface.photo, hit.point, hit.normal)
+                                 : evaluate(surface.texture, hit.point);
   return {c.r * light, c.g * light, c.b * light};
 }
 

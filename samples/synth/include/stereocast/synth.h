@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -110,11 +111,32 @@ SolidTexture make_texture(const TextureSpec& spec);
 // The unshaded texture colour at world point X (not clamped).
 Colour evaluate(const SolidTexture& texture, const Vec3& X);
 
+// A photograph on a surface, for image statistics like the world's (the sinusoids above are
+// smoother than any photograph, so they understate bit rates). The surface point X with unit
+// normal n is expressed in a frame attached to the surface, p = axesᵀ·(X − origin), and
+// projected along the frame axis nearest to n (each face of a box shows the photo
+// undistorted); the projected coordinates divided by `texel` are photo pixel coordinates
+// relative to the photo's centre.
+// The photo is tiled, mirrored at its edges so that tiles meet without seams, and sampled
+// bilinearly. The colour is a function of the surface point alone, as for solid textures.
+struct PhotoTexture {
+  std::shared_ptr<const Image> image;  // 8-bit RGB, not empty; shared by copies of the scene
+  Vec3 origin;
+  Mat3 axes = Mat3::identity();  // a rotation: columns are the frame's axes in the world
+  double texel = 0.01;           // scene units per photo pixel, > 0
+};
+
+// The unshaded photo colour at surface point X with unit normal `normal`, in [0, 1].
+Colour evaluate(const PhotoTexture& photo, const Vec3& X, const Vec3& normal);
+
 // ---- Scenes -----------------------------------------------------------------------------
 
 struct Surface {
   Shape shape;
   SolidTexture texture;
+  // When set, the surface shows the photo instead of `texture` (resolved_pixels then marks
+  // none of it: a photograph has no band limit to check).
+  std::optional<PhotoTexture> photo{};
 };
 
 struct Scene {
@@ -159,7 +181,7 @@ struct Hit {
 std::optional<Hit> intersect(const Scene& scene, const Vec3& origin, const Vec3& dir,
                              double t_max = std::numeric_limits<double>::infinity());
 
-// The shaded colour of the scene at a hit: texture · (ambient + diffuse·|n·light|).
+// The shaded colour of the scene at a hit: texture (or photo) · (ambient + diffuse·|n·light|).
 // Depends only on the point and surface, never on the ray.
 Colour shade(const Scene& scene, const Hit& hit);
 
@@ -187,8 +209,9 @@ Mask visible_from(const Scene& scene, const View& desired, const View& reference
 // 1 where `rendering` (of `view`) is an alias-free sample of a smooth signal: the pixel and
 // its 8 neighbours see one surface, and no texture wave of it advances more than a quarter
 // cycle to any of the 4 direct neighbours (every period spans >= 4 px there). 0 on the
-// image border, on sky, along silhouettes and on surfaces seen at grazing angles. Resampling
-// tests should measure error here. Precondition: `rendering` is render(scene, view).
+// image border, on sky, along silhouettes, on photo surfaces and on surfaces seen at grazing
+// angles. Resampling tests should measure error here. Precondition: `rendering` is render(scene,
+// view).
 Mask resolved_pixels(const Scene& scene, const View& view, const Rendering& rendering);
 
 }  // namespace stereocast::synth
