@@ -13,7 +13,7 @@ target_link_libraries(stereocast_synth PUBLIC stereocast_common PRIVATE stereoca
 
 if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-synth tools/stereocast_synth.cpp tools/synth_demo.cpp
-                 tools/tool_steps.cpp)
+                 tools/synth_sequence.cpp tools/tool_steps.cpp)
   target_link_libraries(stereocast-synth PRIVATE stereocast_synth stereocast_decoder
                         stereocast_warnings nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-synth PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")

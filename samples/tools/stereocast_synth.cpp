@@ -4,6 +4,7 @@
 //   pair   the scene's default reference rig: two images, two δ maps and rig.json
 //   truth  ground truth (image + δ map) for every camera of a camera file
 //   demo   render the pair, then warp it to a head track and write stereo frames
+//   sequence  the scene in motion: numbered frames with exact δ, rigs and timestamps
 //
 // Camera files: {"cameras": [CAM, ...]} with CAM either
 //   {"name", "width", "height", "K": 3x3, "R": 3x3, "C": [x, y, z]}  (P = Rᵀ·K⁻¹, δ = 1/Z)
@@ -24,6 +25,7 @@
 #include "stereocast/status.h"
 #include "stereocast/synth.h"
 #include "synth_demo.h"
+#include "synth_sequence.h"
 #include "tool_steps.h"
 
 #ifndef STEREOCAST_VERSION
@@ -167,9 +169,11 @@ int main(int argc, char** argv) {
              "\nExamples:\n"
              "  stereocast-synth demo -o out/demo\n"
              "  stereocast-synth pair --scene boxes --size 480x360 -o out/boxes\n"
-             "  stereocast-synth truth --scene boxes --cameras out/boxes/rig.json -o out/check");
+             "  stereocast-synth truth --scene boxes --cameras out/boxes/rig.json -o out/check\n"
+             "  stereocast-synth sequence --scene occluders --frames 50 -o out/seq");
   const std::vector<Subcommand> subcommands = {add_pair_command(app), add_truth_command(app),
-                                               stereocast::synth_tool::add_demo_command(app)};
+                                               stereocast::synth_tool::add_demo_command(app),
+                                               stereocast::synth_tool::add_sequence_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
