@@ -14,7 +14,8 @@ stereocast_test(test_common unit/test_camera.cpp unit/test_image_io.cpp unit/tes
                 unit/test_rig_file.cpp)
 target_link_libraries(test_common PRIVATE stereocast_common OpenImageIO::OpenImageIO ZLIB::ZLIB)
 
-stereocast_test(test_synth unit/test_synth.cpp)
+stereocast_test(test_synth unit/test_synth.cpp unit/test_synth_sequence.cpp
+                unit/test_synth_sequence_files.cpp)
 target_link_libraries(test_synth PRIVATE stereocast_synth)
 
 stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
