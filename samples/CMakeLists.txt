@@ -17,6 +17,11 @@ if(STEREOCAST_BUILD_TOOLS)
   target_link_libraries(stereocast-synth PRIVATE stereocast_synth stereocast_decoder
                         stereocast_warnings nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-synth PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+  if(STEREOCAST_BUILD_TESTS)
+    enable_testing()  # the top level enables testing only after adding this directory
+    add_test(NAME cli.synth_sequence
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/synth_sequence.sh ${PROJECT_BINARY_DIR})
+  endif()
 endif()
 
 # The README's library example, built with the project (and against the installed package by
