@@ -30,9 +30,13 @@ target_link_libraries(stereocast_encoder PUBLIC stereocast_common
                               opencv_flann opencv_calib3d opencv_ximgproc)
 
 if(STEREOCAST_BUILD_TOOLS)
-  add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp)
+  # Videos through Debian's FFmpeg libraries; the library itself never sees a video file.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+  add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp
+                 tools/picture_source.cpp tools/video_reader.cpp)
   target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings
-                        stereocast_tool_support)
+                        stereocast_tool_support PkgConfig::FFMPEG)
   target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
   if(TARGET stereocast_bitstream)
     target_link_libraries(stereocast-enc PRIVATE stereocast_bitstream)

@@ -1,13 +1,18 @@
-// stereocast-enc's inputs and side outputs: image files or numbered sequences, the rig, the
-// distance maps users already have, and the --dump-* files.
+// stereocast-enc's inputs and side outputs: the pictures (images, numbered sequences, videos,
+// frame-packed pictures), the range of frames, their timestamps, the rig (lenses undone here),
+// the distance maps users already have, and the --dump-* files.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "picture_source.h"
 #include "stereocast/encoder.h"
 #include "stereocast/frame_pattern.h"
+#include "undistortion.h"
 
 namespace stereocast::enc_tool {
 
@@ -18,28 +23,17 @@ struct KnownMapSource {
 };
 
 struct InputSpec {
-  std::string left, right;  // right may be empty
-  std::string rig;          // may be empty: default cameras
+  std::string left, right;   // right may be empty
+  std::string frame_packed;  // instead of left and right
+  Packing packing = Packing::kSideBySide;
+  std::string rig;         // may be empty: default cameras
+  std::string timestamps;  // CSV frame,timestamp_ns for image sequences
   KnownMapSource known_left, known_right;
   double disparity_scale = 1;
   float disparity_unknown = 0;
-};
-
-// The file patterns of every input, parsed once: a bad pattern is a usage error naming its flag.
-struct FrameSources {
-  FramePattern left;
-  std::optional<FramePattern> right, known_left, known_right;
-  int first_number = 0;  // the number of the sequence's first frame: 0, or 1 if 0 is missing
-  std::vector<std::string> left_frames;  // the left files, in order (one for a single pair)
-  bool sequence = false;                 // the left input is a numbered pattern
-};
-// kInvalidArgument for a bad pattern (the message names the flag), kIoError when the left
-// input matches no file or a name cannot be looked up (too long, permission).
-Result<FrameSources> find_frames(const InputSpec& spec);
-
-struct LoadedFrame {
-  ViewInput left;
-  std::optional<ViewInput> right;
+  std::int64_t start = 0;              // 0-based index of the first frame to encode
+  std::optional<std::int64_t> frames;  // at most this many
+  double fps = 25;                     // image sequences without --timestamps
 };
 
 struct Cameras {
@@ -47,20 +41,64 @@ struct Cameras {
   std::optional<RigCamera> right;
   double baseline = 1;  // |C_right − C_left|, for disparity maps
   bool from_rig = false;
+  // The rig's lenses, undone before encoding; the cameras above are then the ideal ones.
+  std::optional<Undistorter> left_lens, right_lens;
 };
 
 // Cameras from the rig (cameras 0 and 1) or the defaults for a `width` x `height` pair.
 Result<Cameras> load_cameras(const InputSpec& spec, int width, int height, bool pair);
 
-// Reads frame `index` (0-based in the sequence: its images and known maps) with `cameras`.
-Result<LoadedFrame> load_frame(const InputSpec& spec, const FrameSources& sources,
-                               const Cameras& cameras, int index);
+struct LoadedFrame {
+  ViewInput left;
+  std::optional<ViewInput> right;
+  std::int64_t index = 0;      // 0-based in the source
+  std::int64_t timestamp = 0;  // in 1/90000 s
+};
+
+// The frames to encode, in order. Errors, by what the user did wrong: kInvalidArgument for
+// usage (a bad pattern, naming its flag; --start past the end; --timestamps with a video),
+// kSizeMismatch for inputs that do not go together (left and right of different sizes, frame
+// counts or rates, a packing that does not divide the picture), kIoError /
+// kUnsupportedFormat / kParseError / kLimitExceeded for inputs that cannot be read.
+class FrameReader {
+ public:
+  static Result<FrameReader> open(const InputSpec& spec);
+
+  int view_width() const { return view_width_; }
+  int view_height() const { return view_height_; }
+  bool pair() const { return pair_; }
+  // Several frames may come (a numbered sequence or a video): outputs are named by frame.
+  bool sequence() const { return sequence_; }
+  bool has_alpha() const { return left_->has_alpha(); }
+  // Frames it will give; -1 when only the end of a video tells.
+  std::int64_t total() const { return total_; }
+  // Every file the run reads (no output may replace one).
+  std::vector<std::string> files() const;
+
+  // The next frame with its known maps, undistorted for `cameras`; nothing after the last.
+  Result<std::optional<LoadedFrame>> next(const Cameras& cameras);
+
+ private:
+  FrameReader() = default;
+  InputSpec spec_;
+  std::shared_ptr<PictureSource> left_, right_;  // right_ is empty for a single or packed input
+  std::optional<FramePattern> known_left_, known_right_;
+  std::vector<std::optional<std::int64_t>> timestamp_ns_;  // by frame index, from --timestamps
+  int view_width_ = 0, view_height_ = 0;
+  bool pair_ = false, sequence_ = false;
+  std::int64_t total_ = -1, done_ = 0, last_timestamp_ = 0;
+};
 
 // Writes DIR/<camera name>.exr (or DIR/<camera name>_<frame>.exr for sequences); refuses
 // (kInvalidArgument) to replace any of `inputs`.
 Status dump_deltas(const std::string& directory, const std::vector<ReferenceView>& views,
-                   std::optional<int> frame, const std::vector<std::string>& inputs);
+                   std::optional<std::int64_t> frame, const std::vector<std::string>& inputs);
 // Appends the inlier pairs as CSV lines "frame,left_x,left_y,right_x,right_y".
-void append_matches(std::string& csv, int frame, const MatchReport& report);
+void append_matches(std::string& csv, std::int64_t frame, const MatchReport& report);
+
+// The times of a `frame,timestamp_ns` CSV (EuRoC's timestamps.csv): an optional header line,
+// then one line per frame (0-based, as --start counts), in nanoseconds. kParseError naming
+// the file and line for anything else, a frame given twice, or times that do not increase.
+Result<std::vector<std::optional<std::int64_t>>> read_timestamps(const std::string& path);
 
 }  // namespace stereocast::enc_tool

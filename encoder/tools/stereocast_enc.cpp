@@ -3,11 +3,14 @@
 // Exit codes (stable; scripts may rely on them):
 //   0  success
 //   1  usage error (bad or missing options, a bad file pattern, an output that would
-//      overwrite an input)
-//   2  unreadable input (a file that is missing, a directory, or not an image/map/rig we read;
-//      an image beyond the size limits)
-//   3  inconsistent input (sizes that differ, a rig that does not fit the images, a pair
-//      that cannot be rectified or is too small to match, a lone view without δ)
+//      overwrite an input, --start past the end, --timestamps with a video)
+//   2  unreadable input (a file that is missing, a directory, or not an image/map/rig/video
+//      we read; a video without a video stream or whose decoder fails; a timestamps file that
+//      does not parse; an image or video beyond the size limits)
+//   3  inconsistent input (sizes that differ, left and right of different frame counts or
+//      rates, a packing that does not divide the picture, a rig that does not fit the images
+//      or whose lens model folds within them,
+//      a pair that cannot be rectified or is too small to match, a lone view without δ)
 //   4  too few matches (a textureless pair, or two images of different scenes)
 //   5  output failure (the stream or a --dump-* file cannot be written)
 #include <CLI/CLI.hpp>
@@ -49,7 +52,7 @@ constexpr const char* kExitCodeTable =
 struct ToolOptions {
   InputSpec input;
   std::string output, dump_delta, dump_matches, texture = "lossless", features = "sift";
-  double fps = 25;
+  std::string packing;
   double delta_precision_px = 0.05;
   int threads = 0;
 };
@@ -148,13 +151,14 @@ void add_times(StageTimes& total, const StageTimes& t) {
   total.conversion += t.conversion;
 }
 
-void report_slow_stages(int frame, const StageTimes& t) {
+void report_slow_stages(std::int64_t frame, const StageTimes& t) {
   const std::pair<const char*, double> stages[] = {{"features", t.features},
                                                    {"matching", t.matching},
                                                    {"densification", t.densification},
                                                    {"conversion", t.conversion}};
   for (const auto& [name, seconds] : stages)
-    if (seconds >= 1.0) std::fprintf(stderr, "frame %d: %s %.2f s\n", frame, name, seconds);
+    if (seconds >= 1.0)
+      std::fprintf(stderr, "frame %lld: %s %.2f s\n", static_cast<long long>(frame), name, seconds);
 }
 
 int write_text_file(const std::string& path, const std::string& text) {
@@ -172,18 +176,6 @@ bool same_file(const std::string& output, const std::string& input) {
          std::filesystem::equivalent(output, input, error);
 }
 
-// Every file the run reads: no output may replace one of them.
-std::vector<std::string> input_files(const ToolOptions& o, const FrameSources& sources) {
-  std::vector<std::string> files = sources.left_frames;
-  for (std::size_t i = 0; i < sources.left_frames.size(); ++i) {
-    const std::int64_t n = sources.first_number + std::int64_t(i);
-    for (const auto* p : {&sources.right, &sources.known_left, &sources.known_right})
-      if (*p) files.push_back((*p)->path(n));
-  }
-  if (!o.input.rig.empty()) files.push_back(o.input.rig);
-  return files;
-}
-
 Status check_not_an_input(const std::string& output, const char* what,
                           const std::vector<std::string>& inputs) {
   if (output.empty() || output == "-") return Status::Ok();
@@ -199,7 +191,7 @@ Status check_not_an_input(const std::string& output, const char* what,
 // A δ plane whose range needs more than 65536 steps of the requested size gets a coarser step
 // for all its samples (spec/bitstream.md §7): say so, since one extreme sample (a depth near 0
 // in a given map) can cost the whole plane its precision.
-void warn_coarse_delta_steps(int frame, const std::vector<ReferenceView>& views,
+void warn_coarse_delta_steps(std::int64_t frame, const std::vector<ReferenceView>& views,
                              double requested_step, double precision_px) {
   if (requested_step <= 0) return;
   for (const ReferenceView& v : views) {
@@ -211,27 +203,72 @@ void warn_coarse_delta_steps(int frame, const std::vector<ReferenceView>& views,
     const double step = (high - low) / 65535;
     if (!(step > requested_step)) continue;
     std::fprintf(stderr,
-                 "stereocast-enc: warning: frame %d, view '%s': δ spans %g..%g, so its step is "
+                 "stereocast-enc: warning: frame %lld, view '%s': δ spans %g..%g, so its step is "
                  "%g, coarser than the %g that --delta-precision %g asks for (errors up to %.3g "
                  "px of disparity)\n",
-                 frame, v.name.c_str(), low, high, step, requested_step, precision_px,
-                 precision_px * step / requested_step);
+                 static_cast<long long>(frame), v.name.c_str(), low, high, step, requested_step,
+                 precision_px, precision_px * step / requested_step);
   }
 }
 #endif
 
+// "12/95 frames, 1.31 frames/s, 1 min 3 s left", at most every few seconds and at the end.
+class Progress {
+ public:
+  explicit Progress(std::int64_t total) : total_(total) {}
+  void frame_done() {
+    ++done_;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const bool last = done_ == total_;
+    if (total_ == 1 || (!last && std::chrono::duration<double>(now - shown_).count() < 5)) return;
+    shown_ = now;
+    const double rate = double(done_) / std::max(elapsed, 1e-9);
+    std::string line = "stereocast-enc: " + std::to_string(done_);
+    if (total_ > 0) line += "/" + std::to_string(total_);
+    char text[96];
+    std::snprintf(text, sizeof text, " frames, %.2f frames/s", rate);
+    line += text;
+    if (total_ > 0 && !last) {
+      const long left = std::lround(double(total_ - done_) / rate);
+      line += left >= 60 ? ", " + std::to_string(left / 60) + " min " + std::to_string(left % 60) +
+                               " s left"
+                         : ", " + std::to_string(left) + " s left";
+    }
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+
+ private:
+  std::int64_t total_, done_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), shown_ = start_;
+};
+
 // Encodes every frame and writes the outputs; returns the exit code.
 int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features) {
   const auto start = std::chrono::steady_clock::now();
-  Result<FrameSources> found = find_frames(o.input);
-  if (!found.ok())
-    return report(found.status().code() == ErrorCode::kInvalidArgument ? kUsage : kUnreadable,
-                  found.status());
-  const FrameSources& sources = *found;
-  const std::vector<std::string> inputs = input_files(o, sources);
+  Result<FrameReader> opened = FrameReader::open(o.input);
+  if (!opened.ok())
+    return report(opened.status().code() == ErrorCode::kInvalidArgument
+                      ? kUsage
+                      : exit_code_of(opened.status()),
+                  opened.status());
+  FrameReader& reader = *opened;
+  const std::vector<std::string> inputs = reader.files();
   for (const auto& [output, what] : {std::pair{o.output, "-o"}, {o.dump_matches, "--dump-matches"}})
     if (Status s = check_not_an_input(output, what, inputs); !s.ok()) return report(kUsage, s);
-  Result<Cameras> cameras = Status(ErrorCode::kInvalidArgument, "unreachable");
+  Result<Cameras> cameras =
+      load_cameras(o.input, reader.view_width(), reader.view_height(), reader.pair());
+  if (!cameras.ok()) return report(exit_code_of(cameras.status()), cameras.status());
+  if (reader.has_alpha())
+    std::fprintf(stderr,
+                 "stereocast-enc: %s has an alpha channel: it is ignored (the texture is "
+                 "the colour as stored, not composited over black)\n",
+                 o.input.left.c_str());
+  if (!cameras->from_rig)
+    std::fprintf(stderr,
+                 "stereocast-enc: no rig: the pair is taken as rectified, f = image "
+                 "width, principal point at the centre, right camera 1 unit to the "
+                 "right (rectified from its matches if their rows do not line up)\n");
   EncoderOptions options;
   options.features = features;
   options.threads = o.threads;
@@ -239,56 +276,41 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   StreamOptions stream_options;
   stream_options.texture = texture.jpeg ? TextureCoding::kJpeg : TextureCoding::kLossless;
   stream_options.jpeg_quality = texture.quality;
-  std::optional<StreamWriter> writer;  // made once the cameras (and so δ's scale) are known
+  // δ is quantised so that its error, as disparity between the pair, stays within the
+  // requested precision (a lone view has no pair: the finest step that covers its range).
+  if (cameras->right && o.delta_precision_px > 0)
+    stream_options.delta_step =
+        delta_step_for_disparity(cameras->left.view, cameras->baseline, o.delta_precision_px);
+  StreamWriter writer(stream_options);
 #else
   (void)texture;
 #endif
   RunTotals totals;
   std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
   std::string size_text;
-  for (int index = 0; index < static_cast<int>(sources.left_frames.size()); ++index) {
-    if (index == 0) {
-      // The cameras come from the first frame's size (or the rig), read from its header.
-      Result<ImageFileInfo> probe = probe_image(sources.left_frames[0]);
-      if (!probe.ok()) return report(exit_code_of(probe.status()), probe.status());
-      cameras = load_cameras(o.input, probe->width, probe->height, !o.input.right.empty());
-      if (!cameras.ok()) return report(exit_code_of(cameras.status()), cameras.status());
-      if (probe->has_alpha)
-        std::fprintf(stderr,
-                     "stereocast-enc: %s has an alpha channel: it is ignored (the texture is "
-                     "the colour as stored, not composited over black)\n",
-                     sources.left_frames[0].c_str());
-#ifdef STEREOCAST_HAVE_BITSTREAM
-      // δ is quantised so that its error, as disparity between the pair, stays within the
-      // requested precision (a lone view has no pair: the finest step that covers its range).
-      if (cameras->right && o.delta_precision_px > 0)
-        stream_options.delta_step =
-            delta_step_for_disparity(cameras->left.view, cameras->baseline, o.delta_precision_px);
-      writer.emplace(stream_options);
-#endif
-      if (!cameras->from_rig)
-        std::fprintf(stderr,
-                     "stereocast-enc: no rig: the pair is taken as rectified, f = image "
-                     "width, principal point at the centre, right camera 1 unit to the "
-                     "right (rectified from its matches if their rows do not line up)\n");
-    }
-    Result<LoadedFrame> frame = load_frame(o.input, sources, *cameras, index);
+  Progress progress(reader.total());
+  for (;;) {
+    Result<std::optional<LoadedFrame>> frame = reader.next(*cameras);
     if (!frame.ok()) return report(exit_code_of(frame.status()), frame.status());
+    if (!frame->has_value()) break;
+    const LoadedFrame& input = **frame;
+    const std::int64_t index = input.index;
     EncodeDiagnostics diagnostics;
-    auto views = encode_frame(frame->left, frame->right, options, &diagnostics);
+    auto views = encode_frame(input.left, input.right, options, &diagnostics);
     for (const std::string& note : diagnostics.notes) std::fprintf(stderr, "%s\n", note.c_str());
     if (!views.ok()) return report(exit_code_of(views.status()), views.status());
     report_slow_stages(index, diagnostics.times);
     add_times(totals.times, diagnostics.times);
     if (diagnostics.matches.matches > 0)
-      std::fprintf(stderr, "frame %d: %d matches, %d inliers, residual %.3f px, disparity %g..%g\n",
-                   index, diagnostics.matches.matches, diagnostics.matches.inliers,
-                   diagnostics.matches.residual_px, diagnostics.matches.disparity_min,
-                   diagnostics.matches.disparity_max);
+      std::fprintf(stderr,
+                   "frame %lld: %d matches, %d inliers, residual %.3f px, disparity %g..%g\n",
+                   static_cast<long long>(index), diagnostics.matches.matches,
+                   diagnostics.matches.inliers, diagnostics.matches.residual_px,
+                   diagnostics.matches.disparity_min, diagnostics.matches.disparity_max);
     append_matches(matches_csv, index, diagnostics.matches);
     if (!o.dump_delta.empty()) {
       const Status dumped = dump_deltas(
-          o.dump_delta, *views, sources.sequence ? std::optional(index) : std::nullopt, inputs);
+          o.dump_delta, *views, reader.sequence() ? std::optional(index) : std::nullopt, inputs);
       if (!dumped.ok())
         return report(dumped.code() == ErrorCode::kInvalidArgument ? kUsage : kOutputFailure,
                       dumped);
@@ -299,24 +321,26 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     warn_coarse_delta_steps(index, *views, stream_options.delta_step, o.delta_precision_px);
     AccessUnit unit;
     unit.index = static_cast<std::uint64_t>(index);
-    unit.timestamp = std::llround(index / o.fps * stream_options.time_base.denominator /
-                                  stream_options.time_base.numerator);
+    // The reader's times are in 1/90000 s, the stream's default time base.
+    static_assert(TimeBase{}.numerator == 1 && TimeBase{}.denominator == 90000);
+    unit.timestamp = input.timestamp;
     unit.views = std::move(views).value();
     const auto coding_start = std::chrono::steady_clock::now();
-    const Status added = writer->add(unit);
+    const Status added = writer.add(unit);
     totals.coding +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     if (!added.ok()) return report(kInconsistent, added);
 #endif
     ++totals.units;
+    progress.frame_done();
   }
   if (!o.dump_matches.empty())
     if (const int code = write_text_file(o.dump_matches, matches_csv); code != kOk) return code;
-  const int view_count = o.input.right.empty() ? 1 : 2;
+  const int view_count = reader.pair() ? 2 : 1;
   if (!o.output.empty()) {
 #ifdef STEREOCAST_HAVE_BITSTREAM
     const auto coding_start = std::chrono::steady_clock::now();
-    const std::vector<std::uint8_t> bytes = writer->finish();
+    const std::vector<std::uint8_t> bytes = writer.finish();
     totals.coding +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     totals.bytes = bytes.size();
@@ -346,19 +370,46 @@ int main(int argc, char** argv) {
   CLI::App app{"stereocast-enc: a stereo pair (or one view with its δ) to a .scast stream"};
   app.footer(
       std::string(
+          "Inputs: an image, a numbered sequence (left_%04d.png: %d or %0Nd, %% for a '%'), or\n"
+          "a video (any file not named as a still image: .mp4, .mkv, .mov, ... through FFmpeg).\n"
+          "Grey becomes R = G = B; 16-bit samples are rounded to 8 bits as round(v*255/65535).\n"
+          "Timestamps: a video's own; for sequences --timestamps, else frame / --fps.\n"
+          "A rig camera with a lens \"distortion\" is undistorted onto its ideal camera first.\n"
+          "\n"
           "Examples:\n"
           "  stereocast-enc --left im2.png --right im6.png -o cones.scast\n"
           "  stereocast-enc --left im2.png --right im6.png --disparity-left disp2.pgm \\\n"
           "      --disparity-right disp6.pgm --disparity-scale 4 -o cones_gt.scast\n"
           "  stereocast-enc --left left.png --right right.png --rig rig.json \\\n"
-          "      --delta-left left_delta.exr --delta-right right_delta.exr -o scene.scast\n") +
+          "      --delta-left left_delta.exr --delta-right right_delta.exr -o scene.scast\n"
+          "  stereocast-enc --left L.mp4 --right R.mp4 --start 100 --frames 50 -o clip.scast\n"
+          "  stereocast-enc --frame-packed programme.mkv --packing sbs-half --rig rig.json \\\n"
+          "      -o programme.scast\n"
+          "  stereocast-enc --left 'euroc/left/%06d.png' --right 'euroc/right/%06d.png' \\\n"
+          "      --rig euroc/rig.json --timestamps euroc/timestamps.csv -o euroc.scast\n") +
       kExitCodeTable);
   app.set_version_flag("--version", std::string("stereocast-enc ") + STEREOCAST_VERSION);
   ToolOptions o;
-  app.add_option("--left", o.input.left, "left image, or a numbered sequence (left_%04d.png)")
-      ->required();
-  app.add_option("--right", o.input.right, "right image or sequence (absent: a single view)");
-  app.add_option("--rig", o.input.rig, "rig file (spec/rig.md): cameras 0 and 1 for left, right");
+  auto* left = app.add_option("--left", o.input.left,
+                              "left image, numbered sequence (left_%04d.png) or video");
+  auto* right =
+      app.add_option("--right", o.input.right, "right image, sequence or video (absent: one view)");
+  auto* packed = app.add_option("--frame-packed", o.input.frame_packed,
+                                "one image, sequence or video holding both views (with --packing)");
+  auto* packing = app.add_option("--packing", o.packing,
+                                 "sbs | sbs-half (left view on the left) | tab | tab-half (left "
+                                 "view on top); -half views are stretched back to full size");
+  packed->excludes(left)->excludes(right)->needs(packing);
+  packing->needs(packed);
+  app.add_option("--rig", o.input.rig,
+                 "rig file (spec/rig.md): cameras 0 and 1 for left, right (full-size views); "
+                 "lens distortion is undone");
+  app.add_option("--start", o.input.start, "first frame to encode (0-based)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+  app.add_option("--frames", o.input.frames, "encode at most N frames")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
+  app.add_option("--timestamps", o.input.timestamps,
+                 "CSV frame,timestamp_ns (frame 0-based, as --start) for image sequences");
   add_known_map_options(app, "left", o.input.known_left);
   add_known_map_options(app, "right", o.input.known_right);
   app.add_option("--disparity-scale", o.input.disparity_scale,
@@ -369,7 +420,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output stream (.scast; '-' = standard output)");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
-  app.add_option("--fps", o.fps, "frame rate of sequences")->check(finite_in(1e-3, 1e6));
+  app.add_option("--fps", o.input.fps, "frame rate of image sequences without --timestamps")
+      ->check(finite_in(1e-3, 1e6));
   app.add_option("--dump-delta", o.dump_delta, "write DIR/<camera name>.exr (channel 'delta')");
   app.add_option("--dump-matches", o.dump_matches,
                  "write the inlier matches as CSV: frame,left_x,left_y,right_x,right_y");
@@ -392,6 +444,13 @@ int main(int argc, char** argv) {
     return report(kUsage, Status(ErrorCode::kInvalidArgument,
                                  "--texture takes lossless or jpeg:1..100, --features "
                                  "sift, orb or akaze"));
+  if (o.input.left.empty() && o.input.frame_packed.empty())
+    return report(kUsage, Status(ErrorCode::kInvalidArgument,
+                                 "give --left (with --right for a pair) or --frame-packed"));
+  if (!o.packing.empty() && !parse_packing(o.packing, o.input.packing))
+    return report(kUsage,
+                  Status(ErrorCode::kInvalidArgument,
+                         "--packing takes sbs, sbs-half, tab or tab-half, not " + o.packing));
   if (o.output.empty() && o.dump_delta.empty())
     return report(kUsage,
                   Status(ErrorCode::kInvalidArgument, "give -o FILE (or --dump-delta DIR)"));
