@@ -66,12 +66,13 @@ namespace {
 
 // The outcome of compositing every pixel of one row (see composite() below); factor gets the
 // colour factor t of each colour byte.
-STEREOCAST_ROW_LOOP
-void composite_row_decisions(int W, float nearer, float next_weight,
-                             const std::uint8_t* __restrict next_holes,
-                             const float* __restrict next_delta, std::uint8_t* __restrict holes,
-                             float* __restrict delta, float* __restrict w_row,
-                             float* __restrict factor) {
+STEREOCAST_ROW_BODY
+void composite_row_decisions_body(int W, float nearer, float next_weight,
+                                  const std::uint8_t* __restrict next_holes,
+                                  const float* __restrict next_delta,
+                                  std::uint8_t* __restrict holes, float* __restrict delta,
+                                  float* __restrict w_row, float* __restrict factor) {
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < W; ++x) {
     const bool next_covered = next_holes[x] == 0, covered = holes[x] == 0;
     const float d_acc = delta[x], d_next = next_delta[x], w = w_row[x];
@@ -85,16 +86,19 @@ void composite_row_decisions(int W, float nearer, float next_weight,
     factor[3 * x] = factor[3 * x + 1] = factor[3 * x + 2] = t;
   }
 }
+STEREOCAST_ROW_KERNEL(composite_row_decisions)
 
-STEREOCAST_ROW_LOOP
-void composite_row_colours(int bytes, const float* __restrict factor,
-                           const std::uint8_t* __restrict next_colour,
-                           std::uint8_t* __restrict colour) {
+STEREOCAST_ROW_BODY
+void composite_row_colours_body(int bytes, const float* __restrict factor,
+                                const std::uint8_t* __restrict next_colour,
+                                std::uint8_t* __restrict colour) {
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int k = 0; k < bytes; ++k) {
     const int c = colour[k], n = next_colour[k];
     colour[k] = round_to_byte(float(c) + factor[k] * float(n - c));
   }
 }
+STEREOCAST_ROW_KERNEL(composite_row_colours)
 
 // Both composite()s: composite_plain's result, in two passes over each row that the
 // compiler vectorises. The first decides every pixel's outcome from the planar δ', hole and

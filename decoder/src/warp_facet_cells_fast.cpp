@@ -4,13 +4,8 @@
 // single precision.
 #include "warp_facet_cells_fast.h"
 
-// The arrays come from distinct buffers; telling GCC so spares it run-time overlap checks
-// for two dozen streams, which it would otherwise refuse to vectorise.
-#if defined(__GNUC__) && !defined(__clang__)
-#define STEREOCAST_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
-#else
-#define STEREOCAST_INDEPENDENT_ITERATIONS
-#endif
+// The arrays come from distinct buffers; STEREOCAST_ROW_LOOP_IVDEP tells GCC so, which spares
+// it run-time overlap checks for two dozen streams that it would otherwise refuse to vectorise.
 // The loop body must be one straight block for the vectoriser: a call stops it.
 #if defined(__GNUC__)
 #define STEREOCAST_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -124,9 +119,9 @@ inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
 
 // Invariant: out.pixel[i] >= 0 only for a cell that plain paints in exactly that one pixel,
 // with exactly out's values; kCellPaintsNothing only for a cell plain paints nowhere.
-STEREOCAST_ROW_LOOP
-void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& bottom_rows, int cells,
-                         const CellLimits& limits, const CellResults& results) {
+STEREOCAST_ROW_BODY
+void settle_simple_cells_body(const VertexArrays& top_rows, const VertexArrays& bottom_rows,
+                              int cells, const CellLimits& limits, const CellResults& results) {
   // Local copies: the array pointers then live in registers, not behind a reference that a
   // store might alias.
   const VertexArrays top = top_rows, bottom = bottom_rows;
@@ -137,13 +132,14 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
   // each way, so plain's extent test (max_extent, 64 by default) passes without being
   // evaluated. Below 3 px every cell goes to the scalar painter.
   if (!(limits.max_extent >= 3.0f)) {
+    STEREOCAST_ROW_LOOP_IVDEP
     for (int i = 0; i < cells; ++i) {
       out.pixel[i] = kCellIsComplex;
       out.second_pixel[i] = kCellPaintsNothing;
     }
     return;
   }
-  STEREOCAST_INDEPENDENT_ITERATIONS
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int i = 0; i < cells; ++i) {
     // The pixel-centre box of the four corners (invalid ones do not widen it), before and
     // after clipping to the image.
@@ -197,6 +193,12 @@ void settle_simple_cells(const VertexArrays& top_rows, const VertexArrays& botto
     out.second_blue[i] = second_paint.blue;
     out.second_delta_prime[i] = second_paint.delta_prime;
   }
+}
+STEREOCAST_ROW_KERNEL_LEVELS(settle_simple_cells)
+
+void settle_simple_cells(const VertexArrays& top, const VertexArrays& bottom, int cells,
+                         const CellLimits& limits, const CellResults& out) {
+  settle_simple_cells_at_level(top, bottom, cells, limits, out);
 }
 
 }  // namespace stereocast::detail::fast

@@ -67,14 +67,17 @@ struct VertexRow {
 // target (point_target, whose arithmetic repeats the above and is merged with it) for the
 // final point pass. Outputs are parameters, not members, so that `__restrict` tells the
 // vectoriser they do not overlap.
-STEREOCAST_ROW_LOOP
-void warp_vertex_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
-                     float* __restrict hx_out, float* __restrict hy_out, float* __restrict hw_out,
-                     float* __restrict u_out, float* __restrict v_out,
-                     float* __restrict delta_prime_out, float* __restrict valid_out,
-                     float* __restrict u_ceil, float* __restrict u_floor, float* __restrict v_ceil,
-                     float* __restrict v_floor, std::int32_t* __restrict point_targets) {
+STEREOCAST_ROW_BODY
+void warp_vertex_row_body(const RowWarp& row_warp, const float* __restrict delta_row, int n, int W,
+                          int H, float* __restrict hx_out, float* __restrict hy_out,
+                          float* __restrict hw_out, float* __restrict u_out,
+                          float* __restrict v_out, float* __restrict delta_prime_out,
+                          float* __restrict valid_out, float* __restrict u_ceil,
+                          float* __restrict u_floor, float* __restrict v_ceil,
+                          float* __restrict v_floor, std::int32_t* __restrict point_targets) {
+  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
   const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
     float hx, hy, hw;
@@ -99,17 +102,20 @@ void warp_vertex_row(const RowWarp& k, const float* __restrict delta_row, int n,
     point_targets[x] = point_target(k, x, d, W, H, unused_delta_prime);
   }
 }
+STEREOCAST_ROW_KERNEL(warp_vertex_row)
 
 // The row's colours as floats, for the cell stage.
-STEREOCAST_ROW_LOOP
-void widen_colours(const std::uint8_t* __restrict rgb, int n, float* __restrict red,
-                   float* __restrict green, float* __restrict blue) {
+STEREOCAST_ROW_BODY
+void widen_colours_body(const std::uint8_t* __restrict rgb, int n, float* __restrict red,
+                        float* __restrict green, float* __restrict blue) {
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     red[x] = rgb[3 * x];
     green[x] = rgb[3 * x + 1];
     blue[x] = rgb[3 * x + 2];
   }
 }
+STEREOCAST_ROW_KERNEL(widen_colours)
 
 // plain's one_surface, for gathered corners.
 bool one_surface(const Corner* const t[3], const WarpPlan& plan, const WarpOptions& options) {

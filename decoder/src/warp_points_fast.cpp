@@ -22,15 +22,18 @@ struct PointTargets {
 };
 
 // point_target for every sample of the row, in memory order.
-STEREOCAST_ROW_LOOP
-void warp_point_row(const RowWarp& k, const float* __restrict delta_row, int n, int W, int H,
-                    std::int32_t* __restrict pixel, float* __restrict delta_prime) {
+STEREOCAST_ROW_BODY
+void warp_point_row_body(const RowWarp& row_warp, const float* __restrict delta_row, int n, int W,
+                         int H, std::int32_t* __restrict pixel, float* __restrict delta_prime) {
+  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     float dp;
     pixel[x] = point_target(k, x, delta_row[x], W, H, dp);
     delta_prime[x] = dp;
   }
 }
+STEREOCAST_ROW_KERNEL(warp_point_row)
 
 // The desired image's planes as raw pointers, held in registers by the painting loops: a
 // byte store may alias anything, so pointers read through WarpedImage would be reloaded
@@ -91,10 +94,13 @@ struct SplatBoxes {
 // Against the double plain kernel a box edge moves only where u ± half is within float
 // rounding (about 1e-4 px at 2000 px) of a pixel centre, and δ' differs in its last bits;
 // test_warp_fast states the tolerance.
-STEREOCAST_ROW_LOOP
-void warp_splat_row(const RowWarp& k, float max_half, const float* __restrict delta_row, int n,
-                    int W, int H, std::int32_t* __restrict first, std::int32_t* __restrict columns,
-                    std::int32_t* __restrict rows, float* __restrict delta_prime) {
+STEREOCAST_ROW_BODY
+void warp_splat_row_body(const RowWarp& row_warp, float max_half, const float* __restrict delta_row,
+                         int n, int W, int H, std::int32_t* __restrict first,
+                         std::int32_t* __restrict columns, std::int32_t* __restrict rows,
+                         float* __restrict delta_prime) {
+  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
+  STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
     float hx, hy, hw;
@@ -117,6 +123,7 @@ void warp_splat_row(const RowWarp& k, float max_half, const float* __restrict de
     delta_prime[x] = d * inv_w;
   }
 }
+STEREOCAST_ROW_KERNEL(warp_splat_row)
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 // against its plain definition likewise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -18,12 +19,29 @@
 #include "stereocast/receiver.h"
 #include "stereocast/synth.h"
 #include "warp_kernels.h"
+#include "warp_rows_fast.h"
 
 namespace stereocast {
 namespace {
 
 using detail::fast_warp_kernels;
 using detail::plain_warp_kernels;
+using detail::fast::CpuLevel;
+
+// Every test of the fast kernels runs once per CPU level this machine can run (the row
+// kernels' copies for x86-64, x86-64-v3 and x86-64-v4, warp_rows_fast.h), each against the
+// plain kernels: a level the CI machine would not pick is tested too.
+std::vector<CpuLevel> levels_of_this_cpu() {
+  std::vector<CpuLevel> levels;
+  for (int l = 0; l <= int(detail::fast::best_cpu_level()); ++l) levels.push_back(CpuLevel(l));
+  return levels;
+}
+
+class FastKernels : public ::testing::TestWithParam<CpuLevel> {
+ protected:
+  void SetUp() override { detail::fast::force_cpu_level(GetParam()); }
+  void TearDown() override { detail::fast::force_cpu_level(std::nullopt); }
+};
 
 // A δ map of a few planes at different distances, with a sprinkling of the edge values.
 DeltaMap random_delta(std::mt19937& rng, int w, int h) {
@@ -143,7 +161,7 @@ void compare_with_plain(const Reference& ref, const View& desired, const WarpOpt
 constexpr Reconstruction kMethods[] = {Reconstruction::kPoints, Reconstruction::kSplats,
                                        Reconstruction::kFacets};
 
-TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
+TEST_P(FastKernels, RandomReferencesAndViewsMatchPlain) {
   Differences differences;
   std::mt19937 rng(6);
   const std::array<int, 2> sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {17, 9}, {64, 48}};
@@ -170,7 +188,7 @@ TEST(WarpFast, RandomReferencesAndViewsMatchPlain) {
   expect_within(differences.facets, 0.001, 0.005, 1e-3, "random views, facets");
 }
 
-TEST(WarpFast, SyntheticScenesMatchPlain) {
+TEST_P(FastKernels, SyntheticScenesMatchPlain) {
   Differences differences;
   for (const std::string& name : synth::scene_names()) {
     const synth::Scene scene = synth::make_scene(name).value();
@@ -212,7 +230,7 @@ WarpedImage random_warped(std::mt19937& rng, int w, int h) {
   return image;
 }
 
-TEST(CompositeFast, BitIdenticalToPlain) {
+TEST_P(FastKernels, CompositeBitIdenticalToPlain) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 40; ++trial) {
     const int w = 1 + int(rng() % 97), h = 1 + int(rng() % 13);
@@ -236,7 +254,7 @@ TEST(CompositeFast, BitIdenticalToPlain) {
   }
 }
 
-TEST(CompositeFast, UniformWeightIsTheFilledPlane) {
+TEST_P(FastKernels, CompositeUniformWeightIsTheFilledPlane) {
   std::mt19937 rng(12);
   for (int trial = 0; trial < 20; ++trial) {
     const int w = 1 + int(rng() % 97), h = 1 + int(rng() % 13);
@@ -255,7 +273,7 @@ TEST(CompositeFast, UniformWeightIsTheFilledPlane) {
 // warp_into_holes() against its definition (the whole warp with the same kernels, copied
 // into the holes it covers): the hole-painting point and splat kernels must give exactly
 // that, since the samples painting a hole are the same, in the same order.
-TEST(WarpFast, IntoHolesIsTheWholeWarpCopiedIntoTheHoles) {
+TEST_P(FastKernels, IntoHolesIsTheWholeWarpCopiedIntoTheHoles) {
   std::mt19937 rng(13);
   for (int trial = 0; trial < 60; ++trial) {
     const int w = 17 + int(rng() % 40), h = 9 + int(rng() % 30);
@@ -287,7 +305,7 @@ TEST(WarpFast, IntoHolesIsTheWholeWarpCopiedIntoTheHoles) {
   }
 }
 
-TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
+TEST_P(FastKernels, ReceiverOutputDoesNotDependOnTheThreadCount) {
   const testing::SyntheticPair pair = testing::synthetic_pair("occluders", 160, 120);
   const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
   std::vector<View> eyes;
@@ -312,6 +330,38 @@ TEST(WarpFast, ReceiverOutputDoesNotDependOnTheThreadCount) {
     }
   }
 }
+
+// The levels differ in instructions only: on the synthetic scenes every level's warp is the
+// baseline level's, bit for bit, for every reconstruction.
+TEST(FastKernelLevels, EveryLevelGivesTheBaselinesImages) {
+  const testing::SyntheticPair pair = testing::synthetic_pair("boxes", 200, 150);
+  const View desired = View::pinhole(200, 150, 200, {0.4, 0.05, 0.2}).value();
+  for (Reconstruction method : kMethods) {
+    WarpOptions options;
+    options.reconstruction = method;
+    detail::fast::force_cpu_level(CpuLevel::kBaseline);
+    WarpedImage baseline;
+    detail::warp_with(fast_warp_kernels(), pair.left, desired, options, baseline);
+    for (CpuLevel level : levels_of_this_cpu()) {
+      detail::fast::force_cpu_level(level);
+      WarpedImage out;
+      detail::warp_with(fast_warp_kernels(), pair.left, desired, options, out);
+      const std::string where = std::string(detail::fast::cpu_level_name(level)) + " method " +
+                                std::to_string(int(method));
+      EXPECT_EQ(out.colour, baseline.colour) << where;
+      EXPECT_TRUE(same_floats(out.delta, baseline.delta)) << where;
+      EXPECT_EQ(out.holes, baseline.holes) << where;
+    }
+  }
+  detail::fast::force_cpu_level(std::nullopt);
+}
+
+INSTANTIATE_TEST_SUITE_P(CpuLevels, FastKernels, ::testing::ValuesIn(levels_of_this_cpu()),
+                         [](const ::testing::TestParamInfo<CpuLevel>& level) {
+                           std::string name = detail::fast::cpu_level_name(level.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace stereocast
