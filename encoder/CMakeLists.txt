@@ -42,4 +42,12 @@ if(STEREOCAST_BUILD_TOOLS)
     target_link_libraries(stereocast-enc PRIVATE stereocast_bitstream)
     target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_HAVE_BITSTREAM=1)
   endif()
+  # Videos, packings, ranges, timestamps and lenses end to end (the script makes its videos
+  # with the ffmpeg tool, and skips without it). The top level enables testing after this
+  # directory, so it is enabled here for the test to be listed.
+  if(STEREOCAST_BUILD_TESTS)
+    enable_testing()
+    add_test(NAME cli.enc_video
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/enc_video.sh ${PROJECT_BINARY_DIR})
+  endif()
 endif()
