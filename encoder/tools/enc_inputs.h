@@ -70,6 +70,7 @@ class FrameReader {
   // Several frames may come (a numbered sequence or a video): outputs are named by frame.
   bool sequence() const { return sequence_; }
   bool has_alpha() const { return left_->has_alpha(); }
+  const std::string& name() const { return left_->name(); }  // the left (or packed) input
   // Frames it will give; -1 when only the end of a video tells.
   std::int64_t total() const { return total_; }
   // Every file the run reads (no output may replace one).

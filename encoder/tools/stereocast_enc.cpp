@@ -263,7 +263,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     std::fprintf(stderr,
                  "stereocast-enc: %s has an alpha channel: it is ignored (the texture is "
                  "the colour as stored, not composited over black)\n",
-                 o.input.left.c_str());
+                 reader.name().c_str());
   if (!cameras->from_rig)
     std::fprintf(stderr,
                  "stereocast-enc: no rig: the pair is taken as rectified, f = image "
