@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   std::string scenes;
   for (const std::string& name : synth::scene_names()) scenes += " " + name;
   app.footer("Scenes:" + scenes +
-             "\nExamples:\n"
+             " (and photo, for sequence)\nExamples:\n"
              "  stereocast-synth demo -o out/demo\n"
              "  stereocast-synth pair --scene boxes --size 480x360 -o out/boxes\n"
              "  stereocast-synth truth --scene boxes --cameras out/boxes/rig.json -o out/check\n"
