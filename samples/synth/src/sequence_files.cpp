@@ -2,10 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include "stereocast/frame_pattern.h"
 #include "stereocast/image_io.h"
@@ -72,27 +69,13 @@ Status write_sequence(const Sequence& sequence, const SequenceFiles& files,
     const Scene scene = scene_at(sequence, frame);
     STEREOCAST_ASSIGN_OR_RETURN(const std::vector<RigCamera> rig,
                                 rig_at(sequence, frame, files.width, files.height));
-    // Compressing a PNG takes about twice as long as rendering it, on one thread: the
-    // frame's files are written concurrently (rendering already uses every core).
-    std::vector<Rendering> renderings;
-    for (const RigCamera& camera : rig) renderings.push_back(render(scene, camera.view));
-    std::vector<std::future<Status>> writes;
-    for (std::size_t i = 0; i < rig.size(); ++i) {
-      const std::string name = rig[i].name;
-      const Rendering& r = renderings[i];
-      writes.push_back(std::async(std::launch::async, [&dir, &r, name, frame] {
-        return write_image(numbered(dir, name, frame, ".png"), r.colour);
-      }));
-      writes.push_back(std::async(std::launch::async, [&dir, &r, name, frame] {
-        return write_delta(numbered(dir, name + "_delta", frame, ".exr"), r.delta);
-      }));
+    for (const RigCamera& camera : rig) {
+      const Rendering rendering = render(scene, camera.view);
+      STEREOCAST_RETURN_IF_ERROR(
+          write_image(numbered(dir, camera.name, frame, ".png"), rendering.colour));
+      STEREOCAST_RETURN_IF_ERROR(
+          write_delta(numbered(dir, camera.name + "_delta", frame, ".exr"), rendering.delta));
     }
-    Status written = Status::Ok();
-    for (std::future<Status>& write : writes) {
-      Status status = write.get();  // every write finishes before `renderings` goes
-      if (written.ok()) written = std::move(status);
-    }
-    STEREOCAST_RETURN_IF_ERROR(written);
     if (frame == 0) STEREOCAST_RETURN_IF_ERROR(write_rig_file((dir / "rig.json").string(), rig));
     if (sequence.rig_motion)
       STEREOCAST_RETURN_IF_ERROR(write_rig_file(numbered(dir, "rig", frame, ".json"), rig));
