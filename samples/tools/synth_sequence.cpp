@@ -110,7 +110,8 @@ Subcommand add_sequence_command(CLI::App& app) {
       "      --frames 10 --size 1920x1080 --rig-motion -o out/photo\n"
       "  stereocast-enc --left out/seq/left_%04d.png --right out/seq/right_%04d.png \\\n"
       "      --rig out/seq/rig.json --delta-left out/seq/left_delta_%04d.exr \\\n"
-      "      --delta-right out/seq/right_delta_%04d.exr --fps 25 -o out/seq.scast");
+      "      --delta-right out/seq/right_delta_%04d.exr --timestamps out/seq/timestamps.csv \\\n"
+      "      -o out/seq.scast");
   return {command, [options] { return run_sequence(*options); }};
 }
 

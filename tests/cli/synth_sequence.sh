@@ -74,10 +74,10 @@ else
 fi
 
 if [ -x "$enc" ]; then
-  check "the encoder reads the sequence with its exact δ" 0 "" "$enc" \
+  check "the encoder reads the sequence with its exact δ and times" 0 "" "$enc" \
     --left "$s/left_%04d.png" --right "$s/right_%04d.png" --rig "$s/rig.json" \
-    --delta-left "$s/left_delta_%04d.exr" --delta-right "$s/right_delta_%04d.exr" --fps 25 \
-    -o "$work/s.scast"
+    --delta-left "$s/left_delta_%04d.exr" --delta-right "$s/right_delta_%04d.exr" \
+    --timestamps "$s/timestamps.csv" -o "$work/s.scast"
 else
   echo "skip: no $enc to encode the sequence with"
 fi
