@@ -169,8 +169,10 @@ Result<Placement> Decoder::placement() {
   if (!s.current) return Status(ErrorCode::kInvalidArgument, "no access unit decoded yet");
   if (s.current->placement) return *(s.placement = s.current->placement);
   const Reference& view0 = s.current->references.front();
-  STEREOCAST_ASSIGN_OR_RETURN(const Placement p,
-                              default_placement(s.display->display, view0.view(), view0.delta()));
+  std::vector<Vec3> centres;
+  for (const Reference& r : s.current->references) centres.push_back(r.view().C());
+  STEREOCAST_ASSIGN_OR_RETURN(const Placement p, default_placement(s.display->display, view0.view(),
+                                                                   view0.delta(), centres));
   return *(s.placement = p);
 }
 

@@ -242,6 +242,20 @@ EyePair eyes_for_pose(const Display& display, const Pose& pose) {
 
 Result<Placement> default_placement(const Display& display, const View& view0,
                                     const DeltaMap& delta0) {
+  const Vec3 centre[] = {view0.C()};
+  return default_placement(display, view0, delta0, centre);
+}
+
+Result<Placement> default_placement(const Display& display, const View& view0,
+                                    const DeltaMap& delta0,
+                                    std::span<const Vec3> reference_centres) {
+  if (reference_centres.empty()) return invalid("no reference centre to place");
+  Vec3 mean{0, 0, 0};
+  for (const Vec3& c : reference_centres) {
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+      return invalid("a reference centre is not finite");
+    mean = mean + c * (1.0 / double(reference_centres.size()));
+  }
   if (delta0.width() != view0.width() || delta0.height() != view0.height())
     return Status(ErrorCode::kSizeMismatch,
                   "view 0 is " + std::to_string(view0.width()) + "x" +
@@ -268,7 +282,7 @@ Result<Placement> default_placement(const Display& display, const View& view0,
   if (!(placement.scale > 0) || !std::isfinite(placement.scale))
     return invalid("view 0's median depth " + to_text(*depth) +
                    " gives no finite scale for the placement");
-  placement.t = display.nominal_eye() - placement.scale * (placement.R * view0.C());
+  placement.t = display.nominal_eye() - placement.scale * (placement.R * mean);
   return placement;
 }
 

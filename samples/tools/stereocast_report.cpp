@@ -145,7 +145,8 @@ Status run(const std::string& scene_name, const std::string& dir) {
                                            delta_picture(refs.references[i].delta())));
   }
   const Display display = centred_display(0.531, 0.299, 480, 270, 0.6).value();
-  const Placement placement = default_placement(display, rig.left, l.delta).value();
+  const Vec3 centres[] = {rig.left.C(), rig.right.C()};
+  const Placement placement = default_placement(display, rig.left, l.delta, centres).value();
   const double ipd = display.viewer().ipd_m;
   std::vector<Curve> curves = {{"one reference", "#d62728", {}}, {"two references", "#1f77b4", {}}};
   WarpedImage eye;

@@ -51,8 +51,9 @@ Status run_demo(const DemoOptions& options) {
   if (!left.ok()) return left.status();
   if (!right.ok()) return right.status();
   STEREOCAST_ASSIGN_OR_RETURN(const Display display, desktop_display());
+  const Vec3 centres[] = {rig.left.C(), rig.right.C()};
   STEREOCAST_ASSIGN_OR_RETURN(const Placement placement,
-                              default_placement(display, rig.left, left->delta()));
+                              default_placement(display, rig.left, left->delta(), centres));
 
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
   const std::string dir = options.output;

@@ -54,7 +54,9 @@ Setup make_setup(const std::string& scene_name) {
     refs.push_back(Reference::create(v, std::move(r.colour), std::move(r.delta)).value());
   }
   const Display display = desktop_display();
-  const Placement placement = default_placement(display, rig.left, refs[0].delta()).value();
+  const Vec3 centres[] = {rig.left.C(), rig.right.C()};
+  const Placement placement =
+      default_placement(display, rig.left, refs[0].delta(), centres).value();
   return {std::move(scene), std::move(refs), display, placement};
 }
 

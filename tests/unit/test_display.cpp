@@ -513,6 +513,29 @@ TEST(DefaultPlacement, PlacesARotatedViewZeroInATiltedDisplay) {
   EXPECT_NEAR(placement->scale, display.viewer().nominal_distance_m / 8, 1e-15);
 }
 
+TEST(DefaultPlacement, CentresThePairOnTheNominalEyes) {
+  const Display display = make_display(
+      screen_centred_at({0, 1.2, 0}, {1, 0, 0}, {0, -1, 0}, 0.6, 0.45, kWidth, kHeight));
+  const View view0 = View::pinhole(kWidth, kHeight, 480, {0, 0, 0}).value();
+  const Vec3 right_centre{1, 0, 0};
+  const Vec3 centres[] = {view0.C(), right_centre};
+  const Result<Placement> pair = default_placement(display, view0, stage_delta_map(view0), centres);
+  ASSERT_TRUE(pair.ok()) << pair.status().to_string();
+  // The middle of the baseline at the nominal eye: the nominal eyes are symmetric about it.
+  expect_near(pair->to_tracker((view0.C() + right_centre) * 0.5), display.nominal_eye(), 1e-12);
+  const Vec3 nominal_left = display.nominal_eye() - display.screen().right * (0.5 * 0.063);
+  const Vec3 nominal_right = display.nominal_eye() + display.screen().right * (0.5 * 0.063);
+  EXPECT_NEAR(norm(pair->to_scene(nominal_left) - view0.C()),
+              norm(pair->to_scene(nominal_right) - right_centre), 1e-12);
+  // Orientation and scale are view 0's, as for a lone view.
+  const Result<Placement> alone = default_placement(display, view0, stage_delta_map(view0));
+  ASSERT_TRUE(alone.ok());
+  EXPECT_NEAR(pair->scale, alone->scale, 1e-15);
+  EXPECT_LE(max_abs_difference(pair->R, alone->R), 1e-15);
+  const Vec3 not_finite[] = {view0.C(), Vec3{NAN, 0, 0}};
+  EXPECT_FALSE(default_placement(display, view0, stage_delta_map(view0), not_finite).ok());
+}
+
 DeltaMap delta_map_with(int width, int height, const std::function<float(int, int)>& sample) {
   DeltaMap delta(width, height);
   for (int y = 0; y < height; ++y)

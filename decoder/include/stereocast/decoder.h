@@ -89,8 +89,9 @@ class Decoder {
   void render(std::span<const View> desired, std::span<WarpedImage> out);
 
   // The display the tracked viewers look at. Its placement, when the file gives one, wins;
-  // else the stream's, else the default placement from the first unit's view 0
-  // (default_placement), chosen when first needed and kept.
+  // else the stream's, else the default placement (default_placement: the middle of the unit's
+  // reference centres at the nominal eye, scaled from view 0's δ), from the unit current when
+  // first needed, and kept.
   void set_display(const DisplaySetup& setup);
   Result<Placement> placement();
   // Both eyes of each head pose (out[i] for poses[i]). A pose whose eye is on or behind the

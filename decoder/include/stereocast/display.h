@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "stereocast/camera.h"
@@ -88,12 +89,19 @@ struct EyePair {
 // m = p + R·o; left = m − (IPD/2)·R·â, right = m + (IPD/2)·R·â.
 EyePair eyes_for_pose(const Display& display, const Pose& pose);
 
-// The default placement (spec/conventions.md, "The head-tracked display"): view 0's centre at the
-// display's nominal eye, its optical axis along n̂ through the screen centre, its image x axis along
-// ĥ, and the scale chosen so that the median depth (along the optical axis) of view 0's known δ
-// samples lies on the screen plane (the lower median, δ = 0 counting as infinitely far). Fails
+// The default placement (spec/conventions.md, "The head-tracked display"): the mean of
+// `reference_centres` (the unit's reference centres, view 0's among them) at the display's
+// nominal eye, so that for a pair the nominal eyes sit symmetric about the middle of the
+// baseline and a head swaying about its rest position moves as far from both references;
+// view 0's optical axis along n̂ through the screen centre, its image x axis along ĥ; and the
+// scale chosen so that the median depth (along the optical axis) of view 0's known δ samples
+// lies on the screen plane (the lower median, δ = 0 counting as infinitely far). Fails
 // (kSizeMismatch) when delta0's size is not view 0's, and (kInvalidArgument) when fewer than
-// half the known samples are at finite depth (δ > 0) or none is known.
+// half the known samples are at finite depth (δ > 0), none is known, or a centre is not finite.
+Result<Placement> default_placement(const Display& display, const View& view0,
+                                    const DeltaMap& delta0,
+                                    std::span<const Vec3> reference_centres);
+// The same for view 0 alone (its centre at the nominal eye).
 Result<Placement> default_placement(const Display& display, const View& view0,
                                     const DeltaMap& delta0);
 
