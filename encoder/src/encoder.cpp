@@ -14,6 +14,7 @@
 #include "rectification.h"
 #include "sparse_matching.h"
 #include "stereocast/limits.h"
+#include "undistortion.h"
 
 namespace stereocast {
 
@@ -366,6 +367,20 @@ Result<std::vector<ReferenceView>> encode_checked(const ViewInput& left,
 
 }  // namespace
 
+namespace {
+
+// `input` seen through its camera's ideal pinhole (spec/rig.md: lenses are undone before
+// matching, and the stream carries the ideal cameras); itself for a camera without a lens.
+// stereocast-enc undistorts once per sequence with a map it keeps, so what reaches here from
+// it has no lens left; a library caller's lens is undone here, its map built per call.
+Result<ViewInput> without_lens(const ViewInput& input) {
+  if (!input.camera.distortion) return input;
+  STEREOCAST_ASSIGN_OR_RETURN(const Undistorter lens, Undistorter::make(input.camera));
+  return lens.apply(input);
+}
+
+}  // namespace
+
 Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
                                                 const std::optional<ViewInput>& right,
                                                 const EncoderOptions& options,
@@ -373,7 +388,14 @@ Result<std::vector<ReferenceView>> encode_frame(const ViewInput& left,
   // OpenCV is called throughout the dense stages; its exceptions (and allocation failures)
   // become a Status here rather than escaping to the caller.
   try {
-    return encode_checked(left, right, options, diagnostics);
+    if (!left.camera.distortion && !(right && right->camera.distortion))
+      return encode_checked(left, right, options, diagnostics);
+    STEREOCAST_ASSIGN_OR_RETURN(const ViewInput ideal_left, without_lens(left));
+    std::optional<ViewInput> ideal_right;
+    if (right) {
+      STEREOCAST_ASSIGN_OR_RETURN(ideal_right, without_lens(*right));
+    }
+    return encode_checked(ideal_left, ideal_right, options, diagnostics);
   } catch (const std::bad_alloc&) {
     return Status(ErrorCode::kLimitExceeded, "out of memory while encoding the frame");
   } catch (const std::exception& e) {

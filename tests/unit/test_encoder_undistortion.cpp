@@ -111,6 +111,24 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+TEST(Undistortion, EncodeFrameUndoesALensItself) {
+  // A library caller passes the cameras with their lens: the views come back ideal, with the
+  // textures the Undistorter gives.
+  const synth::Scene scene = synth::make_scene("boxes").value();
+  const DistortedView left = distorted_view(scene, "left", {0, 0, 0});
+  const DistortedView right = distorted_view(scene, "right", {scene.baseline, 0, 0});
+  EncodeDiagnostics diagnostics;
+  const auto views =
+      encode_frame(ViewInput{left.camera, left.distorted, {}},
+                   ViewInput{right.camera, right.distorted, {}}, EncoderOptions{}, &diagnostics);
+  ASSERT_TRUE(views.ok()) << views.status().to_string();
+  const Undistorter ul = Undistorter::make(left.camera).value();
+  const ViewInput expected = ul.apply(ViewInput{left.camera, left.distorted, {}}).value();
+  EXPECT_EQ((*views)[0].texture, expected.texture);
+  EXPECT_EQ((*views)[0].view.P(), left.camera.view.P());
+  EXPECT_LT(diagnostics.matches.median_row_offset_px, 0.5);
+}
+
 TEST(Undistortion, RecoversTheIdealPairOfASyntheticLens) {
   const synth::Scene scene = synth::make_scene("boxes").value();
   const DistortedView left = distorted_view(scene, "left", {0, 0, 0});

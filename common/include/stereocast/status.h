@@ -88,7 +88,8 @@ class [[nodiscard]] Result {
 // `STEREOCAST_ASSIGN_OR_RETURN(lhs, expr)`: evaluates `expr` (a Result<T>); on error returns
 // its Status from the enclosing function, else moves the value into `lhs`, which may be a
 // declaration (`auto image`, `const Rig rig`) or an existing variable.
-// `expr` may contain commas (it is the macro's trailing arguments); `lhs` may not.
+// `expr` may contain commas (it is the macro's trailing arguments); `lhs` may not. It expands
+// to several statements: under an `if`, give it braces.
 #define STEREOCAST_ASSIGN_OR_RETURN(lhs, ...)                                              \
   STEREOCAST_ASSIGN_OR_RETURN_IMPL_(STEREOCAST_CONCAT_(stereocast_result_, __LINE__), lhs, \
                                     __VA_ARGS__)
