@@ -237,12 +237,11 @@ Result<std::vector<RigCamera>> parse_rig(std::string_view json_text, const std::
   std::vector<RigCamera> cameras;
   for (std::size_t i = 0; i < document["cameras"].size(); ++i) {
     const std::string where = source + ": cameras[" + std::to_string(i) + "]";
-    Result<RigCamera> camera = parse_camera(document["cameras"][i], where);
-    if (!camera.ok()) return camera.status();
+    STEREOCAST_ASSIGN_OR_RETURN(RigCamera camera, parse_camera(document["cameras"][i], where));
     for (const RigCamera& earlier : cameras)
-      if (earlier.name == camera->name)
+      if (earlier.name == camera.name)
         return Status(ErrorCode::kParseError, where + ": duplicate name \"" + earlier.name + "\"");
-    cameras.push_back(std::move(*camera));
+    cameras.push_back(std::move(camera));
   }
   return cameras;
 }

@@ -264,8 +264,7 @@ Result<Placement> default_placement(const Display& display, const View& view0,
   if (delta0.channels() != 1)
     return invalid("view 0's δ map has " + std::to_string(delta0.channels()) +
                    " channels, it must have 1");
-  const Result<double> depth = median_depth(view0, delta0);
-  if (!depth.ok()) return depth.status();
+  STEREOCAST_ASSIGN_OR_RETURN(const double depth, median_depth(view0, delta0));
 
   // View 0's camera frame (right, down, forward) goes onto the screen's (ĥ, v̂, n̂), both
   // made exactly orthonormal so that R is a rotation.
@@ -278,9 +277,9 @@ Result<Placement> default_placement(const Display& display, const View& view0,
 
   Placement placement;
   placement.R = screen_frame * camera_frame.transposed();
-  placement.scale = display.viewer().nominal_distance_m / *depth;
+  placement.scale = display.viewer().nominal_distance_m / depth;
   if (!(placement.scale > 0) || !std::isfinite(placement.scale))
-    return invalid("view 0's median depth " + to_text(*depth) +
+    return invalid("view 0's median depth " + to_text(depth) +
                    " gives no finite scale for the placement");
   placement.t = display.nominal_eye() - placement.scale * (placement.R * mean);
   return placement;

@@ -147,9 +147,8 @@ Result<DisplaySetup> parse_display(std::string_view json_text, const std::string
   if (document.contains("placement") && !document["placement"].is_null()) {
     if (!document["placement"].is_object())
       return Status(ErrorCode::kParseError, source + ": \"placement\" must be an object");
-    Result<Placement> placement = read_placement(document["placement"], source);
-    if (!placement.ok()) return placement.status();
-    setup.placement = *placement;
+    STEREOCAST_ASSIGN_OR_RETURN(Placement placement, read_placement(document["placement"], source));
+    setup.placement = placement;
   }
   return setup;
 }

@@ -59,12 +59,12 @@ DecoderOptions live_options() {
 
 Result<Viewer> load(const Options& o) {
   STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, StreamFile::open(o.input));
-  Result<DisplaySetup> setup = o.display.empty()
-                                   ? Result<DisplaySetup>(DisplaySetup{
-                                         centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
-                                   : read_display_file(o.display);
-  if (!setup.ok()) return setup.status();
-  Viewer v{*setup, Decoder(live_options()), std::nullopt, *parse_stereo_layout(o.layout), {}, {}};
+  STEREOCAST_ASSIGN_OR_RETURN(DisplaySetup setup,
+                              o.display.empty()
+                                  ? Result<DisplaySetup>(DisplaySetup{
+                                        centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
+                                  : read_display_file(o.display));
+  Viewer v{setup, Decoder(live_options()), std::nullopt, *parse_stereo_layout(o.layout), {}, {}};
   v.decoder.read_from(std::move(file));
   const Result<bool> first = v.decoder.next_unit();
   for (const StreamError& e : v.decoder.take_errors())

@@ -88,15 +88,13 @@ Result<PairRectification> rectify_calibrated(const View& first, const View& seco
   // The principal point is set by fit_field.
   Mat3 K = Mat3::identity();
   K(0, 0) = K(1, 1) = f;
-  Result<View> a = View::from_krc(K, R, first.C(), w, h);
-  Result<View> b = View::from_krc(K, R, second.C(), w, h);
-  if (!a.ok()) return a.status();
-  if (!b.ok()) return b.status();
+  STEREOCAST_ASSIGN_OR_RETURN(View a, View::from_krc(K, R, first.C(), w, h));
+  STEREOCAST_ASSIGN_OR_RETURN(View b, View::from_krc(K, R, second.C(), w, h));
   // A pixel and its rectified position see along one ray: P_rect·x_rect ∝ P·x.
-  PairRectification r{a->P_inverse() * first.P(),
-                      b->P_inverse() * second.P(),
-                      std::move(a).value(),
-                      std::move(b).value(),
+  PairRectification r{a.P_inverse() * first.P(),
+                      b.P_inverse() * second.P(),
+                      std::move(a),
+                      std::move(b),
                       baseline,
                       true,
                       0,
@@ -105,12 +103,10 @@ Result<PairRectification> rectify_calibrated(const View& first, const View& seco
   fit_field(r, w, h);
   // The rectified views follow the shift: P_rect·T⁻¹ (same U and V, so still δ = 1/Z).
   const Mat3 undo = unshifted * inverse(r.to_rectified_first).value_or(Mat3::identity());
-  Result<View> shifted_a = View::from_p(first.C(), r.first.P() * undo, r.width, r.height);
-  Result<View> shifted_b = View::from_p(second.C(), r.second.P() * undo, r.width, r.height);
-  if (!shifted_a.ok()) return shifted_a.status();
-  if (!shifted_b.ok()) return shifted_b.status();
-  r.first = std::move(shifted_a).value();
-  r.second = std::move(shifted_b).value();
+  STEREOCAST_ASSIGN_OR_RETURN(r.first,
+                              View::from_p(first.C(), r.first.P() * undo, r.width, r.height));
+  STEREOCAST_ASSIGN_OR_RETURN(r.second,
+                              View::from_p(second.C(), r.second.P() * undo, r.width, r.height));
   return r;
 }
 

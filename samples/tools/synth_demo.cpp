@@ -46,10 +46,10 @@ Status run_demo(const DemoOptions& options) {
   if (options.frames < 1) return Status(ErrorCode::kInvalidArgument, "--frames must be at least 1");
   STEREOCAST_ASSIGN_OR_RETURN(const synth::Scene scene, synth::make_scene(options.scene));
   const synth::Rig rig = synth::default_rig(scene, width, height);
-  Result<Reference> left = render_reference(scene, rig.left);
-  Result<Reference> right = render_reference(scene, rig.right);
-  if (!left.ok()) return left.status();
-  if (!right.ok()) return right.status();
+  STEREOCAST_ASSIGN_OR_RETURN(const Reference left_ref, render_reference(scene, rig.left));
+  STEREOCAST_ASSIGN_OR_RETURN(const Reference right_ref, render_reference(scene, rig.right));
+  const Reference* const left = &left_ref;
+  const Reference* const right = &right_ref;
   STEREOCAST_ASSIGN_OR_RETURN(const Display display, desktop_display());
   const Vec3 centres[] = {rig.left.C(), rig.right.C()};
   STEREOCAST_ASSIGN_OR_RETURN(const Placement placement,
@@ -60,7 +60,7 @@ Status run_demo(const DemoOptions& options) {
   STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_left.png", left->colour()));
   STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_right.png", right->colour()));
 
-  const Reference* references[] = {&*left, &*right};
+  const Reference* references[] = {left, right};
   WarpedImage eye_image;
   SynthesisScratch scratch;
   double hole_sum = 0, psnr_sum = 0, seconds = 0;
