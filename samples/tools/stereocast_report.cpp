@@ -14,14 +14,12 @@
 #include <vector>
 
 #include "stereocast/bitstream.h"
-#include "stereocast/composite.h"
-#include "stereocast/display.h"
+#include "stereocast/decoder.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
 #include "stereocast/image_metrics.h"
 #include "stereocast/stereo_layout.h"
 #include "stereocast/synth.h"
-#include "stereocast/unit_references.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -126,17 +124,29 @@ Status run(const std::string& scene_name, const std::string& dir) {
   StreamWriter writer{StreamOptions{}};
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
   const std::vector<std::uint8_t> bytes = writer.finish();
+  // The left view alone, for the one-reference curve: the paper's minimal broadcast.
+  AccessUnit lone = unit;
+  lone.views.erase(lone.views.begin() + 1, lone.views.end());
+  StreamWriter lone_writer{StreamOptions{}};
+  STEREOCAST_RETURN_IF_ERROR(lone_writer.add(lone));
+  const std::vector<std::uint8_t> lone_bytes = lone_writer.finish();
   const double encode_s = seconds_since(t);
+  // Both streams received as any receiver does, through the Decoder.
   t = Clock::now();
-  STEREOCAST_ASSIGN_OR_RETURN(DecodedStream stream, read_stream(bytes));
-  STEREOCAST_ASSIGN_OR_RETURN(UnitReferences refs,
-                              prepare_references(std::move(stream.units.front())));
+  Decoder pair_decoder, lone_decoder;
+  for (auto [decoder, stream] : {std::pair{&pair_decoder, &bytes}, {&lone_decoder, &lone_bytes}}) {
+    decoder->push(*stream);
+    decoder->close();
+    STEREOCAST_ASSIGN_OR_RETURN(const bool decoded, decoder->next_unit());
+    if (!decoded) return Status(ErrorCode::kCorruptStream, "the stream did not read back");
+  }
   const double decode_s = seconds_since(t);
   // The same pair with δ estimated from the images, for the encoder's stage times.
   EncodeDiagnostics estimated;
   left.known_delta.reset();
   right.known_delta.reset();
   if (!encode_frame(left, right, EncoderOptions{}, &estimated).ok()) estimated = {};
+  const UnitReferences& refs = pair_decoder.unit();
   for (int i = 0; i < 2; ++i) {
     const char* side = i == 0 ? "left" : "right";
     STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("reference_") + side + ".png"),
@@ -144,45 +154,43 @@ Status run(const std::string& scene_name, const std::string& dir) {
     STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(std::string("delta_") + side + ".png"),
                                            delta_picture(refs.references[i].delta())));
   }
+  // One placement for both: the pair's default, so that the curves share their head positions.
   const Display display = centred_display(0.531, 0.299, 480, 270, 0.6).value();
-  const Vec3 centres[] = {rig.left.C(), rig.right.C()};
-  const Placement placement = default_placement(display, rig.left, l.delta, centres).value();
+  pair_decoder.set_display(DisplaySetup{display, std::nullopt});
+  STEREOCAST_ASSIGN_OR_RETURN(const Placement placement, pair_decoder.placement());
+  lone_decoder.set_display(DisplaySetup{display, placement});
   const double ipd = display.viewer().ipd_m;
   std::vector<Curve> curves = {{"one reference", "#d62728", {}}, {"two references", "#1f77b4", {}}};
-  WarpedImage eye;
-  SynthesisScratch scratch;
-  double synth_s = 0, warp_s = 0;
-  long synth_n = 0;
+  StereoFrame frame[1];
+  double pair_s = 0, lone_s = 0;
+  long frames = 0;
   for (int k = -4; k <= 4; ++k) {
     Pose head;
     head.p = display.nominal_eye() + display.screen().right * (k * ipd);
     const EyePair eyes = eyes_for_pose(display, head);
-    Image eye_images[2];
     for (int refs_used = 1; refs_used <= 2; ++refs_used) {
+      Decoder& decoder = refs_used == 2 ? pair_decoder : lone_decoder;
+      t = Clock::now();
+      STEREOCAST_RETURN_IF_ERROR(decoder.render_eyes({&head, 1}, frame).front());
+      (refs_used == 2 ? pair_s : lone_s) += seconds_since(t);
+      frames += refs_used == 2;
       double worst = 99;
       for (int e = 0; e < 2; ++e) {
+        const WarpedImage& eye = e ? frame[0].right : frame[0].left;
         const View desired =
             placement.view_to_scene(display.eye_view(e ? eyes.right : eyes.left).value());
-        const Reference* ptrs[] = {&refs.references[0], &refs.references[1]};
-        t = Clock::now();
-        synthesize_view({ptrs, std::size_t(refs_used)}, desired, WarpOptions{}, eye, scratch);
-        if (refs_used == 2) synth_s += seconds_since(t), ++synth_n;
-        t = Clock::now();
-        const WarpedImage warped = warp(refs.references[0], desired);
-        warp_s += refs_used == 2 ? seconds_since(t) : 0;
         worst = std::min(worst, psnr(eye.colour, synth::render(scene, desired).colour));
         if (refs_used == 2 && (k == 0 || k == 2)) {
           const std::string stem = "eye_" + std::to_string(k) + (e ? "_right" : "_left");
           STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(stem + ".png"), eye.colour));
           STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(stem + "_holes.png"), hole_picture(eye)));
-          eye_images[e] = eye.colour;
         }
       }
       curves[refs_used - 1].points.emplace_back(k, worst);
+      if (refs_used == 2 && k == 0)
+        STEREOCAST_RETURN_IF_ERROR(write_image(
+            in_dir("anaglyph.png"), dubois_anaglyph(frame[0].left.colour, frame[0].right.colour)));
     }
-    if (k == 0)
-      STEREOCAST_RETURN_IF_ERROR(
-          write_image(in_dir("anaglyph.png"), dubois_anaglyph(eye_images[0], eye_images[1])));
   }
   std::ofstream(in_dir("psnr_vs_head.svg")) << svg_plot(curves) << '\n';
   std::ofstream html(in_dir("index.html"));
@@ -197,7 +205,8 @@ Status run(const std::string& scene_name, const std::string& dir) {
        << "<img src='delta_left.png'><img src='delta_right.png'><p>δ: near is yellow, far is dark "
           "blue.</p>"
        << "<h2>The stream</h2><p>" << bytes.size()
-       << " bytes for two 480x360 views (lossless texture, 16-bit δ).</p>"
+       << " bytes for two 480x360 views (lossless texture, 16-bit δ); " << lone_bytes.size()
+       << " for the left view alone.</p>"
        << "<h2>Synthesised eyes (two references, desktop monitor at 0.6 m)</h2>"
        << "<p>Head at the nominal position: left and right eye, and the anaglyph.</p><img "
           "src='eye_0_left.png'><img src='eye_0_right.png'><br><img src='anaglyph.png'>"
@@ -218,10 +227,11 @@ Status run(const std::string& scene_name, const std::string& dir) {
   row("encode: δ conversion", st.conversion);
   html << "<tr><td colspan=2><i>the stream (δ as rendered)</i></td></tr>";
   row("encode + stream writing, total", encode_s);
-  row("stream reading + exposure fit", decode_s);
-  html << "<tr><td colspan=2><i>the receiver, per eye</i></td></tr>";
-  row("one eye: warp of one reference (facets)", warp_s / double(std::max(1L, synth_n)));
-  row("one eye: two references, composited, holes filled", synth_s / double(std::max(1L, synth_n)));
+  row("stream reading + exposure fit (both streams)", decode_s);
+  html << "<tr><td colspan=2><i>the receiver (Decoder, one thread), per stereo frame</i></td></tr>";
+  row("both eyes from the left reference alone", lone_s / double(std::max(1L, frames)));
+  row("both eyes from two references, composited, holes filled",
+      pair_s / double(std::max(1L, frames)));
   html << "</table><p>stereocast " << STEREOCAST_VERSION << "</p>\n";
   if (!html) return Status(ErrorCode::kIoError, in_dir("index.html") + ": cannot write");
   std::printf("report: %s\n", in_dir("index.html").c_str());
