@@ -64,23 +64,13 @@ class WarpedRowCache {
   std::array<std::vector<MeshVertex>, 2> buffers_;
 };
 
-// Whether the three corners are one surface (see WarpOptions::break_relative_delta). The
-// parallax of a corner is how far it moves when its δ is replaced by the largest δ of the
-// three: zero for a surface at one distance, large across a depth discontinuity.
+// The break rule (warp_kernels.h) on three mesh vertices.
 bool one_surface(const std::array<const MeshVertex*, 3>& t, const WarpPlan& plan,
                  const WarpOptions& options) {
-  const float d_max = std::max({t[0]->delta, t[1]->delta, t[2]->delta});
-  const float d_min = std::min({t[0]->delta, t[1]->delta, t[2]->delta});
-  if (!(d_max - d_min > options.break_relative_delta * d_max)) return true;
-  for (const MeshVertex* m : t) {
-    const double shift = d_max - m->delta;
-    const double hw = m->hw + shift * plan.e.z;
-    if (!(hw > 0)) return false;
-    const double du = (m->hx + shift * plan.e.x) / hw - m->u;
-    const double dv = (m->hy + shift * plan.e.y) / hw - m->v;
-    if (std::max(std::abs(du), std::abs(dv)) > options.break_parallax_px) return false;
-  }
-  return true;
+  const SurfaceCorner corners[3] = {{t[0]->delta, t[0]->hx, t[0]->hy, t[0]->hw, t[0]->u, t[0]->v},
+                                    {t[1]->delta, t[1]->hx, t[1]->hy, t[1]->hw, t[1]->u, t[1]->v},
+                                    {t[2]->delta, t[2]->hx, t[2]->hy, t[2]->hw, t[2]->u, t[2]->v}};
+  return detail::one_surface(corners, plan, options);
 }
 
 struct Point2 {

@@ -117,22 +117,13 @@ void widen_colours_body(const std::uint8_t* __restrict rgb, int n, float* __rest
 }
 STEREOCAST_ROW_KERNEL(widen_colours)
 
-// plain's one_surface, for gathered corners.
+// The break rule (warp_kernels.h) on gathered corners, their x̄' read back from their rows.
 bool one_surface(const Corner* const t[3], const WarpPlan& plan, const WarpOptions& options) {
-  const float d_max = std::max({t[0]->delta, t[1]->delta, t[2]->delta});
-  const float d_min = std::min({t[0]->delta, t[1]->delta, t[2]->delta});
-  if (!(d_max - d_min > options.break_relative_delta * d_max)) return true;
-  for (int k = 0; k < 3; ++k) {
-    const Corner& m = *t[k];
-    const double m_hx = m.row->hx[m.x], m_hy = m.row->hy[m.x], m_hw = m.row->hw[m.x];
-    const double shift = d_max - m.delta;
-    const double hw = m_hw + shift * plan.e.z;
-    if (!(hw > 0)) return false;
-    const double du = (m_hx + shift * plan.e.x) / hw - m.u;
-    const double dv = (m_hy + shift * plan.e.y) / hw - m.v;
-    if (std::max(std::abs(du), std::abs(dv)) > options.break_parallax_px) return false;
-  }
-  return true;
+  const auto corner = [](const Corner& m) {
+    return SurfaceCorner{m.delta, m.row->hx[m.x], m.row->hy[m.x], m.row->hw[m.x], m.u, m.v};
+  };
+  const SurfaceCorner corners[3] = {corner(*t[0]), corner(*t[1]), corner(*t[2])};
+  return detail::one_surface(corners, plan, options);
 }
 
 bool small_enough(const Corner* const t[3], double max_extent) {

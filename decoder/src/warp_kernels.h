@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <cstdint>
 
 #include "stereocast/warp.h"
@@ -124,6 +125,34 @@ inline std::int32_t point_target(const RowWarp& k, int x, float d, int W, int H,
   const std::int32_t pu = std::int32_t(paints ? tu : 0.0f), pv = std::int32_t(paints ? tv : 0.0f);
   delta_prime = d * inv_w;
   return paints ? pv * W + pu : -1;
+}
+
+// A facet corner as the break rule sees it: its reference δ, its x̄' and its desired pixel
+// position (u, v) = (x̄'₀/x̄'₂, x̄'₁/x̄'₂).
+struct SurfaceCorner {
+  float delta;
+  double hx, hy, hw, u, v;
+};
+
+// The facet break rule (WarpOptions::break_relative_delta, break_parallax_px), one definition
+// for the plain and the fast facet kernels: whether three corners are one surface. The
+// parallax of a corner is how far it moves when its δ is replaced by the largest δ of the
+// three: zero for a surface at one distance, large across a depth discontinuity. (The fast
+// cell stage's clearly_one_surface is a sufficient condition for the first test, not a rule.)
+inline bool one_surface(const SurfaceCorner (&t)[3], const WarpPlan& plan,
+                        const WarpOptions& options) {
+  const float d_max = std::max({t[0].delta, t[1].delta, t[2].delta});
+  const float d_min = std::min({t[0].delta, t[1].delta, t[2].delta});
+  if (!(d_max - d_min > options.break_relative_delta * d_max)) return true;
+  for (const SurfaceCorner& m : t) {
+    const double shift = d_max - m.delta;
+    const double hw = m.hw + shift * plan.e.z;
+    if (!(hw > 0)) return false;
+    const double du = (m.hx + shift * plan.e.x) / hw - m.u;
+    const double dv = (m.hy + shift * plan.e.y) / hw - m.v;
+    if (std::max(std::abs(du), std::abs(dv)) > options.break_parallax_px) return false;
+  }
+  return true;
 }
 
 // Writes one desired pixel: colour from `rgb`, δ', and marks it covered.
