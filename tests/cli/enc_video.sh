@@ -6,25 +6,7 @@
 # Usage: enc_video.sh BUILD_DIR
 set -u
 build=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-pass() { echo "ok: $1"; }
-fail() { echo "FAIL: $1"; failures=$((failures + 1)); }
-# check DESCRIPTION EXPECTED_EXIT MESSAGE_PATTERN COMMAND...
-check() {
-  local what=$1 expected=$2 pattern=$3
-  shift 3
-  (ulimit -v 4194304; timeout 120 "$@") > "$work/out.txt" 2> "$work/err.txt" < /dev/null
-  local got=$?
-  if [ "$got" -ne "$expected" ]; then
-    fail "$what: exit $got, expected $expected"; sed 's/^/    /' "$work/err.txt" | tail -5
-  elif [ -n "$pattern" ] && ! grep -Eq -- "$pattern" "$work/err.txt"; then
-    fail "$what: stderr lacks /$pattern/"; sed 's/^/    /' "$work/err.txt" | tail -5
-  else
-    pass "$what"
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 # same TEXT_A TEXT_B DESCRIPTION
 same() { if [ -n "$1" ] && [ "$1" = "$2" ]; then pass "$3"; else fail "$3: '$1' vs '$2'"; fi; }
 
@@ -164,8 +146,4 @@ with_lens -3 0 0 0 > "$work/fold.json"
 check "a lens that folds within the image" 3 "folds" "$enc" --left "$p/left.png" --right "$p/right.png" \
   --rig "$work/fold.json" -o "$work/x.scast"
 
-if [ "$failures" -ne 0 ]; then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "all passed"
+finish

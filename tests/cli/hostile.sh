@@ -6,28 +6,9 @@
 set -u
 build=$1
 source=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-pass() { echo "ok: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; failures=$((failures + 1)); }
-# check DESCRIPTION EXPECTED_EXIT MESSAGE_PATTERN COMMAND...: exit code and a message on stderr.
-# Memory is capped (2 GiB of address space) and time too (60 s), so a tool that allocates from
-# a header or reads an endless input fails here instead of taking the machine.
-check() {
-  local what=$1 expected=$2 pattern=$3
-  shift 3
-  (ulimit -v 2097152; timeout 60 "$@") > "$work/out.txt" 2> "$work/err.txt" < /dev/null
-  local got=$?
-  if [ "$got" -ne "$expected" ]; then
-    fail "$what: exit $got, expected $expected"; sed 's/^/    /' "$work/err.txt" | head -5
-  elif [ -n "$pattern" ] && ! grep -Eq -- "$pattern" "$work/err.txt"; then
-    fail "$what: stderr lacks /$pattern/"; sed 's/^/    /' "$work/err.txt" | head -5
-  else
-    pass "$what"
-  fi
-}
+# 2 GiB and 60 s: every case here should end in well under a second.
+CHECK_MEMORY_KB=2097152 CHECK_SECONDS=60
+source "$(dirname "$0")/lib.sh"
 
 synth=$build/samples/stereocast-synth
 enc=$build/encoder/stereocast-enc
@@ -115,5 +96,4 @@ cat > "$work/away.json" <<'JSON'
 JSON
 check "a camera that sees nothing" 4 "sees nothing" "$dec" "$work/s.scast" --cameras "$work/away.json" -o "$work/away"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

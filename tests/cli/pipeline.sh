@@ -5,99 +5,81 @@
 set -u
 build=$1
 source=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-check() {  # check DESCRIPTION EXPECTED_EXIT COMMAND...
-  local what=$1 expected=$2
-  shift 2
-  "$@" > "$work/out.txt" 2> "$work/err.txt"
-  local got=$?
-  if [ "$got" -ne "$expected" ]; then
-    echo "FAIL: $what: exit $got, expected $expected"; cat "$work/err.txt"; failures=$((failures + 1))
-  else
-    echo "ok: $what"; passes=$((passes + 1))
-  fi
-}
-exists() {  # exists DESCRIPTION FILE
-  if [ -s "$2" ]; then echo "ok: $1"; passes=$((passes + 1)); else echo "FAIL: $1: $2 missing"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/lib.sh"
 
 synth=$build/samples/stereocast-synth
 enc=$build/encoder/stereocast-enc
 inspect=$build/bitstream/tools/stereocast-inspect
 dec=$build/decoder/stereocast-dec
 
-check "render a pair" 0 "$synth" pair --scene slanted --size 160x120 -o "$work/pair"
-check "encode it with its exact δ" 0 "$enc" --left "$work/pair/left.png" --right "$work/pair/right.png" \
+check "render a pair" 0 "" "$synth" pair --scene slanted --size 160x120 -o "$work/pair"
+check "encode it with its exact δ" 0 "" "$enc" --left "$work/pair/left.png" --right "$work/pair/right.png" \
   --rig "$work/pair/rig.json" --delta-left "$work/pair/left_delta.exr" \
   --delta-right "$work/pair/right_delta.exr" -o "$work/s.scast"
-check "inspect --check accepts the stream" 0 "$inspect" --check "$work/s.scast"
+check "inspect --check accepts the stream" 0 "" "$inspect" --check "$work/s.scast"
 
 cat > "$work/cams.json" <<'JSON'
 {"cameras": [{"name": "middle", "width": 160, "height": 120,
   "K": [[160, 0, 79.5], [0, 160, 59.5], [0, 0, 1]], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
   "C": [0.5, 0, 0]}]}
 JSON
-check "decode for a camera file" 0 "$dec" "$work/s.scast" --cameras "$work/cams.json" -o "$work/cams" \
+check "decode for a camera file" 0 "" "$dec" "$work/s.scast" --cameras "$work/cams.json" -o "$work/cams" \
   --delta "$work/cams/delta" --holes "$work/cams/holes"
 exists "the camera's image" "$work/cams/middle.png"
 exists "the camera's δ'" "$work/cams/delta/middle.exr"
 exists "the camera's holes" "$work/cams/holes/middle.png"
 
 head -4 "$source/samples/tracks/sway.csv" > "$work/track.csv"
-check "decode for a head track, top-bottom" 0 "$dec" "$work/s.scast" \
+check "decode for a head track, top-bottom" 0 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
   --layout top-bottom -o "$work/tb"
 exists "a top-bottom frame" "$work/tb/000002.png"
-check "decode for a head track, separate, 2 threads" 0 "$dec" "$work/s.scast" \
+check "decode for a head track, separate, 2 threads" 0 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
   --threads 2 -o "$work/sep2"
-check "decode for a head track, separate, 1 thread" 0 "$dec" "$work/s.scast" \
+check "decode for a head track, separate, 1 thread" 0 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
   --threads 1 -o "$work/sep1"
 if cmp -s "$work/sep1/000001_left.png" "$work/sep2/000001_left.png"; then
-  echo "ok: output identical for 1 and 2 threads"; passes=$((passes + 1))
+  pass "output identical for 1 and 2 threads"
 else
-  echo "FAIL: output differs between 1 and 2 threads"; failures=$((failures + 1))
+  fail "output differs between 1 and 2 threads"
 fi
 
-check "decode with 40 ms of pose prediction" 0 "$dec" "$work/s.scast" \
+check "decode with 40 ms of pose prediction" 0 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
   --predict-ms 40 -o "$work/predicted"
 if cmp -s "$work/predicted/000002_left.png" "$work/sep1/000002_left.png"; then
-  echo "FAIL: prediction did not move the moving head"; failures=$((failures + 1))
+  fail "prediction did not move the moving head"
 else
-  echo "ok: prediction moves the moving head"; passes=$((passes + 1))
+  pass "prediction moves the moving head"
 fi
 
-check "decode in the real-time configuration" 0 "$dec" "$work/s.scast" \
+check "decode in the real-time configuration" 0 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" \
   --real-time -o "$work/real_time"
 if cmp -s "$work/real_time/000001_left.png" "$work/sep1/000001_left.png"; then
-  echo "FAIL: --real-time rendered what the default does"; failures=$((failures + 1))
+  fail "--real-time rendered what the default does"
 else
-  echo "ok: --real-time renders with its own configuration"; passes=$((passes + 1))
+  pass "--real-time renders with its own configuration"
 fi
 
 # What users get wrong.
-check "a missing stream" 2 "$dec" "$work/none.scast" --cameras "$work/cams.json" -o "$work/x"
+check "a missing stream" 2 "" "$dec" "$work/none.scast" --cameras "$work/cams.json" -o "$work/x"
 head -c 100 "$work/s.scast" > "$work/cut.scast"
-check "a truncated stream" 2 "$dec" "$work/cut.scast" --cameras "$work/cams.json" -o "$work/x"
-check "inspect --check refuses it" 1 "$inspect" --check "$work/cut.scast"
+check "a truncated stream" 2 "" "$dec" "$work/cut.scast" --cameras "$work/cams.json" -o "$work/x"
+check "inspect --check refuses it" 1 "" "$inspect" --check "$work/cut.scast"
 printf 'X,Y,Z,Yaw,Pitch,Roll\n0,0,0,0,0,0\n0.7,0,0,0,0,0\n' > "$work/behind.csv"
-check "an eye behind the screen" 4 "$dec" "$work/s.scast" \
+check "an eye behind the screen" 4 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/behind.csv" -o "$work/behind"
 exists "the valid sample is still rendered" "$work/behind/000000_left.png"
 printf '0,0,0,0.6,1,0,0,0\n0.1,0,0,x,1,0,0,0\n' > "$work/bad.csv"
-check "a malformed track line" 2 "$dec" "$work/s.scast" \
+check "a malformed track line" 2 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/bad.csv" -o "$work/bad"
-grep -q "bad.csv:2" "$work/err.txt" && { echo "ok: the error names the line"; passes=$((passes + 1)); } || { echo "FAIL: no line number"; failures=$((failures + 1)); }
-check "neither --cameras nor --display" 1 "$dec" "$work/s.scast" -o "$work/x"
-check "--real-time with --colour" 1 "$dec" "$work/s.scast" --display \
+grep -q "bad.csv:2" "$work/err.txt" && pass "the error names the line" || fail "no line number"
+check "neither --cameras nor --display" 1 "" "$dec" "$work/s.scast" -o "$work/x"
+check "--real-time with --colour" 1 "" "$dec" "$work/s.scast" --display \
   "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" --real-time \
   --colour bicubic -o "$work/x"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -7,31 +7,7 @@ set -u
 build=$1
 synth=$build/samples/stereocast-synth
 enc=$build/encoder/stereocast-enc
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-pass() { echo "ok: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; failures=$((failures + 1)); }
-check() {  # check DESCRIPTION EXPECTED_EXIT EXPECTED_STDERR_TEXT COMMAND...
-  local what=$1 expected=$2 text=$3
-  shift 3
-  "$@" > "$work/out.txt" 2> "$work/err.txt"
-  local got=$?
-  if [ "$got" -ne "$expected" ]; then
-    fail "$what: exit $got, expected $expected"; cat "$work/err.txt"
-  elif [ -n "$text" ] && ! grep -qF -- "$text" "$work/err.txt"; then
-    fail "$what: stderr lacks '$text'"; cat "$work/err.txt"
-  else
-    pass "$what"
-  fi
-}
-files() {  # files DESCRIPTION FILE... : every one exists and is not empty
-  local what=$1 missing=""
-  shift
-  for f in "$@"; do [ -s "$f" ] || missing="$missing $f"; done
-  if [ -z "$missing" ]; then pass "$what"; else fail "$what:$missing missing"; fi
-}
+source "$(dirname "$0")/lib.sh"
 absent() {  # absent DESCRIPTION FILE
   if [ -e "$2" ]; then fail "$1: $2 should not exist"; else pass "$1"; fi
 }
@@ -44,9 +20,9 @@ JSON
 s=$work/static
 check "a static rig, 3 frames, with truth" 0 "" \
   "$synth" sequence --scene occluders --frames 3 --size 64x48 --truth "$work/cams.json" -o "$s"
-files "its images, δ maps, rig and times" "$s"/{left,right}_000{0,1,2}.png \
+exists "its images, δ maps, rig and times" "$s"/{left,right}_000{0,1,2}.png \
   "$s"/{left,right}_delta_000{0,1,2}.exr "$s/rig.json" "$s/timestamps.csv"
-files "its truth views" "$s"/truth/middle_000{0,1,2}.png
+exists "its truth views" "$s"/truth/middle_000{0,1,2}.png
 absent "no fourth frame" "$s/left_0003.png"
 absent "no per-frame rigs for a static rig" "$s/rig_0000.json"
 if [ "$(cat "$s/timestamps.csv")" = $'frame,timestamp_ns\n0,0\n1,40000000\n2,80000000' ]; then
@@ -58,7 +34,7 @@ if cmp -s "$s/left_0000.png" "$s/left_0002.png"; then fail "frames 0 and 2 are t
 
 m=$work/moving
 check "a moving rig" 0 "" "$synth" sequence --scene slanted --frames 2 --size 64x48 --rig-motion -o "$m"
-files "a rig per frame, and rig.json" "$m"/rig_000{0,1}.json "$m/rig.json"
+exists "a rig per frame, and rig.json" "$m"/rig_000{0,1}.json "$m/rig.json"
 if cmp -s "$m/rig.json" "$m/rig_0000.json"; then pass "rig.json is frame 0's"; else fail "rig.json is not frame 0's"; fi
 if cmp -s "$m/rig_0000.json" "$m/rig_0001.json"; then fail "the rig does not move"; else pass "the rig moves"; fi
 
@@ -66,7 +42,7 @@ check "a picture to photograph" 0 "" "$synth" pair --scene boxes --size 48x36 -o
 p=$work/photo
 check "the photo scene at 30 fps" 0 "" "$synth" sequence --scene photo --texture-image \
   "$work/picture/left.png" "$work/picture/right.png" --frames 3 --size 64x48 --fps 30 -o "$p"
-files "its frames" "$p"/{left,right}_000{0,1,2}.png "$p"/{left,right}_delta_000{0,1,2}.exr
+exists "its frames" "$p"/{left,right}_000{0,1,2}.png "$p"/{left,right}_delta_000{0,1,2}.exr
 if [ "$(cut -d, -f2 "$p/timestamps.csv" | tr '\n' ' ')" = "timestamp_ns 0 33333333 66666667 " ]; then
   pass "timestamps at 30 fps"
 else
@@ -99,5 +75,4 @@ absent "nothing written for bad input" "$e"
 check "--help" 0 "" "$synth" sequence --help
 if grep -q "stereocast-synth sequence --scene" "$work/out.txt"; then pass "--help has an example"; else fail "--help has no example"; fi
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish
