@@ -7,7 +7,7 @@ add_library(stereocast_common
   src/image_metrics.cpp
   src/input_file.cpp
   src/json_error.cpp
-  src/jpeg_markers.cpp
+  src/image_structure.cpp
   src/placement.cpp
   src/rig_file.cpp
   src/status.cpp)

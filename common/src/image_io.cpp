@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "jpeg_markers.h"
+#include "image_structure.h"
 #include "stereocast/input_file.h"
 #include "stereocast/limits.h"
 
@@ -40,11 +40,14 @@ Status check_header(const std::string& path, const oiio::ImageSpec& spec) {
   return Status::Ok();
 }
 
-Status check_jpeg_structure(const std::string& path) {
+// The file's structure where its decoder would paper over damage (image_structure.h).
+Status check_structure(const std::string& path, std::string_view format) {
+  if (format != "jpeg" && format != "png") return Status::Ok();
   std::ifstream in(path, std::ios::binary);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
-  return common_internal::check_jpeg_markers(bytes, path);
+  return format == "jpeg" ? common_internal::check_jpeg_markers(bytes, path)
+                          : common_internal::check_png_chunks(bytes, path);
 }
 
 // Opens `path` for reading its header: a regular file (not a directory, device or pipe) whose
@@ -58,8 +61,7 @@ Result<std::unique_ptr<oiio::ImageInput>> open_input(const std::string& path) {
     return Status(ErrorCode::kIoError, "cannot read image '" + path + "': " + oiio::geterror());
   }
   STEREOCAST_RETURN_IF_ERROR(check_header(path, in->spec()));
-  if (std::string_view(in->format_name()) == "jpeg")
-    STEREOCAST_RETURN_IF_ERROR(check_jpeg_structure(path));
+  STEREOCAST_RETURN_IF_ERROR(check_structure(path, in->format_name()));
   return in;
 }
 

@@ -1,4 +1,6 @@
-#include "jpeg_markers.h"
+#include "image_structure.h"
+
+#include <algorithm>
 
 namespace stereocast::common_internal {
 
@@ -23,6 +25,28 @@ Status check_jpeg_markers(std::span<const std::uint8_t> bytes, const std::string
   for (std::size_t i = at; i + 1 < bytes.size(); ++i)
     if (bytes[i] == 0xFF && bytes[i + 1] == 0xD9) return Status::Ok();
   return damaged("it is truncated (no end-of-image marker after its data)");
+}
+
+Status check_png_chunks(std::span<const std::uint8_t> bytes, const std::string& name) {
+  const auto damaged = [&](const std::string& why) {
+    return Status(ErrorCode::kUnsupportedFormat, "PNG '" + name + "' is damaged: " + why);
+  };
+  static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (bytes.size() < 8 || !std::equal(kSignature, kSignature + 8, bytes.begin()))
+    return damaged("it does not start with the PNG signature");
+  std::size_t at = 8;
+  while (true) {
+    if (bytes.size() - at < 12) return damaged("it is truncated (it ends before its IEND chunk)");
+    const std::uint64_t length = std::uint64_t(bytes[at]) << 24 |
+                                 std::uint64_t(bytes[at + 1]) << 16 |
+                                 std::uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    const bool end = std::equal(bytes.begin() + std::ptrdiff_t(at + 4),
+                                bytes.begin() + std::ptrdiff_t(at + 8), "IEND");
+    if (length > bytes.size() - at - 12)
+      return damaged("it is truncated (a chunk runs past the end of the file)");
+    at += 12 + std::size_t(length);
+    if (end) return Status::Ok();
+  }
 }
 
 }  // namespace stereocast::common_internal

@@ -1,4 +1,5 @@
-// The marker structure of a JPEG file (internal to the image reader; fuzzed on its own).
+// The structure of the image files whose decoders paper over damage (internal to the image
+// reader; fuzzed on its own): checked on the file's bytes before OpenImageIO decodes them.
 #pragma once
 
 #include <cstdint>
@@ -14,5 +15,10 @@ namespace stereocast::common_internal {
 // drops; entropy-coded data stuffs every 0xFF, so FF D9 after the first SOS is the real EOI.
 // kUnsupportedFormat naming `name` when not.
 Status check_jpeg_markers(std::span<const std::uint8_t> bytes, const std::string& name);
+
+// The chunk structure of a PNG file: the signature, then whole chunks (length, type, data,
+// CRC) up to IEND. A truncated PNG makes libpng longjmp out of OpenImageIO's reader, which
+// leaks; refused here first. kUnsupportedFormat naming `name` when not.
+Status check_png_chunks(std::span<const std::uint8_t> bytes, const std::string& name);
 
 }  // namespace stereocast::common_internal
