@@ -195,19 +195,14 @@ void warn_coarse_delta_steps(std::int64_t frame, const std::vector<ReferenceView
                              double requested_step, double precision_px) {
   if (requested_step <= 0) return;
   for (const ReferenceView& v : views) {
-    double low = INFINITY, high = -INFINITY;
-    for (std::size_t i = 0; i < v.delta.size(); ++i) {
-      const float d = v.delta.data()[i];
-      if (std::isfinite(d)) low = std::min(low, double(d)), high = std::max(high, double(d));
-    }
-    const double step = (high - low) / 65535;
+    const double step = delta_step_for_plane(v.delta, requested_step);
     if (!(step > requested_step)) continue;
     std::fprintf(stderr,
-                 "stereocast-enc: warning: frame %lld, view '%s': δ spans %g..%g, so its step is "
-                 "%g, coarser than the %g that --delta-precision %g asks for (errors up to %.3g "
-                 "px of disparity)\n",
-                 static_cast<long long>(frame), v.name.c_str(), low, high, step, requested_step,
-                 precision_px, precision_px * step / requested_step);
+                 "stereocast-enc: warning: frame %lld, view '%s': the range of its δ needs a step "
+                 "of %g, coarser than the %g that --delta-precision %g asks for (errors up to "
+                 "%.3g px of disparity; a few extreme samples widen the range)\n",
+                 static_cast<long long>(frame), v.name.c_str(), step, requested_step, precision_px,
+                 precision_px * step / requested_step);
   }
 }
 #endif

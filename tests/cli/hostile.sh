@@ -84,6 +84,11 @@ check "two streams one after the other decode as both" 0 "" "$dec" "$work/two.sc
 n=$(ls "$work/two" | wc -l)
 [ "$n" -eq 3 ] && pass "cat a b: 3 units, 3 images named by position" || fail "cat a b: $n images, expected 3"
 
+oiiotool "$p/left_delta.exr" --fill:color=1000000 1x1+0+0 -o "$work/stray_delta.exr"
+check "one stray δ sample that coarsens the plane is reported" 0 "warning: .*coarser than" \
+  "$enc" --left "$p/left.png" --right "$p/right.png" --rig "$p/rig.json" \
+  --delta-left "$work/stray_delta.exr" --delta-right "$p/right_delta.exr" -o "$work/stray.scast"
+
 echo "# unclear numbers"
 check "--fps nan" 1 "fps" "$enc" --left "$p/left.png" --right "$p/right.png" --fps nan -o "$work/x.scast"
 check "--delta-precision nan" 1 "delta-precision" "$enc" --left "$p/left.png" --right "$p/right.png" --delta-precision nan -o "$work/x.scast"
