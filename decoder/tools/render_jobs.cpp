@@ -10,6 +10,7 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "stereocast/image_io.h"
 #include "stereocast/pose_prediction.h"
@@ -70,19 +71,23 @@ class SummaryCollector {
   RenderSummary summary_;
 };
 
-// Runs file-writing jobs on one thread of its own, in order, at most `capacity` queued (the
-// renderer waits beyond that, so memory stays bounded when the disk is the slower part).
+// Runs file-writing jobs on `workers` threads of their own, at most `capacity` queued (the
+// renderer waits beyond that, so memory stays bounded when the disk is the slower part). Each
+// job writes its own files, so the order they finish in does not matter. PNG compression of a
+// 3840x1080 frame takes longer than synthesising it, so one writer would be the bottleneck.
 class FileWriter {
  public:
-  FileWriter(SummaryCollector& summary, std::size_t capacity)
-      : summary_(summary), capacity_(capacity), thread_([this] { work(); }) {}
+  FileWriter(SummaryCollector& summary, std::size_t capacity, int workers)
+      : summary_(summary), capacity_(capacity) {
+    for (int w = 0; w < std::max(1, workers); ++w) threads_.emplace_back([this] { work(); });
+  }
   ~FileWriter() {
     {
       std::lock_guard lock(mutex_);
       closing_ = true;
     }
     changed_.notify_all();
-    thread_.join();
+    for (std::thread& t : threads_) t.join();
   }
   void add(std::function<Status()> job) {
     std::unique_lock lock(mutex_);
@@ -113,7 +118,7 @@ class FileWriter {
   std::condition_variable changed_;
   std::deque<std::function<Status()>> jobs_;
   bool closing_ = false;
-  std::thread thread_;  // last: started once the rest is built
+  std::vector<std::thread> threads_;  // last: started once the rest is built
 };
 
 // Writes the colour (unless the layout combines the eyes) and the optional δ' and hole files
@@ -161,7 +166,7 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
   SummaryCollector summary;
   bool damaged = false;
   {
-    FileWriter writer(summary, 4 * std::max<std::size_t>(1, cameras.size()));
+    FileWriter writer(summary, 4 * std::max<std::size_t>(1, cameras.size()), decoder.threads());
     std::vector<View> desired;
     for (const RigCamera& c : cameras) desired.push_back(c.view);
     std::vector<WarpedImage> images(cameras.size());
@@ -205,7 +210,7 @@ RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
   SummaryCollector summary;
   bool damaged = false;
   {
-    FileWriter writer(summary, 4);
+    FileWriter writer(summary, 4, decoder.threads());
     const long count = long(track.samples.size());
     std::vector<StereoFrame> frame(1);
     for (long job = 0; job < count; ++job) {
