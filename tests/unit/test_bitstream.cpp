@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "../support/stream_units.h"
 #include "conformance_scene.h"
 #include "stereocast/bitstream.h"
 #include "stream_surgery.h"
@@ -14,11 +15,7 @@ namespace {
 using conformance::EditableStream;
 using conformance::make_unit;
 
-std::vector<std::uint8_t> write_units(const std::vector<AccessUnit>& units, StreamOptions o = {}) {
-  StreamWriter writer(o);
-  for (const AccessUnit& u : units) EXPECT_TRUE(writer.add(u).ok());
-  return writer.finish();
-}
+using ::stereocast::testing::write_units;
 
 void expect_same_camera(const View& a, const View& b) {
   EXPECT_EQ(a.C(), b.C());

@@ -3,6 +3,7 @@
 // and the one meaning of `truncated`.
 #include <gtest/gtest.h>
 
+#include "../support/stream_units.h"
 #include "conformance_scene.h"
 #include "stereocast/bitstream.h"
 #include "stream_surgery.h"
@@ -14,11 +15,7 @@ using conformance::EditableChunk;
 using conformance::EditableStream;
 using conformance::make_unit;
 
-std::vector<std::uint8_t> write_units(const std::vector<AccessUnit>& units, StreamOptions o = {}) {
-  StreamWriter writer(o);
-  for (const AccessUnit& u : units) EXPECT_TRUE(writer.add(u).ok());
-  return writer.finish();
-}
+using ::stereocast::testing::write_units;
 
 std::vector<AccessUnit> units_of(int n, int w, int h, int views = 1) {
   std::vector<AccessUnit> out;

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../support/shape_distance.h"
 #include "stereocast/synth.h"
 
 namespace stereocast::synth {
@@ -36,17 +37,7 @@ Rectangle wall_at(double z, double half_size = 100) {
   return make_rectangle({0, 0, z}, Mat3::identity(), half_size, half_size);
 }
 
-// How far X is from the boundary of `shape` (0 for a point on it).
-double distance_to_surface(const Shape& shape, const Vec3& X) {
-  if (const auto* r = std::get_if<Rectangle>(&shape))
-    return std::abs(dot(cross(r->axis_u, r->axis_v), X - r->centre));
-  if (const auto* s = std::get_if<Sphere>(&shape)) return std::abs(norm(X - s->centre) - s->radius);
-  const Box& box = std::get<Box>(shape);
-  const Vec3 p = box.axes.transposed() * (X - box.centre);
-  double outside = -1e300;
-  for (int i = 0; i < 3; ++i) outside = std::max(outside, std::abs(p[i]) - box.half_extent[i]);
-  return std::abs(outside);
-}
+using ::stereocast::testing::distance_to_surface;
 
 double luminance(const Image& image, int x, int y) {
   return 0.299 * image.at(x, y, 0) + 0.587 * image.at(x, y, 1) + 0.114 * image.at(x, y, 2);

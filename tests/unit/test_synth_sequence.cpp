@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/shape_distance.h"
 #include "stereocast/image_io.h"
 #include "stereocast/synth_sequence.h"
 
@@ -36,17 +37,7 @@ double mean_abs_difference(const Image& a, const Image& b) {
   return sum / static_cast<double>(a.size());
 }
 
-// How far X is from the boundary of `shape` (0 for a point on it).
-double distance_to_surface(const Shape& shape, const Vec3& X) {
-  if (const auto* r = std::get_if<Rectangle>(&shape))
-    return std::abs(dot(cross(r->axis_u, r->axis_v), X - r->centre));
-  if (const auto* s = std::get_if<Sphere>(&shape)) return std::abs(norm(X - s->centre) - s->radius);
-  const Box& box = std::get<Box>(shape);
-  const Vec3 p = box.axes.transposed() * (X - box.centre);
-  double outside = -1e300;
-  for (int i = 0; i < 3; ++i) outside = std::max(outside, std::abs(p[i]) - box.half_extent[i]);
-  return std::abs(outside);
-}
+using ::stereocast::testing::distance_to_surface;
 
 Vec3 centre_of(const Shape& shape) {
   return std::visit([](const auto& s) { return s.centre; }, shape);
@@ -230,7 +221,7 @@ std::pair<double, double> checker_colours(const Image& image) {
 TEST(SynthSequencePhoto, ShowsTheColoursOfTheGivenPhotograph) {
   // Through a file, as the tool reads it.
   const std::filesystem::path path =
-      std::filesystem::path(testing::TempDir()) / "stereocast_synth_checkerboard.png";
+      std::filesystem::path(::testing::TempDir()) / "stereocast_synth_checkerboard.png";
   ASSERT_TRUE(write_image(path.string(), checkerboard()).ok());
   SequenceOptions options;
   options.photos.push_back(read_image(path.string()).value());
