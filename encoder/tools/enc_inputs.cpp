@@ -297,6 +297,28 @@ Result<std::optional<LoadedFrame>> FrameReader::next(const Cameras& cameras) {
   return Frame(std::move(frame));
 }
 
+// True when `output` is an existing file that is also `input` (through any path or link).
+namespace {
+
+bool same_file(const std::string& output, const std::string& input) {
+  std::error_code error;
+  return !input.empty() && std::filesystem::exists(output, error) &&
+         std::filesystem::equivalent(output, input, error);
+}
+
+}  // namespace
+
+Status check_not_an_input(const std::string& output, const char* what,
+                          const std::vector<std::string>& inputs) {
+  if (output.empty() || output == "-") return Status::Ok();
+  for (const std::string& input : inputs)
+    if (same_file(output, input))
+      return Status(ErrorCode::kInvalidArgument, std::string(what) + " " + output +
+                                                     " is the input " + input +
+                                                     ": it would be overwritten");
+  return Status::Ok();
+}
+
 Status dump_deltas(const std::string& directory, const std::vector<ReferenceView>& views,
                    std::optional<std::int64_t> frame, const std::vector<std::string>& inputs) {
   std::error_code error;
@@ -311,12 +333,7 @@ Status dump_deltas(const std::string& directory, const std::vector<ReferenceView
       name += digits;
     }
     const std::string path = (std::filesystem::path(directory) / (name + ".exr")).string();
-    for (const std::string& input : inputs) {
-      std::error_code e;
-      if (std::filesystem::exists(path, e) && std::filesystem::equivalent(path, input, e))
-        return Status(ErrorCode::kInvalidArgument,
-                      "--dump-delta would overwrite the input " + input);
-    }
+    STEREOCAST_RETURN_IF_ERROR(check_not_an_input(path, "--dump-delta", inputs));
     STEREOCAST_RETURN_IF_ERROR(write_delta(path, view.delta));
   }
   return Status::Ok();

@@ -90,6 +90,11 @@ class FrameReader {
   std::int64_t total_ = -1, done_ = 0, last_timestamp_ = 0;
 };
 
+// kInvalidArgument ("WHAT OUTPUT is the input INPUT: it would be overwritten") when `output`
+// is an existing file that is one of `inputs` (through any path or link); "" and "-" pass.
+Status check_not_an_input(const std::string& output, const char* what,
+                          const std::vector<std::string>& inputs);
+
 // Writes DIR/<camera name>.exr (or DIR/<camera name>_<frame>.exr for sequences); refuses
 // (kInvalidArgument) to replace any of `inputs`.
 Status dump_deltas(const std::string& directory, const std::vector<ReferenceView>& views,

@@ -169,24 +169,6 @@ int write_text_file(const std::string& path, const std::string& text) {
   return kOk;
 }
 
-// True when `output` is an existing file that is also `input` (through any path or link).
-bool same_file(const std::string& output, const std::string& input) {
-  std::error_code error;
-  return !input.empty() && std::filesystem::exists(output, error) &&
-         std::filesystem::equivalent(output, input, error);
-}
-
-Status check_not_an_input(const std::string& output, const char* what,
-                          const std::vector<std::string>& inputs) {
-  if (output.empty() || output == "-") return Status::Ok();
-  for (const std::string& input : inputs)
-    if (same_file(output, input))
-      return Status(ErrorCode::kInvalidArgument, std::string(what) + " " + output +
-                                                     " is the input " + input +
-                                                     ": it would be overwritten");
-  return Status::Ok();
-}
-
 #ifdef STEREOCAST_HAVE_BITSTREAM
 // A δ plane whose range needs more than 65536 steps of the requested size gets a coarser step
 // for all its samples (spec/bitstream.md §7): say so, since one extreme sample (a depth near 0

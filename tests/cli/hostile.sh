@@ -65,6 +65,10 @@ echo "# outputs never destroy inputs or each other"
 cp "$p/left.png" "$work/keep.png"; before=$(md5sum < "$work/keep.png")
 check "-o naming the left input" 1 "would be overwritten" "$enc" --left "$work/keep.png" --right "$p/right.png" -o "$work/keep.png"
 [ "$(md5sum < "$work/keep.png")" = "$before" ] && pass "the input is untouched" || fail "the input was overwritten"
+mkdir -p "$work/dump" && cp "$p/left_delta.exr" "$work/dump/left.exr"
+check "--dump-delta over a --delta-left input" 1 "would be overwritten" "$enc" --left "$p/left.png" \
+  --right "$p/right.png" --rig "$p/rig.json" --delta-left "$work/dump/left.exr" \
+  --delta-right "$p/right_delta.exr" --dump-delta "$work/dump" -o "$work/x.scast"
 "$enc" --left "$p/left.png" --right "$p/right.png" -o - > "$work/stdout.scast" 2> "$work/err.txt"
 if "$inspect" --check "$work/stdout.scast" > /dev/null 2>&1 && grep -q "unit(s)" "$work/err.txt"; then
   pass "-o - : a valid stream on stdout, the summary on stderr"
