@@ -143,14 +143,6 @@ Status sees_something(const WarpedImage& image, const std::string& what) {
                 what + " sees nothing of the scene (no reference pixel lands in it); not written");
 }
 
-void report_errors(Decoder& decoder, bool& damaged) {
-  for (const StreamError& e : decoder.take_errors()) {
-    std::cerr << "stereocast-dec: " << stream_error_name(e.id) << " at byte " << e.offset << ": "
-              << e.message << " (skipped)\n";
-    damaged = true;
-  }
-}
-
 void report_progress(long done, long total, bool verbose) {
   if (!verbose && total < 100) return;
   const long step = std::max(1L, total / 10);
@@ -159,6 +151,16 @@ void report_progress(long done, long total, bool verbose) {
 }
 
 }  // namespace
+
+bool report_stream_errors(Decoder& decoder, const std::string& input) {
+  bool any = false;
+  for (const StreamError& e : decoder.take_errors()) {
+    std::cerr << "stereocast-dec: " << input << ": " << stream_error_name(e.id) << " at byte "
+              << e.offset << ": " << e.message << " (skipped)\n";
+    any = true;
+  }
+  return any;
+}
 
 RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cameras,
                              const RenderSettings& settings) {
@@ -172,7 +174,7 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
     std::vector<WarpedImage> images(cameras.size());
     Result<bool> next = decoder.has_unit();
     while (next.ok() && *next) {
-      report_errors(decoder, damaged);
+      damaged |= report_stream_errors(decoder, settings.input);
       const std::uint64_t position = decoder.unit_position();
       const auto frame_start = Clock::now();
       decoder.render(desired, images);
@@ -196,7 +198,7 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
         images[c] = WarpedImage{};
       }
     }
-    report_errors(decoder, damaged);
+    damaged |= report_stream_errors(decoder, settings.input);
     if (!next.ok()) summary.add_failure(next.status());
   }
   RenderSummary result = summary.take(seconds_since(start));
@@ -216,7 +218,7 @@ RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
     for (long job = 0; job < count; ++job) {
       const TrackSample& sample = track.samples[std::size_t(job)];
       const Result<bool> unit = decoder.advance_to(sample.t);
-      report_errors(decoder, damaged);
+      damaged |= report_stream_errors(decoder, settings.input);
       if (!unit.ok() || !*unit) {
         summary.add_failure(
             unit.ok() ? Status(ErrorCode::kCorruptStream, "no access unit could be decoded")

@@ -14,6 +14,7 @@
 namespace stereocast::dec {
 
 struct RenderSettings {
+  std::string input;  // the stream's name, for messages
   std::string output_dir;
   std::string delta_dir;  // empty: no δ' files
   std::string holes_dir;  // empty: no hole masks
@@ -35,6 +36,10 @@ struct RenderSummary {
   Status first_error;        // the first rendering or output error, if any
   bool damaged = false;      // the stream had damaged units (reported, skipped)
 };
+
+// Prints the damage the decoder met since the last call (one line each, with its spec §10
+// identifier and byte offset); true when there was any.
+bool report_stream_errors(Decoder& decoder, const std::string& input);
 
 // Both start from the decoder's current unit (the caller has made the first one current).
 

@@ -71,6 +71,7 @@ DecoderOptions decoder_options(const Options& o) {
 
 Result<RenderSettings> settings_from(const Options& o) {
   RenderSettings s;
+  s.input = o.input;
   s.output_dir = o.output_dir;
   s.delta_dir = o.delta_dir;
   s.holes_dir = o.holes_dir;
@@ -142,12 +143,7 @@ int run(const Options& o) {
   Decoder decoder(decoder_options(o));
   decoder.read_from(std::move(file).value());
   const Result<bool> first = decoder.next_unit();
-  bool damaged = false;
-  for (const StreamError& e : decoder.take_errors()) {
-    std::cerr << "stereocast-dec: " << o.input << ": " << stream_error_name(e.id) << " at byte "
-              << e.offset << ": " << e.message << " (skipped)\n";
-    damaged = true;
-  }
+  const bool damaged = report_stream_errors(decoder, o.input);
   if (!first.ok()) return fail(kUnreadable, first.status());
   if (!*first)
     return fail(kUnreadable,
