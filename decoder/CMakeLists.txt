@@ -15,6 +15,8 @@ add_library(stereocast_decoder
   src/display_file.cpp
   src/exposure.cpp
   src/head_track.cpp
+  src/hmd_track.cpp
+  src/quilt.cpp
   src/stereo_layout.cpp
   src/unit_references.cpp
   src/occlusion_order.cpp

@@ -22,7 +22,7 @@ stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
                 unit/test_display.cpp unit/test_head_tracking.cpp
                 unit/test_composite.cpp unit/test_display_file.cpp
                 unit/test_stereo_layout.cpp unit/test_view_synthesis.cpp
-                unit/test_decoder_api.cpp)
+                unit/test_decoder_api.cpp unit/test_quilt.cpp unit/test_hmd_track.cpp)
 target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)
 target_compile_definitions(test_decoder PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -84,3 +84,8 @@ target_link_libraries(stereocast-conformance-render PRIVATE stereocast_bitstream
 stereocast_test(test_pose_prediction unit/test_pose_prediction.cpp)
 target_link_libraries(test_pose_prediction PRIVATE stereocast_decoder)
 target_compile_definitions(test_pose_prediction PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The video profile (spec §13): HEVC planes, random access and damage.
+stereocast_test(test_bitstream_video unit/test_bitstream_video.cpp)
+target_link_libraries(test_bitstream_video PRIVATE stereocast_bitstream stereocast_synth)
+target_include_directories(test_bitstream_video PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)

@@ -2,38 +2,18 @@
 
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
 #include "stereocast/input_file.h"
+#include "track_fields.h"
 
 namespace stereocast {
 namespace {
 
-std::vector<std::string_view> split_fields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ',' || std::isspace(static_cast<unsigned char>(line[i]))))
-      ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ',' && !std::isspace(static_cast<unsigned char>(line[i])))
-      ++i;
-    if (i > start) fields.push_back(line.substr(start, i - start));
-  }
-  return fields;
-}
-
-// The number a whole field spells; `out_of_range` tells "1e999" from words.
-std::optional<double> parse_number(std::string_view field, bool& out_of_range) {
-  double value = 0;
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  out_of_range = error == std::errc::result_out_of_range;
-  if (error != std::errc() || end != field.data() + field.size()) return std::nullopt;
-  return value;
-}
+using track_internal::parse_number;
+using track_internal::split_fields;
 
 // Column names, for messages (spec/track.md).
 std::string column_name(TrackFormat format, std::size_t i) {

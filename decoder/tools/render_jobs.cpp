@@ -206,18 +206,31 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
   return result;
 }
 
-RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
-                           const RenderSettings& settings) {
+namespace {
+
+// Looking Glass software recognises a quilt by its file name: "_qs<C>x<R>a<aspect>", the
+// aspect of one view (width / height).
+std::string quilt_file_suffix(const Display& display, const QuiltLayout& layout) {
+  char text[64];
+  std::snprintf(text, sizeof text, "_qs%dx%da%.4g", layout.columns, layout.rows,
+                double(display.screen().width_px) / display.screen().height_px);
+  return text;
+}
+
+// One stereo frame per sample: `count` samples at times `time_of(i)`, each rendered by
+// `render(i, frame)` from the unit the sample sees (an error skips the sample).
+template <typename TimeOf, typename RenderFrame>
+RenderSummary render_stereo_samples(Decoder& decoder, long count, TimeOf time_of,
+                                    RenderFrame render, const RenderSettings& settings) {
   const auto start = Clock::now();
   SummaryCollector summary;
   bool damaged = false;
   {
     FileWriter writer(summary, 4, decoder.threads());
-    const long count = long(track.samples.size());
-    std::vector<StereoFrame> frame(1);
+    StereoFrame frame;
     for (long job = 0; job < count; ++job) {
-      const TrackSample& sample = track.samples[std::size_t(job)];
-      const Result<bool> unit = decoder.advance_to(sample.t);
+      const double t = time_of(job);
+      const Result<bool> unit = decoder.advance_to(t);
       damaged |= report_stream_errors(decoder, settings.input);
       if (!unit.ok() || !*unit) {
         summary.add_failure(
@@ -225,30 +238,25 @@ RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
                       : unit.status());
         break;
       }
-      const Pose pose = settings.predict_s > 0
-                            ? predict_pose({track.samples.data(), std::size_t(job) + 1},
-                                           sample.t + settings.predict_s)
-                            : sample.pose;
       const auto frame_start = Clock::now();
-      const std::vector<Status> rendered = decoder.render_eyes({&pose, 1}, frame);
+      const Status rendered = render(job, frame);
       const std::string what =
-          "track sample " + std::to_string(job) + " (t = " + std::to_string(sample.t) + " s)";
-      if (!rendered[0].ok()) {
+          "track sample " + std::to_string(job) + " (t = " + std::to_string(t) + " s)";
+      if (!rendered.ok()) {
         summary.add_failure(
-            Status(rendered[0].code(), what + ": " + rendered[0].message() + "; frame skipped"));
+            Status(rendered.code(), what + ": " + rendered.message() + "; frame skipped"));
         continue;
       }
       summary.add_frame(seconds_since(frame_start));
-      StereoFrame& f = frame[0];
-      Status seen = sees_something(f.left, what + ", left eye");
-      if (seen.ok()) seen = sees_something(f.right, what + ", right eye");
+      Status seen = sees_something(frame.left, what + ", left eye");
+      if (seen.ok()) seen = sees_something(frame.right, what + ", right eye");
       if (!seen.ok()) {
         summary.add_failure(seen);
         continue;
       }
-      summary.add_image(f.left.hole_fraction());
-      summary.add_image(f.right.hole_fraction());
-      writer.add([&settings, name = six_digits(std::uint64_t(job)), eyes = std::move(f)] {
+      summary.add_image(frame.left.hole_fraction());
+      summary.add_image(frame.right.hole_fraction());
+      writer.add([&settings, name = six_digits(std::uint64_t(job)), eyes = std::move(frame)] {
         const bool separate = settings.layout == StereoLayout::kSeparate;
         STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_left", eyes.left, separate));
         STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_right", eyes.right, separate));
@@ -256,9 +264,113 @@ RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
         return write_image(in_dir(settings.output_dir, name + ".png"),
                            compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout));
       });
-      frame[0] = StereoFrame{};
+      frame = StereoFrame{};
       report_progress(job + 1, count, settings.verbose);
     }
+  }
+  RenderSummary result = summary.take(seconds_since(start));
+  result.damaged = damaged;
+  return result;
+}
+
+// The quilt of the current unit, a row of tiles at a time (at most one row of views exists
+// besides the quilt).
+Result<WarpedImage> render_quilt(Decoder& decoder, const Display& display,
+                                 const QuiltLayout& layout, const Placement& placement,
+                                 const std::vector<Vec3>& eyes) {
+  const int tile_w = display.screen().width_px, tile_h = display.screen().height_px;
+  WarpedImage quilt;
+  quilt.colour = Image(layout.columns * tile_w, layout.rows * tile_h, 3);
+  quilt.delta = DeltaMap(quilt.colour.width(), quilt.colour.height());
+  quilt.holes = Mask(quilt.colour.width(), quilt.colour.height());
+  for (int row = 0; row < layout.rows; ++row) {
+    std::vector<View> views;
+    for (int c = 0; c < layout.columns; ++c) {
+      STEREOCAST_ASSIGN_OR_RETURN(const View eye,
+                                  display.eye_view(eyes[std::size_t(row * layout.columns + c)]));
+      views.push_back(placement.view_to_scene(eye));
+    }
+    std::vector<WarpedImage> tiles(views.size());
+    decoder.render(views, tiles);
+    for (int c = 0; c < layout.columns; ++c) {
+      const int view = row * layout.columns + c;
+      paste_tile(tiles[std::size_t(c)].colour, layout, view, quilt.colour);
+      paste_tile(tiles[std::size_t(c)].delta, layout, view, quilt.delta);
+      paste_tile(tiles[std::size_t(c)].holes, layout, view, quilt.holes);
+    }
+  }
+  return quilt;
+}
+
+}  // namespace
+
+RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
+                           const RenderSettings& settings) {
+  const auto time_of = [&](long i) { return track.samples[std::size_t(i)].t; };
+  const auto render = [&](long i, StereoFrame& frame) {
+    const Pose pose = settings.predict_s > 0
+                          ? predict_pose({track.samples.data(), std::size_t(i) + 1},
+                                         track.samples[std::size_t(i)].t + settings.predict_s)
+                          : track.samples[std::size_t(i)].pose;
+    return decoder.render_eyes({&pose, 1}, {&frame, 1})[0];
+  };
+  return render_stereo_samples(decoder, long(track.samples.size()), time_of, render, settings);
+}
+
+RenderSummary render_hmd_track(Decoder& decoder, const HmdTrack& track, const Display& display,
+                               const RenderSettings& settings) {
+  const auto time_of = [&](long i) { return track.samples[std::size_t(i)].t; };
+  const auto render = [&](long i, StereoFrame& frame) -> Status {
+    const HmdSample& sample = track.samples[std::size_t(i)];
+    STEREOCAST_ASSIGN_OR_RETURN(const Placement placement, decoder.placement());
+    const int w = display.screen().width_px, h = display.screen().height_px;
+    STEREOCAST_ASSIGN_OR_RETURN(const View left, hmd_eye_view(sample.left, w, h));
+    STEREOCAST_ASSIGN_OR_RETURN(const View right, hmd_eye_view(sample.right, w, h));
+    const View views[] = {placement.view_to_scene(left), placement.view_to_scene(right)};
+    WarpedImage images[2];
+    decoder.render(views, images);
+    frame.left = std::move(images[0]);
+    frame.right = std::move(images[1]);
+    return Status::Ok();
+  };
+  return render_stereo_samples(decoder, long(track.samples.size()), time_of, render, settings);
+}
+
+RenderSummary render_quilts(Decoder& decoder, const Display& display, const QuiltLayout& layout,
+                            const RenderSettings& settings) {
+  const auto start = Clock::now();
+  SummaryCollector summary;
+  bool damaged = false;
+  {
+    FileWriter writer(summary, 2, decoder.threads());
+    const std::vector<Vec3> eyes = quilt_eyes(display, layout);
+    const std::string suffix = quilt_file_suffix(display, layout);
+    Result<bool> next = decoder.has_unit();
+    while (next.ok() && *next) {
+      damaged |= report_stream_errors(decoder, settings.input);
+      const std::uint64_t position = decoder.unit_position();
+      const Result<Placement> placement = decoder.placement();
+      if (!placement.ok()) {
+        summary.add_failure(placement.status());
+        break;
+      }
+      const auto frame_start = Clock::now();
+      Result<WarpedImage> quilt = render_quilt(decoder, display, layout, *placement, eyes);
+      summary.add_frame(seconds_since(frame_start));
+      next = decoder.next_unit();
+      const std::string what = "quilt of unit " + std::to_string(position);
+      const Status seen = quilt.ok() ? sees_something(*quilt, what) : quilt.status();
+      if (!seen.ok()) {
+        summary.add_failure(seen);
+        continue;
+      }
+      summary.add_image(quilt->hole_fraction());
+      writer.add([&settings, stem = six_digits(position) + suffix, image = std::move(*quilt)] {
+        return write_outputs(settings, stem, image);
+      });
+    }
+    damaged |= report_stream_errors(decoder, settings.input);
+    if (!next.ok()) summary.add_failure(next.status());
   }
   RenderSummary result = summary.take(seconds_since(start));
   result.damaged = damaged;

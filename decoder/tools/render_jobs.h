@@ -8,6 +8,8 @@
 
 #include "stereocast/decoder.h"
 #include "stereocast/head_track.h"
+#include "stereocast/hmd_track.h"
+#include "stereocast/quilt.h"
 #include "stereocast/rig_file.h"
 #include "stereocast/stereo_layout.h"
 
@@ -54,5 +56,16 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
 // sample's (the first unit for samples before it). The decoder's display must be set.
 RenderSummary render_track(Decoder& decoder, const HeadTrack& track,
                            const RenderSettings& settings);
+
+// The same for a head-mounted display's track: each eye's own pose and field of view, at
+// `display`'s resolution (its screen otherwise unused; its placement, the decoder's).
+RenderSummary render_hmd_track(Decoder& decoder, const HmdTrack& track, const Display& display,
+                               const RenderSettings& settings);
+
+// One quilt per unit (spec/quilt.md): DIR/<the unit's position, 6 digits>_qs<C>x<R>a<aspect>.png,
+// the views of `layout` on `display`, each tile at the display's resolution. The δ' and hole
+// files are quilts too. The decoder's display must be set.
+RenderSummary render_quilts(Decoder& decoder, const Display& display, const QuiltLayout& layout,
+                            const RenderSettings& settings);
 
 }  // namespace stereocast::dec

@@ -1,8 +1,10 @@
 // stereocast-dec: the receiver. Reads a stream and synthesises what each camera of a camera
-// file, or each eye of a tracked viewer, should see.
+// file, each eye of a tracked viewer or of a head-mounted display, or each view of a
+// light-field display (a quilt) should see.
 //
 // Exit codes (scripts may rely on them):
-//   0 success; 1 usage error; 2 unreadable input (stream, camera, display or track file);
+//   0 success; 1 usage error (also a --quilt or --view-cone that is not valid, or a quilt
+//   beyond the size limits); 2 unreadable input (stream, camera, display or track file);
 //   3 damaged stream (the intact units were decoded and rendered, the damage reported);
 //   4 some poses or cameras could not be rendered (an eye on or behind the screen, a view
 //     that sees nothing of the scene; the others were);
@@ -16,6 +18,7 @@
 #include "finite_option.h"
 #include "render_jobs.h"
 #include "stereocast/decoder.h"
+#include "stereocast/input_file.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -34,7 +37,8 @@ enum ExitCode {
 };
 
 struct Options {
-  std::string input, output_dir, cameras, display, track, delta_dir, holes_dir;
+  std::string input, output_dir, cameras, display, track, delta_dir, holes_dir, quilt;
+  double view_cone = 40;
   std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
   int threads = 1;
   double fps = 30;
@@ -108,18 +112,47 @@ int report(const RenderSummary& summary, const std::string& what, bool verbose) 
   return summary.damaged ? kDamaged : kSuccess;
 }
 
+// A track file in any of its formats (spec/track.md): an HMD track (a line per eye), or one
+// of read_head_track's.
+struct Tracks {
+  HeadTrack head;
+  std::optional<HmdTrack> hmd;
+};
+
+Result<Tracks> read_tracks(const std::string& path, const Display& display, double fps) {
+  STEREOCAST_ASSIGN_OR_RETURN(const std::string text,
+                              read_text_file(path, "head track", kMaxTextFileBytes));
+  Tracks tracks;
+  if (is_hmd_track(text)) {
+    STEREOCAST_ASSIGN_OR_RETURN(tracks.hmd, parse_hmd_track(text, path));
+    return tracks;
+  }
+  TrackReadOptions options;
+  options.trace_origin = display.nominal_eye();
+  options.frame_rate = fps;
+  STEREOCAST_ASSIGN_OR_RETURN(tracks.head, parse_head_track(text, path, options));
+  return tracks;
+}
+
 int run(const Options& o) {
   if (o.cameras.empty() == o.display.empty())
     return fail(kUsage, Status(ErrorCode::kInvalidArgument,
-                               "give either --cameras or --display with --track"));
-  if (!o.display.empty() && o.track.empty())
-    return fail(kUsage, Status(ErrorCode::kInvalidArgument, "--display needs --track"));
+                               "give either --cameras or --display with --track or --quilt"));
+  if (!o.display.empty() && o.track.empty() == o.quilt.empty())
+    return fail(kUsage,
+                Status(ErrorCode::kInvalidArgument, "--display needs either --track or --quilt"));
+  std::optional<QuiltLayout> quilt;
+  if (!o.quilt.empty()) {
+    Result<QuiltLayout> layout = parse_quilt_layout(o.quilt, o.view_cone);
+    if (!layout.ok()) return fail(kUsage, layout.status());
+    quilt = *layout;
+  }
   Result<StreamFile> file = StreamFile::open(o.input);
   if (!file.ok()) return fail(kUnreadable, file.status());
   // The other inputs are read before the stream, so that a mistake in them costs no decoding.
   std::vector<RigCamera> cameras;
   std::optional<DisplaySetup> display;
-  HeadTrack track;
+  Tracks tracks;
   if (!o.cameras.empty()) {
     Result<std::vector<RigCamera>> read = read_rig_file(o.cameras);
     if (!read.ok()) return fail(kUnreadable, read.status());
@@ -128,12 +161,14 @@ int run(const Options& o) {
     Result<DisplaySetup> read = read_display_file(o.display);
     if (!read.ok()) return fail(kUnreadable, read.status());
     display = std::move(read).value();
-    TrackReadOptions track_options;
-    track_options.trace_origin = display->display.nominal_eye();
-    track_options.frame_rate = o.fps;
-    Result<HeadTrack> read_track = read_head_track(o.track, track_options);
-    if (!read_track.ok()) return fail(kUnreadable, read_track.status());
-    track = std::move(read_track).value();
+    if (quilt) {
+      if (const Status fits = check_quilt_size(display->display, *quilt); !fits.ok())
+        return fail(kUsage, Status(fits.code(), o.display + ": " + fits.message()));
+    } else {
+      Result<Tracks> read_track = read_tracks(o.track, display->display, o.fps);
+      if (!read_track.ok()) return fail(kUnreadable, read_track.status());
+      tracks = std::move(read_track).value();
+    }
   }
   Result<RenderSettings> settings = settings_from(o);
   if (!settings.ok())
@@ -156,12 +191,14 @@ int run(const Options& o) {
     decoder.set_display(*display);
     if (Result<Placement> placed = decoder.placement(); !placed.ok())
       return fail(kUnreadable, placed.status());
-    summary = render_track(decoder, track, *settings);
+    summary = quilt        ? render_quilts(decoder, display->display, *quilt, *settings)
+              : tracks.hmd ? render_hmd_track(decoder, *tracks.hmd, display->display, *settings)
+                           : render_track(decoder, tracks.head, *settings);
   } else {
     summary = render_cameras(decoder, cameras, *settings);
   }
   summary.damaged = summary.damaged || damaged;
-  return report(summary, display ? "eye images" : "camera images", o.verbose);
+  return report(summary, quilt ? "quilts" : display ? "eye images" : "camera images", o.verbose);
 }
 
 }  // namespace
@@ -176,8 +213,19 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output_dir, "Output directory (created if needed)")->required();
   app.add_option("--cameras", o.cameras, "Camera file (rig schema): render each camera");
   app.add_option("--display", o.display, "Display file (JSON): render tracked eyes");
-  app.add_option("--track", o.track,
-                 "Head track: t + 4x4, t + position + quaternion, or MPEG pose trace");
+  CLI::Option* track =
+      app.add_option("--track", o.track,
+                     "Head track: t + 4x4, t + position + quaternion, MPEG pose trace, or an HMD "
+                     "track (a line per eye: t, eye, position, quaternion, field of view)");
+  CLI::Option* quilt =
+      app.add_option("--quilt", o.quilt,
+                     "COLSxROWS: one quilt per unit for a light-field display (spec/quilt.md), "
+                     "view 0 bottom-left; each tile at the display's resolution")
+          ->excludes(track);
+  app.add_option("--view-cone", o.view_cone,
+                 "Degrees the quilt's views span horizontally about the nominal eye")
+      ->needs(quilt)
+      ->capture_default_str();
   app.add_option("--layout", o.layout, "Stereo output layout")
       ->check(CLI::IsMember({"separate", "top-bottom", "side-by-side", "anaglyph"}))
       ->capture_default_str();
@@ -216,6 +264,8 @@ int main(int argc, char** argv) {
       "  stereocast-dec cones.scast --cameras im4.json -o out/            # out/<name>.png\n"
       "  stereocast-dec scene.scast --display samples/displays/desktop.json \\\n"
       "      --track samples/tracks/sway.csv --layout anaglyph -o out/frames   # out/NNNNNN.png\n"
+      "  stereocast-dec scene.scast --display lkg.json --quilt 5x9 --view-cone 40 -o out/q\n"
+      "      # out/NNNNNN_qs5x9a<aspect>.png, one quilt per unit\n"
       "Exit codes: 0 ok, 1 usage, 2 unreadable input, 3 damaged stream (intact parts decoded),\n"
       "4 some poses not renderable (eye on or behind the screen), 5 output failure.");
   try {
