@@ -3,6 +3,8 @@
 # but in files of their own (*_write / *_encode), used by StreamWriter only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# The video profile (spec §13): x265 through libavcodec's wrapper, libavcodec's HEVC decoder.
+pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavutil)
 find_package(ZLIB REQUIRED)
 find_package(JPEG REQUIRED)
 
@@ -10,6 +12,9 @@ add_library(stereocast_bitstream
   src/chunk.cpp
   src/delta_coding.cpp
   src/file_io.cpp
+  src/hevc_decode.cpp
+  src/hevc_encode.cpp
+  src/hevc_structure.cpp
   src/jpeg_decode.cpp
   src/jpeg_encode.cpp
   src/jpeg_structure.cpp
@@ -22,11 +27,14 @@ add_library(stereocast_bitstream
   src/syntax.cpp
   src/texture_lossless.cpp
   src/unit_body.cpp
+  src/video_planes.cpp
+  src/video_writer.cpp
   src/zstd_frame.cpp)
 add_library(stereocast::bitstream ALIAS stereocast_bitstream)
 target_include_directories(stereocast_bitstream PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(stereocast_bitstream PUBLIC stereocast_common
-                      PRIVATE stereocast_warnings PkgConfig::ZSTD ZLIB::ZLIB JPEG::JPEG)
+                      PRIVATE stereocast_warnings PkgConfig::ZSTD ZLIB::ZLIB JPEG::JPEG
+                              PkgConfig::LIBAVCODEC)
 
 add_subdirectory(tools)

@@ -86,3 +86,8 @@ target_link_libraries(stereocast-conformance-render PRIVATE stereocast_bitstream
 stereocast_test(test_pose_prediction unit/test_pose_prediction.cpp)
 target_link_libraries(test_pose_prediction PRIVATE stereocast_decoder)
 target_compile_definitions(test_pose_prediction PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The video profile (spec §13): HEVC planes, random access and damage.
+stereocast_test(test_bitstream_video unit/test_bitstream_video.cpp)
+target_link_libraries(test_bitstream_video PRIVATE stereocast_bitstream stereocast_synth)
+target_include_directories(test_bitstream_video PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)

@@ -22,12 +22,26 @@ std::vector<std::uint8_t> delta_plane_bytes(const DeltaMap& delta) {
   return out;
 }
 
+std::vector<std::uint8_t> texture_conformance_bytes(const ReferenceView& view,
+                                                    const ViewCodingInfo& info) {
+  if (info.texture_coding == TextureCoding::kVideo) return info.texture_picture;
+  return texture_plane_bytes(view.texture);
+}
+
 std::uint32_t crc32_bytes(std::span<const std::uint8_t> bytes) {
   return bitstream_internal::crc32_of(bytes);
 }
 
 std::string texture_coding_name(TextureCoding coding) {
-  return coding == TextureCoding::kJpeg ? "jpeg" : "lossless";
+  switch (coding) {
+    case TextureCoding::kLossless:
+      return "lossless";
+    case TextureCoding::kJpeg:
+      return "jpeg";
+    case TextureCoding::kVideo:
+      return "video";
+  }
+  return "?";
 }
 
 std::string predictor_name(Predictor predictor) {
@@ -48,7 +62,7 @@ std::string unit_log_lines(const AccessUnit& unit, const UnitInfo& info) {
     const ReferenceView& rv = unit.views[v];
     char crcs[64];
     std::snprintf(crcs, sizeof crcs, "%08x delta %08x",
-                  crc32_bytes(texture_plane_bytes(rv.texture)),
+                  crc32_bytes(texture_conformance_bytes(rv, info.views.at(v))),
                   crc32_bytes(delta_plane_bytes(rv.delta)));
     out += "unit " + std::to_string(unit.index) + " ts " + std::to_string(unit.timestamp) +
            " view " + std::to_string(v) + " " + rv.name + " " + std::to_string(rv.view.width()) +

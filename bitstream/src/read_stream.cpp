@@ -13,9 +13,10 @@ constexpr std::string_view kErrorNames[] = {
     "header_mismatch",        "limit_exceeded",      "decoded_size_exceeded",
     "exceeds_stream_limits",  "invalid_field",       "invalid_camera",
     "invalid_placement",      "plane_decode_failed", "timestamp_out_of_order",
+    "missing_random_access",  "reference_lost",      "invalid_delta_mapping",
 };
 static_assert(std::size(kErrorNames) ==
-              static_cast<std::size_t>(StreamErrorId::kTimestampOutOfOrder) + 1);
+              static_cast<std::size_t>(StreamErrorId::kInvalidDeltaMapping) + 1);
 
 std::string_view stream_error_name(StreamErrorId id) {
   return kErrorNames[static_cast<std::size_t>(id)];
@@ -28,8 +29,10 @@ bool operator==(const StreamHeader& a, const StreamHeader& b) {
          a.max_height == b.max_height && a.max_views == b.max_views;
 }
 
-Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const ReadLimits& limits) {
+Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const ReadLimits& limits,
+                                  bool keep_pictures) {
   StreamReader reader(limits, StartMode::kStreamStart);
+  reader.keep_pictures(keep_pictures);
   reader.push(bytes);
   reader.close();
   DecodedStream out;

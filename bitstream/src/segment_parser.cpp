@@ -74,17 +74,32 @@ SegmentOutcome take_stream_header(const RawChunk& c, StreamState& stream,
     return outcome(Kind::kRefused, StreamErrorId::kLimitExceeded, c.offset, *why);
   stream.header = h;
   stream.header_payload.assign(c.payload.begin(), c.payload.end());
+  if (h.profile == kProfileVideo) {
+    stream.video = std::make_unique<VideoState>();
+    stream.video->keep_pictures = stream.keep_pictures;
+  }
   return of_kind(Kind::kUnit);
 }
 
 // The checks the AUHD alone decides, in the order of spec §10.1.
-SegmentOutcome check_unit_header(const UnitHeader& uh, std::size_t at, const StreamState& stream,
-                                 const ReadLimits& limits) {
+SegmentOutcome check_unit_header(const UnitHeader& uh, bool has_stream_header, std::size_t at,
+                                 const StreamState& stream, const ReadLimits& limits) {
   if (!stream.header) {
     if (stream.tuning_in) return of_kind(Kind::kSkipped);
     return outcome(Kind::kDamaged, StreamErrorId::kMissingStreamHeader, at,
                    "access unit before any stream header");
   }
+  const VideoState* video = stream.video.get();
+  if (!video && uh.random_access)
+    return outcome(Kind::kDamaged, StreamErrorId::kInvalidField, at,
+                   "AUHD random-access flag outside the video profile");
+  // The video profile ties the stream header to random-access units (spec §13.1).
+  if (video && has_stream_header && !uh.random_access)
+    return outcome(Kind::kDamaged, StreamErrorId::kMissingRandomAccess, at,
+                   "a stream header with a unit that is not a random-access unit");
+  if (video && uh.random_access && !has_stream_header)
+    return outcome(Kind::kDamaged, StreamErrorId::kMissingStreamHeader, at,
+                   "a random-access unit without its stream header");
   if (uh.view_count > stream.header->max_views)
     return outcome(Kind::kDamaged, StreamErrorId::kExceedsStreamLimits, at,
                    std::to_string(uh.view_count) + " views, the stream header allows " +
@@ -97,6 +112,12 @@ SegmentOutcome check_unit_header(const UnitHeader& uh, std::size_t at, const Str
     return outcome(Kind::kDamaged, StreamErrorId::kTimestampOutOfOrder, at,
                    "timestamp " + std::to_string(uh.timestamp) + " not after " +
                        std::to_string(*stream.last_timestamp) + ", the last unit's");
+  // A unit that is not random-access is predicted from its predecessor (spec §13.1).
+  if (video && !uh.random_access && !(video->last_index && *video->last_index + 1 == uh.index))
+    return outcome(Kind::kDamaged, StreamErrorId::kReferenceLost, at,
+                   "unit " + std::to_string(uh.index) + " is predicted from unit " +
+                       std::to_string(uh.index - 1) +
+                       ", which was not decoded: lost until the next random-access unit");
   return of_kind(Kind::kUnit);
 }
 
@@ -137,14 +158,16 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, S
     }
   }
   const std::size_t unit_offset = decoded.info.chunks.back().offset;
-  if (SegmentOutcome o = check_unit_header(uh, unit_offset, stream, limits); o.kind != Kind::kUnit)
+  if (SegmentOutcome o =
+          check_unit_header(uh, decoded.info.has_stream_header, unit_offset, stream, limits);
+      o.kind != Kind::kUnit)
     return o;
   // The body is judged only once all of it is here: a stream ending inside it is truncated,
   // whatever the bytes present hold.
   if (bytes.size() - pos < uh.body_bytes)
     return need_more_or_truncated(closed, unit_offset, "an access unit");
   const std::size_t end = pos + static_cast<std::size_t>(uh.body_bytes);
-  UnitBody body(uh, *stream.header, limits);
+  UnitBody body(uh, *stream.header, limits, stream.video.get());
   while (pos < end) {  // phase A: every chunk of the body in order; none may cross its end
     RawChunk c;
     ParseError err;
@@ -166,6 +189,7 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, S
   }
   decoded.unit.index = uh.index;
   decoded.unit.timestamp = uh.timestamp;
+  if (stream.video) stream.video->last_index = uh.index;
   decoded.info.size = end;
   SegmentOutcome o = of_kind(Kind::kUnit);
   o.consumed = end;

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "stereocast/bitstream.h"
+#include "video_state.h"
 
 namespace stereocast::bitstream_internal {
 
@@ -16,7 +18,9 @@ struct StreamState {
   std::optional<StreamHeader> header;          // the SHDR in force (spec §4.1)
   std::vector<std::uint8_t> header_payload;    // its payload: repetitions must match it
   std::optional<std::int64_t> last_timestamp;  // of the last unit decoded (spec §5.1)
-  bool tuning_in = false;  // joined mid-stream: units before the first SHDR are skipped
+  bool tuning_in = false;             // joined mid-stream: units before the first SHDR are skipped
+  bool keep_pictures = false;         // the reader's choice, for the video state
+  std::unique_ptr<VideoState> video;  // the video profile's (spec §13), once its SHDR is in force
 };
 
 struct SegmentOutcome {

@@ -49,11 +49,17 @@ struct StreamReader::Impl {
     const std::size_t n = std::min(available(), pattern.size());
     return std::equal(here(), here() + n, pattern.begin()) ? n : 0;
   }
+  bool keep_pictures = false;
+  // Nothing of the stream in force carries over (spec §2.2).
+  void reset_stream() {
+    stream = StreamState{};
+    stream.keep_pictures = keep_pictures;
+  }
   // A signature met where a stream may start (spec §2.2): a new stream with nothing in force.
   void start_stream() {
     if (base + pos > 0) ++stream_count;  // the input's first byte starts stream 0
     pos += kSignatureSize;
-    stream = StreamState{};
+    reset_stream();
     state = State::kBoundary;
   }
 
@@ -153,7 +159,7 @@ bool StreamReader::Impl::step_boundary(std::optional<DecodedUnit>& out) {
       return true;
     case SegmentOutcome::kRefused:
       report(o.error.id, base + pos + o.error.offset, o.error.message);
-      stream = StreamState{};
+      reset_stream();
       pos += 1;
       state = State::kSkipStream;
       return true;
@@ -203,6 +209,11 @@ std::optional<DecodedUnit> StreamReader::next() {
   while (!out && impl_->step(out)) {
   }
   return out;
+}
+
+void StreamReader::keep_pictures(bool keep) {
+  impl_->keep_pictures = impl_->stream.keep_pictures = keep;
+  if (impl_->stream.video) impl_->stream.video->keep_pictures = keep;
 }
 
 bool StreamReader::done() const { return impl_->state == Impl::State::kDead; }

@@ -6,6 +6,7 @@
 #include "stereocast/bitstream.h"
 #include "stereocast/rig_file.h"
 #include "syntax.h"
+#include "video_writer.h"
 
 namespace stereocast {
 
@@ -31,6 +32,7 @@ Status check_options(const StreamOptions& o) {
     return {ErrorCode::kInvalidArgument, "δ step not finite and >= 0"};
   if (o.zstd_level < 1 || o.zstd_level > 22)
     return {ErrorCode::kInvalidArgument, "zstd level outside 1..22"};
+  if (o.video) return check_video_options(*o.video);
   return {};
 }
 
@@ -79,7 +81,9 @@ struct StreamWriter::Impl {
   StreamOptions options;
   Status options_status;
   // Each unit's AUHD chunk followed by its body; SYNC and SHDR are added by finish().
-  std::vector<std::vector<std::uint8_t>> units;
+  std::vector<CodedUnit> units;
+  std::unique_ptr<VideoCoder> video;  // the video profile's coder
+  Status status;                      // of the last finish()
   int max_width = 0, max_height = 0, max_views = 0;
 
   void code_view(const ReferenceView& rv, std::size_t index, std::vector<std::uint8_t>& body) {
@@ -107,6 +111,8 @@ struct StreamWriter::Impl {
 StreamWriter::StreamWriter(StreamOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->options_status = check_options(options);
+  if (options.video && impl_->options_status.ok())
+    impl_->video = std::make_unique<VideoCoder>(options, impl_->units);
 }
 StreamWriter::~StreamWriter() = default;
 StreamWriter::StreamWriter(StreamWriter&&) noexcept = default;
@@ -127,6 +133,15 @@ Status StreamWriter::add(const AccessUnit& unit) {
                                            std::to_string(limits::kMaxUnitSamples)};
   for (std::size_t v = 0; v < unit.views.size(); ++v)
     STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
+  if (impl_->video) {
+    STEREOCAST_RETURN_IF_ERROR(impl_->video->add(unit));
+    for (const ReferenceView& rv : unit.views) {
+      impl_->max_width = std::max(impl_->max_width, rv.view.width());
+      impl_->max_height = std::max(impl_->max_height, rv.view.height());
+    }
+    impl_->max_views = std::max(impl_->max_views, static_cast<int>(unit.views.size()));
+    return {};
+  }
 
   std::vector<std::uint8_t> body;
   if (unit.placement) write_chunk(body, chunk_type::kPlacement, write_placement(*unit.placement));
@@ -142,15 +157,20 @@ Status StreamWriter::add(const AccessUnit& unit) {
   uh.view_count = static_cast<std::uint16_t>(unit.views.size());
   uh.has_placement = unit.placement.has_value();
   uh.body_bytes = body.size();
-  std::vector<std::uint8_t> coded;
-  write_chunk(coded, chunk_type::kUnitHeader, write_unit_header(uh));
-  coded.insert(coded.end(), body.begin(), body.end());
+  CodedUnit coded;
+  write_chunk(coded.bytes, chunk_type::kUnitHeader, write_unit_header(uh));
+  coded.bytes.insert(coded.bytes.end(), body.begin(), body.end());
   impl_->units.push_back(std::move(coded));
   return {};
 }
 
+Status StreamWriter::status() const { return impl_->status; }
+
 std::vector<std::uint8_t> StreamWriter::finish() {
+  impl_->status = impl_->video ? impl_->video->finish() : Status{};
+  if (impl_->video) impl_->video = std::make_unique<VideoCoder>(impl_->options, impl_->units);
   StreamHeader header;
+  if (impl_->options.video) header.profile = kProfileVideo;
   header.time_base = impl_->options.time_base;
   header.max_width = std::max(impl_->max_width, 1);
   header.max_height = std::max(impl_->max_height, 1);
@@ -160,9 +180,12 @@ std::vector<std::uint8_t> StreamWriter::finish() {
   const auto& sync = sync_chunk_bytes();
   for (std::size_t i = 0; i < impl_->units.size(); ++i) {
     out.insert(out.end(), sync.begin(), sync.end());
-    if (i % static_cast<std::size_t>(impl_->options.header_interval) == 0)
+    // The video profile ties the header to random-access units (spec §13.1).
+    if (impl_->options.video ? impl_->units[i].random_access
+                             : i % static_cast<std::size_t>(impl_->options.header_interval) == 0)
       write_chunk(out, chunk_type::kStreamHeader, shdr);
-    out.insert(out.end(), impl_->units[i].begin(), impl_->units[i].end());
+    const std::vector<std::uint8_t>& unit = impl_->units[i].bytes;
+    out.insert(out.end(), unit.begin(), unit.end());
   }
   impl_->units.clear();
   return out;

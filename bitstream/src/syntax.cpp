@@ -44,9 +44,9 @@ ParseStatus read_stream_header(std::span<const std::uint8_t> payload, StreamHead
   out.time_base.denominator = r.u32();
   const std::uint32_t max_width = r.u32(), max_height = r.u32();
   const std::uint16_t max_views = r.u16(), reserved1 = r.u16();
-  if (out.profile != 0)
+  if (out.profile != kProfileMain && out.profile != kProfileVideo)
     return ParseError{StreamErrorId::kUnsupportedProfile,
-                      "profile " + std::to_string(out.profile) + " (version 1 defines 0)"};
+                      "profile " + std::to_string(out.profile) + " (version 1 defines 0 and 1)"};
   if (exact && (reserved0 != 0 || reserved1 != 0)) return invalid("SHDR reserved field not 0");
   if (out.time_base.numerator == 0 || out.time_base.denominator == 0)
     return invalid("SHDR time base has a zero term");
@@ -85,8 +85,10 @@ ParseStatus read_unit_header(std::span<const std::uint8_t> payload, UnitHeader& 
   const std::uint8_t flags = r.u8(), reserved = r.u8();
   out.body_bytes = r.u64();
   if (out.view_count == 0) return invalid("AUHD view count is 0");
-  if ((flags & ~1u) != 0 || reserved != 0) return invalid("AUHD reserved bits not 0");
+  // Bit 1 (random access) is the video profile's; the caller judges it against the profile.
+  if ((flags & ~3u) != 0 || reserved != 0) return invalid("AUHD reserved bits not 0");
   out.has_placement = (flags & 1u) != 0;
+  out.random_access = (flags & 2u) != 0;
   return std::nullopt;
 }
 
@@ -96,7 +98,7 @@ std::vector<std::uint8_t> write_unit_header(const UnitHeader& h) {
   w.u64(h.index);
   w.i64(h.timestamp);
   w.u16(h.view_count);
-  w.u8(h.has_placement ? 1 : 0);
+  w.u8(static_cast<std::uint8_t>((h.has_placement ? 1 : 0) | (h.random_access ? 2 : 0)));
   w.u8(0);
   w.u64(h.body_bytes);
   return out;
@@ -168,11 +170,11 @@ ParseStatus read_texture_plane(std::span<const std::uint8_t> payload, TexturePla
   ByteReader r(payload);
   const std::uint8_t coding = r.u8(), predictor = r.u8(), transform = r.u8(), reserved = r.u8();
   data = r.rest();
-  if (coding > 1) return invalid("TXTR coding " + std::to_string(coding) + " (0 or 1)");
+  if (coding > 2) return invalid("TXTR coding " + std::to_string(coding) + " (0, 1 or 2)");
   if (reserved != 0) return invalid("TXTR reserved field not 0");
   out.coding = static_cast<TextureCoding>(coding);
-  if (out.coding == TextureCoding::kJpeg && (predictor != 0 || transform != 0))
-    return invalid("TXTR JPEG plane with a predictor or colour transform");
+  if (out.coding != TextureCoding::kLossless && (predictor != 0 || transform != 0))
+    return invalid("TXTR JPEG or video plane with a predictor or colour transform");
   if (!valid_predictor(predictor)) return invalid("TXTR predictor " + std::to_string(predictor));
   if (transform > 1) return invalid("TXTR colour transform " + std::to_string(transform));
   out.predictor = static_cast<Predictor>(predictor);
@@ -201,28 +203,44 @@ ParseStatus read_delta_plane(std::span<const std::uint8_t> payload, DeltaPlaneHe
   const std::uint16_t reserved = r.u16();
   out.offset = r.f64();
   out.step = r.f64();
+  if (coding > 1) return invalid("DLTA coding " + std::to_string(coding) + " (0 or 1)");
+  out.coding = static_cast<DeltaCoding>(coding);
+  if (out.coding == DeltaCoding::kVideo) {
+    const std::uint32_t mask_size = r.u32();
+    out.mask = r.bytes(mask_size);
+    if (r.failed() || r.remaining() == 0)
+      return bad_length("DLTA", payload.size(), "24 + mask size + at least 1");
+  }
   data = r.rest();
-  if (coding != 0) return invalid("DLTA coding " + std::to_string(coding) + " (0)");
   if (reserved != 0) return invalid("DLTA reserved field not 0");
-  if (!valid_predictor(predictor)) return invalid("DLTA predictor " + std::to_string(predictor));
+  if (!valid_predictor(predictor) || (out.coding == DeltaCoding::kVideo && predictor != 0))
+    return invalid("DLTA predictor " + std::to_string(predictor));
   out.predictor = static_cast<Predictor>(predictor);
-  // Every code must map to a finite δ >= 0: offset >= 0, step > 0, offset + 65535·step finite.
+  // Every code must map to a finite δ >= 0: offset >= 0, step > 0, the largest code finite.
+  const double max_code = out.coding == DeltaCoding::kVideo ? kVideoDeltaMaxCode : 65535.0;
   if (!(std::isfinite(out.offset) && out.offset >= 0 && std::isfinite(out.step) && out.step > 0 &&
-        std::isfinite(out.offset + 65535.0 * out.step)))
-    return invalid("DLTA quantisation offset/step not finite, offset < 0 or step <= 0");
+        std::isfinite(out.offset + max_code * out.step)))
+    return ParseError{out.coding == DeltaCoding::kVideo ? StreamErrorId::kInvalidDeltaMapping
+                                                        : StreamErrorId::kInvalidField,
+                      "DLTA quantisation offset/step not finite, offset < 0 or step <= 0"};
   return std::nullopt;
 }
 
 std::vector<std::uint8_t> write_delta_plane(const DeltaPlaneHeader& h,
-                                            std::span<const std::uint8_t> data) {
+                                            std::span<const std::uint8_t> data,
+                                            std::span<const std::uint8_t> mask) {
   std::vector<std::uint8_t> out;
-  out.reserve(20 + data.size());
+  out.reserve(24 + mask.size() + data.size());
   ByteWriter w(out);
-  w.u8(0);
+  w.u8(static_cast<std::uint8_t>(h.coding));
   w.u8(static_cast<std::uint8_t>(h.predictor));
   w.u16(0);
   w.f64(h.offset);
   w.f64(h.step);
+  if (h.coding == DeltaCoding::kVideo) {
+    w.u32(static_cast<std::uint32_t>(mask.size()));
+    w.bytes(mask);
+  }
   w.bytes(data);
   return out;
 }

@@ -33,6 +33,7 @@ struct UnitHeader {
   std::int64_t timestamp = 0;
   std::uint16_t view_count = 0;
   bool has_placement = false;
+  bool random_access = false;    // flag bit 1, the video profile's random-access unit (§13.1)
   std::uint64_t body_bytes = 0;  // bytes of the unit after the AUHD chunk
 };
 inline constexpr std::size_t kUnitHeaderSize = 28;
@@ -65,15 +66,22 @@ ParseStatus read_texture_plane(std::span<const std::uint8_t> payload, TexturePla
 std::vector<std::uint8_t> write_texture_plane(const TexturePlaneHeader& header,
                                               std::span<const std::uint8_t> data);
 
-// §7.1 delta_plane (DLTA): a 20-byte plane header (quantisation), then the coded data.
+// §7.1 delta_plane (DLTA): a 20-byte plane header (quantisation), then the coded data. In the
+// video profile (§13.3, coding 1) a 4-byte mask size and the unknown mask come between them.
+enum class DeltaCoding : std::uint8_t { kQuantised = 0, kVideo = 1 };
+inline constexpr int kVideoDeltaMaxCode = 1023;  // 10-bit codes
 struct DeltaPlaneHeader {
+  DeltaCoding coding = DeltaCoding::kQuantised;
   Predictor predictor = Predictor::kNone;
   double offset = 0, step = 1;
+  std::span<const std::uint8_t> mask;  // video coding: the mask's zstd frame
 };
 ParseStatus read_delta_plane(std::span<const std::uint8_t> payload, DeltaPlaneHeader& out,
                              std::span<const std::uint8_t>& data);
+// `mask` is written only for the video coding (its size field, then the bytes).
 std::vector<std::uint8_t> write_delta_plane(const DeltaPlaneHeader& header,
-                                            std::span<const std::uint8_t> data);
+                                            std::span<const std::uint8_t> data,
+                                            std::span<const std::uint8_t> mask = {});
 
 // §8 correspondences (corr, ancillary): 18 bytes per entry. other_view is checked by the
 // caller against the unit's view count.

@@ -4,6 +4,7 @@
 #include "unit_body.h"
 
 #include "plane_coding.h"
+#include "video_planes.h"
 
 namespace stereocast::bitstream_internal {
 namespace {
@@ -83,10 +84,12 @@ struct UnitBody::ViewChunks {
   bool has_correspondences = false;
 };
 
-UnitBody::UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits)
+UnitBody::UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
+                   VideoState* video)
     : unit_(unit),
       header_(header),
       limits_(limits),
+      video_(video),
       expect_(unit.has_placement ? Expect::kPlacement : Expect::kView) {}
 UnitBody::~UnitBody() = default;
 
@@ -116,25 +119,10 @@ std::optional<StreamError> UnitBody::accept(const RawChunk& c, UnitInfo& info) {
     return accept_view(c);
   } else if (c.type == kTexture) {
     if (expect_ != Expect::kTexture) return unexpected();
-    ViewChunks& v = views_.back();
-    if (auto e = read_texture_plane(c.payload, v.texture, v.texture_data))
-      return error_at(c.offset, *e);
-    // The plane data's own structure, judged without decoding (spec §6.1, §6.3).
-    const ParseStatus e =
-        v.texture.coding == TextureCoding::kLossless
-            ? check_zstd_frame(v.texture_data, texture_raw_bytes(samples(v.header)))
-            : check_jpeg_structure(v.texture_data, v.header.width, v.header.height);
-    if (e) return error_at(c.offset, *e);
-    v.texture_offset = c.offset;
-    expect_ = Expect::kDelta;
+    return accept_texture(c);
   } else if (c.type == kDelta) {
     if (expect_ != Expect::kDelta) return unexpected();
-    ViewChunks& v = views_.back();
-    if (auto e = read_delta_plane(c.payload, v.delta, v.delta_data)) return error_at(c.offset, *e);
-    if (auto e = check_zstd_frame(v.delta_data, delta_raw_bytes(samples(v.header))))
-      return error_at(c.offset, *e);
-    v.delta_offset = c.offset;
-    expect_ = Expect::kAfterDelta;
+    return accept_delta(c);
   } else {
     return unexpected();  // SYNC, SHDR or AUHD inside a unit body
   }
@@ -175,8 +163,65 @@ std::optional<StreamError> UnitBody::accept_view(const RawChunk& c) {
   if (!view.ok())
     return error_at(c.offset, StreamErrorId::kInvalidCamera, who + ": " + view.status().message());
   v.view = *view;
+  // A period keeps its views' sizes (spec §13.1).
+  if (const VideoPeriodView* p = period_view(views_.size());
+      p && (p->width != h.width || p->height != h.height))
+    return error_at(c.offset, StreamErrorId::kInvalidField,
+                    who + " is " + size + ", its random-access unit's was " +
+                        std::to_string(p->width) + "x" + std::to_string(p->height));
   views_.push_back(std::move(v));
   expect_ = Expect::kTexture;
+  return std::nullopt;
+}
+
+const VideoPeriodView* UnitBody::period_view(std::size_t index) const {
+  if (!video_ || unit_.random_access || index >= video_->period.size()) return nullptr;
+  return &video_->period[index];
+}
+
+std::optional<StreamError> UnitBody::accept_texture(const RawChunk& c) {
+  ViewChunks& v = views_.back();
+  if (auto e = read_texture_plane(c.payload, v.texture, v.texture_data))
+    return error_at(c.offset, *e);
+  // Each profile codes its textures one way: the video profile with HEVC only (spec §13.2).
+  if ((v.texture.coding == TextureCoding::kVideo) != (video_ != nullptr))
+    return error_at(c.offset, StreamErrorId::kInvalidField,
+                    video_ ? "TXTR coding other than video in the video profile"
+                           : "TXTR video coding outside the video profile");
+  // The plane data's own structure, judged without decoding (spec §6.1, §6.3, §13.2).
+  const ParseStatus e = v.texture.coding == TextureCoding::kVideo
+                            ? check_hevc_structure(v.texture_data, unit_.random_access)
+                        : v.texture.coding == TextureCoding::kLossless
+                            ? check_zstd_frame(v.texture_data, texture_raw_bytes(samples(v.header)))
+                            : check_jpeg_structure(v.texture_data, v.header.width, v.header.height);
+  if (e) return error_at(c.offset, *e);
+  v.texture_offset = c.offset;
+  expect_ = Expect::kDelta;
+  return std::nullopt;
+}
+
+std::optional<StreamError> UnitBody::accept_delta(const RawChunk& c) {
+  ViewChunks& v = views_.back();
+  if (auto e = read_delta_plane(c.payload, v.delta, v.delta_data)) return error_at(c.offset, *e);
+  if ((v.delta.coding == DeltaCoding::kVideo) != (video_ != nullptr))
+    return error_at(c.offset, StreamErrorId::kInvalidField,
+                    video_ ? "DLTA coding other than video in the video profile"
+                           : "DLTA video coding outside the video profile");
+  ParseStatus e;
+  if (v.delta.coding == DeltaCoding::kVideo) {
+    // One mapping per random-access period (spec §13.6): a later unit repeats its RAU's.
+    if (const VideoPeriodView* p = period_view(views_.size() - 1);
+        p && (p->delta_offset != v.delta.offset || p->delta_step != v.delta.step))
+      return error_at(c.offset, StreamErrorId::kInvalidDeltaMapping,
+                      "DLTA mapping differs from its random-access unit's");
+    e = check_zstd_frame(v.delta.mask, (samples(v.header) + 7) / 8);
+    if (!e) e = check_hevc_structure(v.delta_data, unit_.random_access);
+  } else {
+    e = check_zstd_frame(v.delta_data, delta_raw_bytes(samples(v.header)));
+  }
+  if (e) return error_at(c.offset, *e);
+  v.delta_offset = c.offset;
+  expect_ = Expect::kAfterDelta;
   return std::nullopt;
 }
 
@@ -203,30 +248,69 @@ bool UnitBody::complete() const {
   return expect_ == Expect::kAfterDelta && views_.size() == unit_.view_count;
 }
 
-std::optional<StreamError> UnitBody::decode(DecodedUnit& out) const {
-  for (const ViewChunks& v : views_) {
+std::optional<StreamError> UnitBody::decode_video_view(const ViewChunks& v, std::size_t index,
+                                                       ReferenceView& rv, ViewCodingInfo& info) {
+  const bool ra = unit_.random_access;
+  if (ra && video_->texture.size() <= index) {
+    // Each plane sequence of a view gets its decoder at the first random-access unit.
+    auto texture = HevcDecoder::open(2);
+    auto delta = HevcDecoder::open(2);
+    if (!texture.ok() || !delta.ok())
+      return error_at(v.texture_offset, StreamErrorId::kPlaneDecodeFailed,
+                      "no HEVC decoder: " + (texture.ok() ? delta : texture).status().message());
+    video_->texture.push_back(std::move(texture).value());
+    video_->delta.push_back(std::move(delta).value());
+  }
+  const int w = rv.view.width(), h = rv.view.height();
+  VideoPicture picture;
+  ParseStatus e =
+      video_->texture[index].decode(v.texture_data, texture_picture_format(w, h), ra, picture);
+  if (e) return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
+  picture_to_texture(picture, rv.texture);
+  if (video_->keep_pictures) info.texture_picture = picture_bytes(picture);
+  e = video_->delta[index].decode(v.delta_data, delta_picture_format(w, h), ra, picture);
+  if (!e) e = picture_to_delta(picture, v.delta.mask, v.delta, rv.delta, info.unknown_samples);
+  if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
+  if (video_->keep_pictures) info.delta_picture = picture_bytes(picture);
+  return std::nullopt;
+}
+
+std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
+  for (std::size_t index = 0; index < views_.size(); ++index) {
+    const ViewChunks& v = views_[index];
     const View& view = *v.view;
     ReferenceView rv{v.header.name, view, Image(view.width(), view.height(), 3),
                      DeltaMap(view.width(), view.height()), v.correspondences};
-    ParseStatus e = v.texture.coding == TextureCoding::kJpeg
-                        ? decode_texture_jpeg(v.texture_data, rv.texture)
-                        : decode_texture_lossless(v.texture_data, v.texture, rv.texture);
-    if (e) return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
     ViewCodingInfo info;
-    e = decode_delta(v.delta_data, v.delta, rv.delta, info.unknown_samples);
-    if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
+    if (video_) {
+      if (auto e = decode_video_view(v, index, rv, info)) return e;
+    } else {
+      ParseStatus e = v.texture.coding == TextureCoding::kJpeg
+                          ? decode_texture_jpeg(v.texture_data, rv.texture)
+                          : decode_texture_lossless(v.texture_data, v.texture, rv.texture);
+      if (e) return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
+      e = decode_delta(v.delta_data, v.delta, rv.delta, info.unknown_samples);
+      if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
+    }
     info.texture_coding = v.texture.coding;
     info.texture_predictor = v.texture.predictor;
     info.texture_subtract_green = v.texture.subtract_green;
     info.texture_bytes = v.texture_data.size() + 4;
     info.delta_predictor = v.delta.predictor;
-    info.delta_bytes = v.delta_data.size() + 20;
+    info.delta_video = v.delta.coding == DeltaCoding::kVideo;
+    info.delta_bytes = v.delta_data.size() + 20 + (info.delta_video ? 4 + v.delta.mask.size() : 0);
     info.delta_offset = v.delta.offset;
     info.delta_step = v.delta.step;
     out.unit.views.push_back(std::move(rv));
-    out.info.views.push_back(info);
+    out.info.views.push_back(std::move(info));
   }
   out.unit.placement = placement_;
+  out.info.random_access = unit_.random_access;
+  if (video_ && unit_.random_access) {
+    video_->period.clear();
+    for (const ViewChunks& v : views_)
+      video_->period.push_back({v.header.width, v.header.height, v.delta.offset, v.delta.step});
+  }
   return std::nullopt;
 }
 

@@ -10,6 +10,7 @@
 #include "chunk.h"
 #include "stereocast/bitstream.h"
 #include "syntax.h"
+#include "video_state.h"
 
 namespace stereocast::bitstream_internal {
 
@@ -29,7 +30,9 @@ ChunkInfo info_of(const RawChunk& c);
 // Errors are StreamErrors with offsets relative to the segment.
 class UnitBody {
  public:
-  UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits);
+  // `video` is the stream's video state in the video profile (spec §13), else null.
+  UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
+           VideoState* video);
   ~UnitBody();
 
   // Phase A: one CRC-checked chunk of the body, in stream order. Ancillary chunks never fail
@@ -37,19 +40,27 @@ class UnitBody {
   std::optional<StreamError> accept(const RawChunk& c, UnitInfo& info);
   // True once the PLAC (if flagged) and every view group are complete.
   bool complete() const;
-  // Phase B: allocates and decodes the planes, view by view, texture before δ.
-  std::optional<StreamError> decode(DecodedUnit& out) const;
+  // Phase B: allocates and decodes the planes, view by view, texture before δ. In the video
+  // profile this advances the stream's decoders (and at a random-access unit opens the period).
+  std::optional<StreamError> decode(DecodedUnit& out);
 
  private:
   struct ViewChunks;
   enum class Expect { kPlacement, kView, kTexture, kDelta, kAfterDelta };
 
   std::optional<StreamError> accept_view(const RawChunk& c);
+  std::optional<StreamError> accept_texture(const RawChunk& c);
+  std::optional<StreamError> accept_delta(const RawChunk& c);
+  std::optional<StreamError> decode_video_view(const ViewChunks& v, std::size_t index,
+                                               ReferenceView& rv, ViewCodingInfo& info);
+  // The period's view a unit that is not random-access must match (null otherwise).
+  const VideoPeriodView* period_view(std::size_t index) const;
   void accept_correspondences(const RawChunk& c, UnitInfo& info);
 
   const UnitHeader& unit_;
   const StreamHeader& header_;
   const ReadLimits& limits_;
+  VideoState* video_;
   Expect expect_;
   std::optional<Placement> placement_;
   std::vector<ViewChunks> views_;

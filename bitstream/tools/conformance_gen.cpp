@@ -48,7 +48,7 @@ struct Suite {
 
   void valid(const std::string& name, const std::string& what,
              const std::vector<std::uint8_t>& bytes) {
-    Result<DecodedStream> s = read_stream(bytes);
+    Result<DecodedStream> s = read_stream(bytes, {}, true);
     if (!s.ok() || !s->errors.empty()) {
       std::cerr << "conformance-gen: " << name << " does not read back cleanly\n";
       std::exit(2);
@@ -60,12 +60,15 @@ struct Suite {
       log += unit_log_lines(s->units[u], s->unit_info[u]);
       for (std::size_t v = 0; v < s->units[u].views.size(); ++v) {
         const ReferenceView& rv = s->units[u].views[v];
-        const bool exact = s->unit_info[u].views[v].texture_coding == TextureCoding::kLossless;
+        const ViewCodingInfo& info = s->unit_info[u].views[v];
+        // HEVC decodes bit-exactly (spec §13.4); JPEG only within a bound.
+        const bool exact = info.texture_coding != TextureCoding::kJpeg;
         json p = {{"unit", u},
                   {"view", v},
-                  {"texture_md5", md5_hex(texture_plane_bytes(rv.texture))},
+                  {"texture_md5", md5_hex(texture_conformance_bytes(rv, info))},
                   {"texture_exact", exact},
                   {"delta_md5", md5_hex(delta_plane_bytes(rv.delta))}};
+        if (info.delta_video) p["delta_picture_md5"] = md5_hex(info.delta_picture);
         if (!exact) {
           const std::string ref =
               name + ".u" + std::to_string(u) + "v" + std::to_string(v) + ".rgb";
@@ -101,6 +104,7 @@ struct Suite {
   void invalid(const std::string& name, const std::string& what,
                const std::vector<std::uint8_t>& bytes) {
     StreamReader r;
+    r.keep_pictures(true);
     r.push(bytes);
     r.close();
     std::vector<DecodedUnit> units;
@@ -221,11 +225,11 @@ void make_invalid_more(Suite& s, const std::vector<std::uint8_t>& one,
   StreamOptions every = o;
   every.header_interval = 1;
   EditableStream future = EditableStream::split(write(units_of(3, 32, 24, 1), every));
-  for (int i = 0; i < 3; ++i) future.chunks[future.find("SHDR", i)].payload[2] = 1;
+  for (int i = 0; i < 3; ++i) future.chunks[future.find("SHDR", i)].payload[2] = 2;
   auto refused = future.join();
   refused.insert(refused.end(), three.begin(), three.end());
   s.invalid("i17_unsupported_profile",
-            "a stream of profile 1 (3 units), then a profile 0 "
+            "a stream of profile 2 (3 units), then a profile 0 "
             "stream: the first is refused once, the second decodes",
             refused);
 
@@ -360,6 +364,69 @@ void make_invalid(Suite& s) {
 
 }  // namespace
 
+// The video profile (spec §13): 64x48 views (pictures padded to 64x64), units 1/30 s apart,
+// a random-access unit every third. x265 on one thread, so that the suite reproduces.
+StreamOptions video_options() {
+  StreamOptions o;
+  VideoOptions v;
+  v.frame_rate = 30;
+  v.gop_seconds = 0.1;
+  v.quality = 24;
+  v.preset = "ultrafast";
+  v.threads = 1;
+  o.video = v;
+  return o;
+}
+
+void make_video(Suite& s) {
+  const StreamOptions o = video_options();
+  const auto seven = write(units_of(7, 64, 48, 2), o);
+  s.valid("v12_video", "video profile: two views, 7 units, random-access units 0, 3 and 6", seven);
+  StreamOptions intra = o;
+  intra.video->gop_seconds = 0;
+  s.valid("v13_video_all_intra", "video profile, every unit a random-access unit (3 units)",
+          write(units_of(3, 37, 23, 1), intra));
+
+  EditableStream cut = EditableStream::split(seven);
+  // Unit 1's segment removed: units 2 (predicted from it) is lost, 3 on decode.
+  const int from = cut.find("SYNC", 1), to = cut.find("SYNC", 2);
+  cut.chunks.erase(cut.chunks.begin() + from, cut.chunks.begin() + to);
+  s.invalid("i27_reference_lost",
+            "video profile, unit 1 missing: unit 2 is reported lost, units 0 and 3-6 decode",
+            cut.join());
+
+  EditableStream no_ra = EditableStream::split(seven);
+  no_ra.chunks[no_ra.find("AUHD", 3)].payload[18] &= 0xFD;  // unit 3's random-access flag
+  s.invalid("i28_missing_random_access",
+            "video profile, unit 3 carries the stream header but is not flagged random-access: "
+            "units 3-5 are lost, 0-2 and 6 decode",
+            no_ra.join());
+
+  EditableStream mapping = EditableStream::split(seven);
+  auto& dlta = mapping.chunks[mapping.find("DLTA", 2)].payload;  // unit 1, view 0
+  const std::uint64_t step = 0xBFF0000000000000u;                // -1.0: no mapping
+  conformance::put_u64(dlta, 12, step);
+  s.invalid("i29_invalid_delta_mapping",
+            "video profile, unit 1's δ mapping has step -1: units 1 and 2 are lost",
+            mapping.join());
+
+  EditableStream swapped = EditableStream::split(seven);
+  // Unit 3's texture carries its δ picture (10-bit 4:0:0, with its own SPS): it decodes, but
+  // not to a texture. (A picture that is not random-access has no SPS of its own: the decoder
+  // would read it with the texture's, so this is made at a random-access unit.)
+  auto& txtr = swapped.chunks[swapped.find("TXTR", 6)].payload;
+  const auto& delta = swapped.chunks[swapped.find("DLTA", 6)].payload;
+  const std::uint32_t mask = std::uint32_t(delta[20]) << 24 | std::uint32_t(delta[21]) << 16 |
+                             std::uint32_t(delta[22]) << 8 | delta[23];
+  txtr.resize(4);
+  txtr.insert(txtr.end(), delta.begin() + 24 + mask, delta.end());
+  swapped.fix_unit_sizes();
+  s.invalid("i30_video_picture_fails",
+            "video profile, unit 3's texture holds a 10-bit 4:0:0 picture: plane_decode_failed, "
+            "units 4 and 5 lost, the others decode",
+            swapped.join());
+}
+
 int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help") {
     std::cerr << "usage: stereocast-conformance-gen OUTDIR\n"
@@ -371,6 +438,7 @@ int main(int argc, char** argv) {
   s.dir = argv[1];
   make_valid(s);
   make_invalid(s);
+  make_video(s);
   const std::string text = s.manifest.dump(2) + "\n";
   s.save("manifest.json", std::vector<std::uint8_t>(text.begin(), text.end()));
   std::cout << "conformance-gen: " << s.manifest.size() << " streams in " << s.dir << "\n";

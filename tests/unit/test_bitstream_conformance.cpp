@@ -65,7 +65,7 @@ TEST(BitstreamConformance, EveryErrorIdentifierHasAStream) {
   std::set<std::string> first_errors;
   for (const auto& e : manifest())
     if (!e["valid"].get<bool>()) first_errors.insert(e["error"].get<std::string>());
-  for (int id = 0; id <= static_cast<int>(StreamErrorId::kTimestampOutOfOrder); ++id) {
+  for (int id = 0; id <= static_cast<int>(StreamErrorId::kInvalidDeltaMapping); ++id) {
     const std::string name(stream_error_name(static_cast<StreamErrorId>(id)));
     EXPECT_TRUE(first_errors.count(name)) << name;
   }
@@ -75,7 +75,7 @@ TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
   for (const auto& e : manifest()) {
     if (!e["valid"].get<bool>()) continue;
     const std::string file = e["file"];
-    Result<DecodedStream> s = read_stream(load(file));
+    Result<DecodedStream> s = read_stream(load(file), {}, true);
     ASSERT_TRUE(s.ok()) << file << ": " << s.status().to_string();
     EXPECT_TRUE(s->errors.empty()) << file;
     ASSERT_EQ(s->units.size(), e["units"].get<std::size_t>()) << file;
@@ -87,9 +87,13 @@ TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
         << file;
     for (const auto& p : e["planes"]) {
       const ReferenceView& rv = s->units.at(p["unit"]).views.at(p["view"]);
+      const ViewCodingInfo& info = s->unit_info.at(p["unit"]).views.at(p["view"]);
       EXPECT_EQ(md5_hex(delta_plane_bytes(rv.delta)), p["delta_md5"]) << file;
+      if (p.contains("delta_picture_md5")) {
+        EXPECT_EQ(md5_hex(info.delta_picture), p["delta_picture_md5"]) << file;
+      }
       if (p["texture_exact"].get<bool>())
-        EXPECT_EQ(md5_hex(texture_plane_bytes(rv.texture)), p["texture_md5"]) << file;
+        EXPECT_EQ(md5_hex(texture_conformance_bytes(rv, info)), p["texture_md5"]) << file;
       else
         expect_within_jpeg_bound(rv.texture, load(p["texture_reference"]));
     }
@@ -101,6 +105,7 @@ TEST(BitstreamConformance, InvalidStreamsFailWithTheListedError) {
     if (e["valid"].get<bool>()) continue;
     const std::string file = e["file"];
     StreamReader reader;
+    reader.keep_pictures(true);
     reader.push(load(file));
     reader.close();
     std::vector<DecodedUnit> units;

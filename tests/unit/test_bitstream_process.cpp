@@ -206,7 +206,7 @@ TEST(BitstreamProfiles, AFutureProfileRefusesItsStreamOnly) {
   StreamOptions every;
   every.header_interval = 1;
   EditableStream future = EditableStream::split(write_units(units_of(3, 32, 24), every));
-  for (int i = 0; i < 3; ++i) future.chunks[future.find("SHDR", i)].payload[2] = 1;
+  for (int i = 0; i < 3; ++i) future.chunks[future.find("SHDR", i)].payload[2] = 2;
   const auto b = write_units(units_of(2, 32, 24));
   const Read r = read_all(cat(future.join(), b));
   ASSERT_EQ(r.errors.size(), 1u);  // once for the stream, not once per unit

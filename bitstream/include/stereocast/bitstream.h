@@ -27,13 +27,32 @@ namespace stereocast {
 
 // How a texture plane is coded (spec §6). Lossless planes decode bit-identically in every
 // conforming decoder; JPEG planes conform within the error bound of spec §9.3.
-enum class TextureCoding : std::uint8_t { kLossless = 0, kJpeg = 1 };
+// kVideo is the video profile's (spec §13): HEVC with temporal prediction, for texture and δ.
+enum class TextureCoding : std::uint8_t { kLossless = 0, kJpeg = 1, kVideo = 2 };
 
 // The spatial predictor of a lossless plane (spec §6.2): residual = sample − prediction.
 enum class Predictor : std::uint8_t { kNone = 0, kLeft = 1, kMed = 2 /* LOCO-I median */ };
 
+// The video profile (spec §13): each view's texture and δ are coded by HEVC with temporal
+// prediction, in random-access periods that start with a random-access unit (an IDR picture of
+// every plane, the stream header repeated). Units are buffered a period at a time, since the δ
+// mapping is chosen per period, and the codec looks ahead; finish() codes what remains.
+struct VideoOptions {
+  double frame_rate = 25;  // units per second: the codec's timing and rate control
+  double gop_seconds = 1;  // random-access interval; 0 = every unit (all intra)
+  double bitrate = 0;      // bits/s of the whole stream; 0 = constant quality
+  double quality = 28;     // constant quality of the textures, x265's CRF scale 0..51
+  // δ is coded at quality − delta_quality_offset, or under a bitrate with this share of the
+  // video bits (spec §13.7 informative: how the reference writer splits them).
+  double delta_quality_offset = 5;
+  double delta_share = 0.12;
+  std::string preset = "medium";  // x265's speed preset, ultrafast .. placebo
+  int threads = 0;                // per plane encoder; 0 = the codec's choice
+};
+
 struct StreamOptions {
   TimeBase time_base;
+  std::optional<VideoOptions> video;  // the video profile instead of the intra Main profile
   TextureCoding texture = TextureCoding::kLossless;
   int jpeg_quality = 90;     // 1..100 (libjpeg scale), 4:2:0 chroma
   int header_interval = 30;  // access units between stream-header repetitions (>= 1)
@@ -83,9 +102,15 @@ class StreamWriter {
   // limits::kMaxUnitSamples samples together (the unit is then not added). Options out of
   // range also fail here.
   Status add(const AccessUnit& unit);
+  // Video profile: also kInvalidArgument for a unit whose index does not follow its
+  // predecessor's; kUnsupportedInput when the codec library refuses to code.
+  //
   // The stream: signature, then every unit, a stream header before unit 0 and every
-  // header_interval units. The writer is empty afterwards.
+  // header_interval units (video profile: with every random-access unit and no other). The
+  // writer is empty afterwards. A video codec failure while coding the last units leaves them
+  // out and is reported by status().
   std::vector<std::uint8_t> finish();
+  Status status() const;
 
  private:
   struct Impl;
@@ -124,6 +149,9 @@ enum class StreamErrorId : std::uint8_t {
   kInvalidPlacement,
   kPlaneDecodeFailed,
   kTimestampOutOfOrder,
+  kMissingRandomAccess,
+  kReferenceLost,
+  kInvalidDeltaMapping,
 };
 // "bad_signature", "missing_sync", ... as listed in spec §10.
 std::string_view stream_error_name(StreamErrorId id);
@@ -173,6 +201,10 @@ struct ViewCodingInfo {
   std::uint64_t delta_bytes = 0;  // DLTA payload bytes
   double delta_offset = 0, delta_step = 0;
   std::uint64_t unknown_samples = 0;
+  bool delta_video = false;  // δ coded as video (spec §13.6)
+  // Video profile, when the reader keeps them (StreamReader::keep_pictures): the decoded
+  // pictures as the HEVC decoder output them, in the byte layout of spec §9.1.
+  std::vector<std::uint8_t> texture_picture, delta_picture;
 };
 
 struct UnitInfo {
@@ -180,6 +212,7 @@ struct UnitInfo {
   std::uint64_t offset = 0;  // of the unit's SYNC chunk
   std::uint64_t size = 0;    // bytes from SYNC to the end of the unit
   bool has_stream_header = false;
+  bool random_access = false;  // video profile: a random-access unit (spec §13.1)
   std::vector<ChunkInfo> chunks;
   std::vector<ViewCodingInfo> views;
   // Informative: ancillary chunks the reader ignored because they were malformed or out of
@@ -205,7 +238,8 @@ struct DecodedStream {
 // and lists an error for each damaged part (a damaged unit costs only itself). Fails only
 // when no unit can be decoded: then the Status (kCorruptStream, kUnsupportedVersion or
 // kLimitExceeded) names the first error's id and offset.
-Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const ReadLimits& = {});
+Result<DecodedStream> read_stream(std::span<const std::uint8_t> bytes, const ReadLimits& = {},
+                                  bool keep_pictures = false);
 
 // Where a StreamReader's input begins.
 enum class StartMode {
@@ -238,11 +272,18 @@ class StreamReader {
   // The stream header in force in the current stream (none before its first SHDR).
   const std::optional<StreamHeader>& header() const;
   const std::vector<StreamError>& errors() const;
+  // Video profile: also return each decoded HEVC picture (ViewCodingInfo::texture_picture,
+  // delta_picture), as conformance checks them. Off by default: a receiver needs only planes.
+  void keep_pictures(bool keep);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The profiles of version 1 (spec §4): Main (intra only) and Video (§13).
+inline constexpr int kProfileMain = 0;
+inline constexpr int kProfileVideo = 1;
 
 // The stream format version this library writes and reads.
 inline constexpr int kBitstreamVersionMajor = 1;
