@@ -34,7 +34,7 @@ if(STEREOCAST_BUILD_TOOLS)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
   add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp
-                 tools/picture_source.cpp tools/video_reader.cpp)
+                 tools/enc_video_options.cpp tools/picture_source.cpp tools/video_reader.cpp)
   target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings
                         stereocast_tool_support PkgConfig::FFMPEG)
   target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")

@@ -189,6 +189,12 @@ Result<FrameReader> FrameReader::open(const InputSpec& spec) {
   return reader;
 }
 
+double FrameReader::frame_rate() const {
+  if (left_->video() && left_->rate_numerator() > 0)
+    return double(left_->rate_numerator()) / left_->rate_denominator();
+  return spec_.fps;
+}
+
 std::vector<std::string> FrameReader::files() const {
   const std::int64_t count = total_ < 0 ? 1 : total_;
   std::vector<std::string> out = left_->files(spec_.start, count);

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "enc_inputs.h"
+#include "enc_video_options.h"
 #include "finite_option.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
@@ -55,6 +56,7 @@ struct ToolOptions {
   std::string packing;
   double delta_precision_px = 0.05;
   int threads = 0;
+  tools::VideoFlags video;
 };
 
 int report(int code, const Status& status) {
@@ -251,6 +253,14 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   options.threads = o.threads;
 #ifdef STEREOCAST_HAVE_BITSTREAM
   StreamOptions stream_options;
+  Result<std::optional<VideoOptions>> video =
+      tools::video_options_from(o.video, reader.frame_rate());
+  if (!video.ok()) return report(kUsage, video.status());
+  stream_options.video = *video;
+  if (video->has_value() && o.texture != "lossless")
+    return report(kUsage, Status(ErrorCode::kInvalidArgument,
+                                 "--texture is the intra profile's: the video profile codes "
+                                 "textures as HEVC (--bitrate, --quality)"));
   stream_options.texture = texture.jpeg ? TextureCoding::kJpeg : TextureCoding::kLossless;
   stream_options.jpeg_quality = texture.quality;
   // δ is quantised so that its error, as disparity between the pair, stays within the
@@ -318,6 +328,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
 #ifdef STEREOCAST_HAVE_BITSTREAM
     const auto coding_start = std::chrono::steady_clock::now();
     const std::vector<std::uint8_t> bytes = writer.finish();
+    if (!writer.status().ok()) return report(kOutputFailure, writer.status());
     totals.coding +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     totals.bytes = bytes.size();
@@ -397,6 +408,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output stream (.scast; '-' = standard output)");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
+  tools::add_video_options(app, o.video);
   app.add_option("--fps", o.input.fps, "frame rate of image sequences without --timestamps")
       ->check(finite_in(1e-3, 1e6));
   app.add_option("--dump-delta", o.dump_delta, "write DIR/<camera name>.exr (channel 'delta')");
