@@ -121,7 +121,7 @@ find_dependency(JPEG)
 find_dependency(OpenCV COMPONENTS core imgproc features2d flann calib3d ximgproc)
 find_dependency(PkgConfig)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavutil)
+pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 include("${CMAKE_CURRENT_LIST_DIR}/stereocastTargets.cmake")
 ]] @ONLY)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/stereocastConfigVersion.cmake

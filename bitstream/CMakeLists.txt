@@ -3,12 +3,14 @@
 # but in files of their own (*_write / *_encode), used by StreamWriter only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-# The video profile (spec §13): x265 through libavcodec's wrapper, libavcodec's HEVC decoder.
-pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavutil)
+# The video profile (spec §13): x265 through libavcodec's wrapper, libavcodec's HEVC decoder;
+# libavformat writes the base view into containers.
+pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 find_package(ZLIB REQUIRED)
 find_package(JPEG REQUIRED)
 
 add_library(stereocast_bitstream
+  src/base_view.cpp
   src/chunk.cpp
   src/delta_coding.cpp
   src/file_io.cpp

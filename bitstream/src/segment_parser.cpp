@@ -118,6 +118,11 @@ SegmentOutcome check_unit_header(const UnitHeader& uh, bool has_stream_header, s
                    "unit " + std::to_string(uh.index) + " is predicted from unit " +
                        std::to_string(uh.index - 1) +
                        ", which was not decoded: lost until the next random-access unit");
+  // Each view is one picture sequence of its period (spec §13.1).
+  if (video && !uh.random_access && uh.view_count != video->period.size())
+    return outcome(Kind::kDamaged, StreamErrorId::kInvalidField, at,
+                   std::to_string(uh.view_count) + " views in a period of " +
+                       std::to_string(video->period.size()));
   return of_kind(Kind::kUnit);
 }
 

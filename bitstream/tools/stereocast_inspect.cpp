@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "stereocast/base_view.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/plane_digest.h"
 
@@ -18,13 +19,16 @@ using namespace stereocast;
 using nlohmann::json;
 
 constexpr const char* kUsage =
-    "usage: stereocast-inspect [--json | --check | --log] FILE\n"
+    "usage: stereocast-inspect [--json | --check | --log | --extract-base-view OUT] FILE\n"
     "Prints the structure of a stereocast stream (FILE '-' reads standard input).\n"
     "  (default)  chunks, units, views, cameras, plane sizes, timestamps, errors\n"
     "  --json     the same as JSON (schema: spec/inspect.schema.json)\n"
     "  --check    validates everything; exits 1 with the first violation\n"
     "  --log      one line per access unit and view with the CRC-32 of each decoded\n"
     "             plane (format: spec/bitstream.md section 9.2)\n"
+    "  --extract-base-view OUT\n"
+    "             video profile: view 0's texture as an ordinary HEVC video, OUT's\n"
+    "             extension choosing the form: .hevc (raw), .mkv, .mp4 or .ts\n"
     "  --help, --version\n"
     "Exit status: 0 valid, 1 invalid stream, 2 usage or I/O error.\n";
 
@@ -36,6 +40,7 @@ struct Inspection {
 
 Inspection inspect(const std::vector<std::uint8_t>& bytes) {
   StreamReader reader;
+  reader.keep_pictures(true);  // video profile: --log hashes the HEVC pictures (spec §9.1)
   reader.push(bytes);
   reader.close();
   Inspection out;
@@ -67,6 +72,7 @@ json to_json(const std::string& file, const Inspection& in) {
                {"index", u.unit.index},
                {"timestamp", u.unit.timestamp},
                {"has_stream_header", u.info.has_stream_header},
+               {"random_access", u.info.random_access},
                {"chunks", json::array()},
                {"views", json::array()}};
     if (in.header) ju["seconds"] = in.header->time_base.seconds(u.unit.timestamp);
@@ -155,7 +161,7 @@ void print_text(const std::string& file, const Inspection& in) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mode, file;
+  std::string mode, file, base_view_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -169,6 +175,9 @@ int main(int argc, char** argv) {
     }
     if ((a == "--json" || a == "--check" || a == "--log") && mode.empty()) {
       mode = a;
+    } else if (a == "--extract-base-view" && mode.empty() && i + 1 < argc) {
+      mode = a;
+      base_view_path = argv[++i];
     } else if (file.empty() && (a == "-" || a.rfind("--", 0) != 0)) {
       file = a;
     } else {
@@ -184,6 +193,21 @@ int main(int argc, char** argv) {
   if (!bytes.ok()) {
     std::cerr << "stereocast-inspect: " << bytes.status().message() << "\n";
     return 2;
+  }
+  if (mode == "--extract-base-view") {
+    if (base_view_path == file) {
+      std::cerr << "stereocast-inspect: --extract-base-view would overwrite its input\n";
+      return 2;
+    }
+    Result<BaseView> base = base_view_of(*bytes);
+    Status written = base.ok() ? write_base_view(*base, base_view_path) : base.status();
+    if (!written.ok()) {
+      std::cerr << "stereocast-inspect: " << written.message() << "\n";
+      return written.code() == ErrorCode::kCorruptStream ? 1 : 2;
+    }
+    std::cout << base_view_path << ": " << base->pictures.size() << " pictures, " << base->width
+              << "x" << base->height << "\n";
+    return 0;
   }
   const Inspection in = inspect(*bytes);
   const bool valid = in.errors.empty() && !in.units.empty();
