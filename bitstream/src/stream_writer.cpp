@@ -85,6 +85,53 @@ struct StreamWriter::Impl {
   std::unique_ptr<VideoCoder> video;  // the video profile's coder
   Status status;                      // of the last finish()
   int max_width = 0, max_height = 0, max_views = 0;
+  // take(): units before `sent` are out, with the signature; the header is then fixed.
+  std::size_t sent = 0;
+  std::optional<std::vector<std::uint8_t>> fixed_header;
+
+  // A unit beyond a header already sent cannot join this stream.
+  Status fits_sent_header(const AccessUnit& unit) const {
+    if (!fixed_header) return {};
+    bool fits = static_cast<int>(unit.views.size()) <= max_views;
+    for (const ReferenceView& rv : unit.views)
+      fits = fits && rv.view.width() <= max_width && rv.view.height() <= max_height;
+    if (fits) return {};
+    return {ErrorCode::kInvalidArgument,
+            "unit " + std::to_string(unit.index) + " is beyond the stream header already sent " +
+                "(" + std::to_string(max_views) + " views of at most " + std::to_string(max_width) +
+                "x" + std::to_string(max_height) + "): start a new stream"};
+  }
+
+  std::vector<std::uint8_t> header_payload() const {
+    if (fixed_header) return *fixed_header;
+    StreamHeader header;
+    if (options.video) header.profile = kProfileVideo;
+    header.time_base = options.time_base;
+    header.max_width = std::max(max_width, 1);
+    header.max_height = std::max(max_height, 1);
+    header.max_views = std::max(max_views, 1);
+    return write_stream_header(header);
+  }
+
+  // Units [sent, end) as segments, after the signature when nothing was sent yet.
+  std::vector<std::uint8_t> segments(std::size_t end) {
+    const std::vector<std::uint8_t> shdr = header_payload();
+    std::vector<std::uint8_t> out;
+    if (sent == 0 && !fixed_header) out.assign(kSignature.begin(), kSignature.end());
+    const auto& sync = sync_chunk_bytes();
+    for (std::size_t i = sent; i < end; ++i) {
+      out.insert(out.end(), sync.begin(), sync.end());
+      // The video profile ties the header to random-access units (spec §13.1).
+      if (options.video ? units[i].random_access
+                        : i % static_cast<std::size_t>(options.header_interval) == 0)
+        write_chunk(out, chunk_type::kStreamHeader, shdr);
+      const std::vector<std::uint8_t>& unit = units[i].bytes;
+      out.insert(out.end(), unit.begin(), unit.end());
+      units[i].bytes = {};  // sent: its memory is no longer needed
+    }
+    sent = end;
+    return out;
+  }
 
   void code_view(const ReferenceView& rv, std::size_t index, std::vector<std::uint8_t>& body) {
     write_chunk(body, chunk_type::kView, write_view_header(view_header_of(rv, index)));
@@ -133,6 +180,7 @@ Status StreamWriter::add(const AccessUnit& unit) {
                                            std::to_string(limits::kMaxUnitSamples)};
   for (std::size_t v = 0; v < unit.views.size(); ++v)
     STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
+  STEREOCAST_RETURN_IF_ERROR(impl_->fits_sent_header(unit));
   if (impl_->video) {
     STEREOCAST_RETURN_IF_ERROR(impl_->video->add(unit));
     for (const ReferenceView& rv : unit.views) {
@@ -166,28 +214,20 @@ Status StreamWriter::add(const AccessUnit& unit) {
 
 Status StreamWriter::status() const { return impl_->status; }
 
+std::vector<std::uint8_t> StreamWriter::take() {
+  std::vector<std::uint8_t> out = impl_->segments(impl_->units.size());
+  if (!impl_->fixed_header) impl_->fixed_header = impl_->header_payload();
+  return out;
+}
+
 std::vector<std::uint8_t> StreamWriter::finish() {
   impl_->status = impl_->video ? impl_->video->finish() : Status{};
   if (impl_->video) impl_->video = std::make_unique<VideoCoder>(impl_->options, impl_->units);
-  StreamHeader header;
-  if (impl_->options.video) header.profile = kProfileVideo;
-  header.time_base = impl_->options.time_base;
-  header.max_width = std::max(impl_->max_width, 1);
-  header.max_height = std::max(impl_->max_height, 1);
-  header.max_views = std::max(impl_->max_views, 1);
-  const std::vector<std::uint8_t> shdr = write_stream_header(header);
-  std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end());
-  const auto& sync = sync_chunk_bytes();
-  for (std::size_t i = 0; i < impl_->units.size(); ++i) {
-    out.insert(out.end(), sync.begin(), sync.end());
-    // The video profile ties the header to random-access units (spec §13.1).
-    if (impl_->options.video ? impl_->units[i].random_access
-                             : i % static_cast<std::size_t>(impl_->options.header_interval) == 0)
-      write_chunk(out, chunk_type::kStreamHeader, shdr);
-    const std::vector<std::uint8_t>& unit = impl_->units[i].bytes;
-    out.insert(out.end(), unit.begin(), unit.end());
-  }
+  std::vector<std::uint8_t> out = impl_->segments(impl_->units.size());
   impl_->units.clear();
+  impl_->sent = 0;
+  impl_->fixed_header.reset();
+  impl_->max_width = impl_->max_height = impl_->max_views = 0;
   return out;
 }
 

@@ -228,3 +228,43 @@ TEST(BitstreamVideo, ColourConversionRoundTripsFlatColours) {
 
 }  // namespace
 }  // namespace stereocast
+
+namespace stereocast {
+namespace {
+
+// Live output: what take() hands out unit by unit, and finish() the rest, is the stream
+// finish() alone makes.
+TEST(BitstreamVideo, TakingBytesAsTheyAreReadyGivesTheSameStream) {
+  const std::vector<AccessUnit> units = sequence_units(12);
+  for (const bool video : {false, true}) {
+    StreamOptions o;
+    if (video) {
+      o.video = small_video();
+      o.video->threads = 1;  // x265 is deterministic on one thread
+    }
+    StreamWriter whole(o), live(o);
+    std::vector<std::uint8_t> taken;
+    std::size_t pieces = 0;
+    for (const AccessUnit& u : units) {
+      ASSERT_TRUE(whole.add(u).ok());
+      ASSERT_TRUE(live.add(u).ok());
+      const std::vector<std::uint8_t> piece = live.take();
+      pieces += !piece.empty();
+      taken.insert(taken.end(), piece.begin(), piece.end());
+    }
+    const std::vector<std::uint8_t> rest = live.finish();
+    taken.insert(taken.end(), rest.begin(), rest.end());
+    EXPECT_EQ(taken, whole.finish()) << (video ? "video" : "intra");
+    EXPECT_GE(pieces, video ? 2u : units.size());  // the video profile lags by its periods
+    // A unit larger than the header already sent cannot join the stream.
+    StreamWriter w(o);
+    ASSERT_TRUE(w.add(units[0]).ok());
+    (void)w.take();
+    AccessUnit big = sequence_units(1, kWidth * 2, kHeight)[0];
+    big.index = 1;
+    EXPECT_EQ(w.add(big).code(), ErrorCode::kInvalidArgument);
+  }
+}
+
+}  // namespace
+}  // namespace stereocast

@@ -111,6 +111,11 @@ class StreamWriter {
   // out and is reported by status().
   std::vector<std::uint8_t> finish();
   Status status() const;
+  // For live output: the stream's bytes that are ready now (the signature and every unit coded
+  // so far, in order; the video profile's lag behind add() by its period and the codec's
+  // lookahead), removed from the writer; finish() then returns the rest. The first call fixes
+  // the stream header: later units beyond its maxima fail in add() (kInvalidArgument).
+  std::vector<std::uint8_t> take();
 
  private:
   struct Impl;
