@@ -7,6 +7,7 @@
 //
 //   stereocast-eval-video-rd [DATA_DIR] [--size WxH] [--frames N] [--fps F] [--every K]
 //       [--euroc-frames N] [--preset P] [--no-ssim] [--threads N] [--csv FILE] [--svg FILE]
+//   stereocast-eval-video-rd --plot CSV --svg FILE      (the figure again from a CSV)
 //
 // Sources (video_rd_sources.h): the photo-textured synthetic sequence with its exact δ (so the
 // figures measure the coding, not δ estimation), and EuRoC's left camera with δ estimated by
@@ -193,8 +194,8 @@ void write_csv_row(std::ofstream& csv, const Source& s, const Measured& m) {
   csv << s.name << ',' << m.coding.family << ',' << m.coding.setting << ',' << s.units.size() << ','
       << s.width << ',' << s.height << ',' << s.fps << ',' << m.bytes << ',' << m.delta_bytes << ','
       << m.mbps << ',' << m.delta_share << ',' << m.psnr_between << ',' << m.psnr_beside << ','
-      << m.psnr_all << ',' << m.ssim_all << ',' << m.delta.mean_px() << ',' << m.delta.max_px << ','
-      << m.delta.lost << ',' << m.encode_s << ',' << m.receive_s << '\n';
+      << m.psnr_all << ',' << m.ssim_all << ',' << m.texture_psnr << ',' << m.delta.mean_px() << ','
+      << m.delta.max_px << ',' << m.delta.lost << ',' << m.encode_s << ',' << m.receive_s << '\n';
 }
 
 std::vector<RatePoint> curve(const std::vector<Measured>& all, const std::string& family,
@@ -255,14 +256,25 @@ void print_summary(const Source& s, const std::vector<Measured>& all, const Sett
 }
 
 PlotPanel panel_of(const Source& s, const std::vector<Measured>& all) {
-  PlotPanel p;
-  p.title = s.name + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) + ", " +
-            std::to_string(s.units.size()) + " frames)";
-  p.series = {{"video (GOP 1 s)", "#d62728", curve(all, "video")},
-              {"HEVC all-intra", "#1f77b4", curve(all, "all-intra")},
-              {"JPEG intra", "#2ca02c", curve(all, "jpeg")},
-              {"lossless", "#000000", curve(all, "lossless")}};
-  return p;
+  std::vector<PlotRow> rows;
+  for (const Measured& m : all) rows.push_back({m.coding.family, {m.mbps, m.psnr_all}});
+  return coding_panel(s.name + " (" + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                          ", " + std::to_string(s.units.size()) + " frames)",
+                      rows);
+}
+
+constexpr const char* kXLabel = "total Mbit/s (log)";
+constexpr const char* kYLabel = "synthesised-view PSNR, interior, dB";
+
+// --plot CSV: the figure again from an earlier run's CSV.
+int replot(const Settings& settings) {
+  const std::optional<std::vector<PlotPanel>> panels = panels_from_csv(settings.plot_from);
+  if (!panels || settings.svg.empty() || !write_rd_svg(settings.svg, *panels, kXLabel, kYLabel)) {
+    std::fprintf(stderr, "stereocast-eval-video-rd: cannot plot %s into '%s'\n",
+                 settings.plot_from.c_str(), settings.svg.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 int run(const Settings& settings) {
@@ -328,6 +340,7 @@ int main(int argc, char** argv) {
   using namespace stereocast::eval;
   const std::optional<Settings> settings = parse_settings(argc, argv);
   if (!settings) return 2;
+  if (!settings->plot_from.empty()) return replot(*settings);
   if (!std::filesystem::exists(settings->data + "/middlebury2003/cones/im2.png")) {
     std::printf("stereocast-eval-video-rd: no data in %s: skipped\n", settings->data.c_str());
     return 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -83,7 +84,8 @@ void draw_grid(std::ostringstream& svg, const Axes& a) {
   }
 }
 
-void draw_series(std::ostringstream& svg, const Axes& a, const PlotSeries& s, int index) {
+void draw_series(std::ostringstream& svg, const Axes& a, const PlotSeries& s, int index,
+                 int count) {
   std::vector<RatePoint> points = s.points;
   std::sort(points.begin(), points.end(),
             [](const RatePoint& p, const RatePoint& q) { return p.rate < q.rate; });
@@ -93,13 +95,63 @@ void draw_series(std::ostringstream& svg, const Axes& a, const PlotSeries& s, in
   for (const RatePoint& p : points)
     svg << "<circle r='3' fill='" << s.colour << "' cx='" << a.x(p.rate) << "' cy='"
         << a.y(p.quality) << "'/>\n";
-  const double ly = kTop + 14 + 16 * index;  // legend, bottom-right of the plot's top corner
+  // The legend in the bottom-right corner, where rate–distortion curves never go (high rate,
+  // low quality).
+  const double ly = kPanelHeight - kBottom - 8 - 16 * (count - 1 - index);
   svg << "<rect x='" << kPanelWidth - kRight - 150 << "' y='" << ly - 8
       << "' width='12' height='4' fill='" << s.colour << "'/>\n<text x='"
       << kPanelWidth - kRight - 134 << "' y='" << ly - 2 << "'>" << escaped(s.name) << "</text>\n";
 }
 
 }  // namespace
+
+PlotPanel coding_panel(const std::string& title, const std::vector<PlotRow>& rows) {
+  PlotPanel p;
+  p.title = title;
+  const std::pair<const char*, PlotSeries> families[] = {
+      {"video", {"video (GOP 1 s)", "#d62728", {}}},
+      {"all-intra", {"HEVC all-intra", "#1f77b4", {}}},
+      {"jpeg", {"JPEG intra", "#2ca02c", {}}},
+      {"lossless", {"lossless", "#000000", {}}}};
+  for (const auto& [family, series] : families) {
+    p.series.push_back(series);
+    for (const PlotRow& r : rows)
+      if (r.family == family) p.series.back().points.push_back(r.point);
+  }
+  return p;
+}
+
+std::optional<std::vector<PlotPanel>> panels_from_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return std::nullopt;
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::stringstream ss(text);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  const auto column = [&](const char* name) {
+    return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t source = column("source"), coding = column("coding"), w = column("width"),
+                    h = column("height"), frames = column("frames"), rate = column("mbps"),
+                    quality = column("psnr_all");
+  std::vector<std::string> titles;
+  std::vector<std::vector<PlotRow>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> c = split(line);
+    if (c.size() != header.size()) return std::nullopt;
+    const std::string title = c[source] + " (" + c[w] + "x" + c[h] + ", " + c[frames] + " frames)";
+    if (titles.empty() || titles.back() != title) titles.push_back(title), rows.emplace_back();
+    rows.back().push_back({c[coding], {std::atof(c[rate].c_str()), std::atof(c[quality].c_str())}});
+  }
+  std::vector<PlotPanel> panels;
+  for (std::size_t i = 0; i < titles.size(); ++i)
+    panels.push_back(coding_panel(titles[i], rows[i]));
+  return panels;
+}
 
 bool write_rd_svg(const std::string& path, const std::vector<PlotPanel>& panels,
                   const std::string& x_label, const std::string& y_label) {
@@ -122,7 +174,7 @@ bool write_rd_svg(const std::string& path, const std::vector<PlotPanel>& panels,
         << "</text>\n<text transform='translate(16," << kPanelHeight / 2
         << ") rotate(-90)' text-anchor='middle'>" << escaped(y_label) << "</text>\n";
     for (std::size_t s = 0; s < panel.series.size(); ++s)
-      draw_series(svg, a, panel.series[s], int(s));
+      draw_series(svg, a, panel.series[s], int(s), int(panel.series.size()));
     svg << "</g>\n";
   }
   svg << "</svg>\n";

@@ -19,10 +19,11 @@ void usage(const char* program) {
       "usage: %s [DATA_DIR] [--size WxH] [--frames N] [--fps F] [--every K]\n"
       "       [--euroc-frames N] [--preset P] [--no-ssim] [--threads N]\n"
       "       [--csv FILE] [--svg FILE]\n"
+      "       %s --plot CSV --svg FILE   (the figure again from an earlier run's CSV)\n"
       "DATA_DIR defaults to ../shared/data. The defaults are CI's short clip (320x180, 20\n"
       "frames, every 2nd compared, 2 EuRoC frames at ~20 s of δ estimation each); the issue's\n"
       "target is for --size 1920x1080 (docs/video_rd.md).\n",
-      program);
+      program, program);
 }
 
 std::int64_t ticks_of(std::size_t frame, double fps) {  // the default 1/90000 s time base
@@ -58,6 +59,8 @@ std::optional<Settings> parse_settings(int argc, char** argv) {
       s.threads = std::atoi(value().c_str());
     } else if (a == "--csv" && has_value) {
       s.csv = value();
+    } else if (a == "--plot" && has_value) {
+      s.plot_from = value();
     } else if (a == "--svg" && has_value) {
       s.svg = value();
     } else if (!a.starts_with("-") && i == 1) {

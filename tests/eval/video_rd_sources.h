@@ -26,6 +26,7 @@ struct Settings {
   bool ssim = true;
   int threads = 2;  // the receiver's and the encoder's
   std::string csv, svg;
+  std::string plot_from;  // --plot CSV: only redraw the figure from an earlier run's CSV
 };
 
 // Prints usage and returns nothing on a bad command line.
