@@ -14,6 +14,7 @@ add_library(stereocast_encoder
   src/epipolar.cpp
   src/photo_consistency_repair.cpp
   src/segment_plane_repair.cpp
+  src/sequence_encoder.cpp
   src/features.cpp
   src/sgm.cpp
   src/sgm_reference.cpp

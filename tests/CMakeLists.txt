@@ -44,7 +44,8 @@ target_compile_definitions(test_bitstream PRIVATE
 
 stereocast_test(test_encoder unit/test_encoder_sgm.cpp unit/test_encoder_pipeline.cpp
                 unit/test_encoder_inputs.cpp unit/test_encoder_rectification.cpp
-                unit/test_encoder_fast_kernels.cpp unit/test_encoder_undistortion.cpp)
+                unit/test_encoder_fast_kernels.cpp unit/test_encoder_undistortion.cpp
+                unit/test_sequence_encoder.cpp)
 target_link_libraries(test_encoder PRIVATE stereocast_encoder stereocast_synth)
 
 add_subdirectory(eval)

@@ -27,6 +27,7 @@
 #include "finite_option.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
+#include "stereocast/sequence_encoder.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
 #include "stereocast/bitstream.h"
 #endif
@@ -144,6 +145,7 @@ struct RunTotals {
   double coding = 0;
   std::size_t bytes = 0;
   int units = 0;
+  double kept = 0;  // Σ over frames of the share of δ kept from the previous frame
 };
 
 void add_times(StageTimes& total, const StageTimes& t) {
@@ -273,6 +275,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   (void)texture;
 #endif
   RunTotals totals;
+  // δ stays where the pictures did not change since the previous frame (sequence_encoder.h).
+  SequenceEncoder sequence_encoder(options);
   std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
   std::string size_text;
   Progress progress(reader.total());
@@ -283,7 +287,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     const LoadedFrame& input = **frame;
     const std::int64_t index = input.index;
     EncodeDiagnostics diagnostics;
-    auto views = encode_frame(input.left, input.right, options, &diagnostics);
+    auto views = sequence_encoder.encode(input.left, input.right, &diagnostics);
+    totals.kept += sequence_encoder.kept_fraction();
     for (const std::string& note : diagnostics.notes) std::fprintf(stderr, "%s\n", note.c_str());
     if (!views.ok()) return report(exit_code_of(views.status()), views.status());
     report_slow_stages(index, diagnostics.times);
@@ -349,6 +354,11 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                totals.units, view_count, size_text.c_str(), totals.bytes, seconds,
                totals.times.features, totals.times.matching, totals.times.densification,
                totals.times.conversion, totals.coding);
+  if (totals.units > 1 && totals.kept > 0)
+    std::fprintf(
+        summary,
+        "stereocast-enc: δ kept from the previous frame where nothing changed: %.1f%% of pixels\n",
+        100.0 * totals.kept / (totals.units - 1));
   return std::fflush(summary) == 0 ? kOk : kOutputFailure;
 }
 

@@ -17,3 +17,8 @@ target_include_directories(stereocast-eval-video-rd SYSTEM PRIVATE ${OpenCV_INCL
 target_link_libraries(stereocast-eval-video-rd PRIVATE stereocast_encoder stereocast_bitstream
                       stereocast_decoder stereocast_synth stereocast_warnings opencv_core
                       opencv_imgproc)
+
+# δ over time: from scratch against SequenceEncoder, on a synthetic sequence and on EuRoC.
+add_executable(stereocast-eval-temporal eval_temporal.cpp)
+target_link_libraries(stereocast-eval-temporal PRIVATE stereocast_encoder stereocast_synth
+                      stereocast_warnings)
