@@ -4,7 +4,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 # The video profile (spec §13): x265 through libavcodec's wrapper, libavcodec's HEVC decoder;
-# libavformat writes the base view into containers.
+# libavformat writes the base view into containers, muxes and demuxes the programme in them
+# (spec/containers.md) and opens live transports.
 pkg_check_modules(LIBAVCODEC REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
 find_package(ZLIB REQUIRED)
 find_package(JPEG REQUIRED)
@@ -12,7 +13,11 @@ find_package(JPEG REQUIRED)
 add_library(stereocast_bitstream
   src/base_view.cpp
   src/chunk.cpp
+  src/container_reader.cpp
+  src/container_record.cpp
+  src/container_writer.cpp
   src/delta_coding.cpp
+  src/elementary_units.cpp
   src/file_io.cpp
   src/hevc_decode.cpp
   src/hevc_encode.cpp
@@ -28,6 +33,7 @@ add_library(stereocast_bitstream
   src/stream_writer.cpp
   src/syntax.cpp
   src/texture_lossless.cpp
+  src/ts_demux.cpp
   src/unit_body.cpp
   src/video_planes.cpp
   src/video_writer.cpp
@@ -37,6 +43,6 @@ target_include_directories(stereocast_bitstream PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(stereocast_bitstream PUBLIC stereocast_common
                       PRIVATE stereocast_warnings PkgConfig::ZSTD ZLIB::ZLIB JPEG::JPEG
-                              PkgConfig::LIBAVCODEC)
+                              PkgConfig::LIBAVCODEC Threads::Threads)
 
 add_subdirectory(tools)

@@ -36,6 +36,9 @@ if(STEREOCAST_BUILD_TOOLS)
   pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
   add_executable(stereocast-enc tools/stereocast_enc.cpp tools/enc_inputs.cpp
                  tools/enc_video_options.cpp tools/picture_source.cpp tools/video_reader.cpp)
+  if(TARGET stereocast_bitstream)
+    target_sources(stereocast-enc PRIVATE tools/enc_output.cpp)
+  endif()
   target_link_libraries(stereocast-enc PRIVATE stereocast_encoder stereocast_warnings
                         stereocast_tool_support PkgConfig::FFMPEG)
   target_compile_definitions(stereocast-enc PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")

@@ -21,3 +21,10 @@ if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-plane-sizes plane_sizes.cpp)
   target_link_libraries(stereocast-plane-sizes PRIVATE stereocast_bitstream stereocast_warnings)
 endif()
+
+if(STEREOCAST_BUILD_TOOLS)
+  # Between .scast and the containers (spec/containers.md).
+  add_executable(stereocast-mux stereocast_mux.cpp)
+  target_link_libraries(stereocast-mux PRIVATE stereocast_bitstream stereocast_warnings)
+  target_compile_definitions(stereocast-mux PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
+endif()

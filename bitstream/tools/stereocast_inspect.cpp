@@ -7,6 +7,7 @@
 
 #include "stereocast/base_view.h"
 #include "stereocast/bitstream.h"
+#include "stereocast/container.h"
 #include "stereocast/plane_digest.h"
 
 #ifndef STEREOCAST_VERSION
@@ -20,7 +21,8 @@ using nlohmann::json;
 
 constexpr const char* kUsage =
     "usage: stereocast-inspect [--json | --check | --log | --extract-base-view OUT] FILE\n"
-    "Prints the structure of a stereocast stream (FILE '-' reads standard input).\n"
+    "Prints the structure of a stereocast stream (FILE '-' reads standard input; a .ts,\n"
+    ".mkv or .mp4 that carries one gives its stream, offsets counted in it).\n"
     "  (default)  chunks, units, views, cameras, plane sizes, timestamps, errors\n"
     "  --json     the same as JSON (schema: spec/inspect.schema.json)\n"
     "  --check    validates everything; exits 1 with the first violation\n"
@@ -189,7 +191,8 @@ int main(int argc, char** argv) {
     std::cerr << "stereocast-inspect: no FILE given\n" << kUsage;
     return 2;
   }
-  Result<std::vector<std::uint8_t>> bytes = read_file_bytes(file);
+  // A container (MPEG-TS, Matroska, MP4) gives its elementary stream; offsets are in it.
+  Result<std::vector<std::uint8_t>> bytes = read_programme_bytes(file);
   if (!bytes.ok()) {
     std::cerr << "stereocast-inspect: " << bytes.status().message() << "\n";
     return 2;

@@ -29,6 +29,7 @@
 #include "stereocast/image_io.h"
 #include "stereocast/sequence_encoder.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
+#include "enc_output.h"
 #include "stereocast/bitstream.h"
 #endif
 
@@ -54,7 +55,7 @@ constexpr const char* kExitCodeTable =
 struct ToolOptions {
   InputSpec input;
   std::string output, dump_delta, dump_matches, texture = "lossless", features = "sift";
-  std::string packing;
+  std::string packing, container, send_log;
   double delta_precision_px = 0.05;
   int threads = 0;
   tools::VideoFlags video;
@@ -271,6 +272,19 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     stream_options.delta_step =
         delta_step_for_disparity(cameras->left.view, cameras->baseline, o.delta_precision_px);
   StreamWriter writer(stream_options);
+  std::optional<ProgrammeOutput> output;
+  if (!o.output.empty()) {
+    Result<ProgrammeOutput> opened_output =
+        ProgrammeOutput::open(o.output, o.container, o.send_log);
+    if (!opened_output.ok())
+      return report(
+          opened_output.status().code() == ErrorCode::kInvalidArgument ? kUsage : kOutputFailure,
+          opened_output.status());
+    output.emplace(std::move(opened_output).value());
+    if (output->live())
+      std::fprintf(stderr, "stereocast-enc: sending live to %s as it is encoded\n",
+                   o.output.c_str());
+  }
 #else
   (void)texture;
 #endif
@@ -322,6 +336,9 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     totals.coding +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
     if (!added.ok()) return report(kInconsistent, added);
+    if (output)
+      if (const Status sent = output->after_add(writer); !sent.ok())
+        return report(kOutputFailure, sent);
 #endif
     ++totals.units;
     progress.frame_done();
@@ -332,13 +349,11 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   if (!o.output.empty()) {
 #ifdef STEREOCAST_HAVE_BITSTREAM
     const auto coding_start = std::chrono::steady_clock::now();
-    const std::vector<std::uint8_t> bytes = writer.finish();
-    if (!writer.status().ok()) return report(kOutputFailure, writer.status());
+    const Result<std::uint64_t> bytes = output->finish(writer);
+    if (!bytes.ok()) return report(kOutputFailure, bytes.status());
     totals.coding +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - coding_start).count();
-    totals.bytes = bytes.size();
-    if (const Status written = write_stream_file(o.output, bytes); !written.ok())
-      return report(kOutputFailure, written);
+    totals.bytes = *bytes;
 #else
     return report(kOutputFailure, Status(ErrorCode::kUnsupportedFormat,
                                          "this build has no bitstream library: use --dump-delta"));
@@ -415,7 +430,15 @@ int main(int argc, char** argv) {
       ->check(finite_in(1e-9, 1e9));
   app.add_option("--disparity-unknown", o.input.disparity_unknown,
                  "file value meaning unknown disparity (default 0)");
-  app.add_option("-o,--output", o.output, "output stream (.scast; '-' = standard output)");
+  app.add_option("-o,--output", o.output,
+                 "output: .scast, or a container by its extension (.ts, .mkv, .mp4), or a live "
+                 "MPEG-TS to udp://HOST:PORT, rtp://HOST:PORT or srt://HOST:PORT sent as it is "
+                 "encoded; '-' = standard output");
+  app.add_option("--container", o.container,
+                 "scast | ts | mkv | mp4: the output's container whatever its name");
+  app.add_option("--send-log", o.send_log,
+                 "containers: a CSV line per unit sent (index,pts,random_access,sent_us), for "
+                 "measuring a live chain");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
   tools::add_video_options(app, o.video);
