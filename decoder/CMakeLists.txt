@@ -7,6 +7,7 @@ add_library(stereocast_decoder
   src/composite.cpp
   src/cpu_level.cpp
   src/decoder.cpp
+  src/viewing_zone.cpp
   src/view_synthesis.cpp
   src/resample.cpp
   src/back_projection.cpp
@@ -54,17 +55,21 @@ if(STEREOCAST_FAST_PATHS)
 endif()
 
 if(STEREOCAST_BUILD_TOOLS)
-  add_executable(stereocast-dec tools/stereocast_dec.cpp tools/render_jobs.cpp)
+  add_executable(stereocast-dec tools/stereocast_dec.cpp tools/render_jobs.cpp
+                 tools/live_receive.cpp)
   target_link_libraries(stereocast-dec PRIVATE stereocast_decoder stereocast_bitstream
-                        stereocast_warnings stereocast_tool_support Threads::Threads)
+                        stereocast_warnings stereocast_tool_support Threads::Threads
+                        nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-dec PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 
   # The interactive viewer, where SDL2 is installed.
   find_package(SDL2 QUIET)
   if(SDL2_FOUND)
-    add_executable(stereocast-view tools/stereocast_view.cpp tools/overlay_text.cpp)
+    add_executable(stereocast-view tools/stereocast_view.cpp tools/overlay_text.cpp
+                   tools/live_receive.cpp)
     target_link_libraries(stereocast-view PRIVATE stereocast_decoder stereocast_bitstream
-                          stereocast_warnings stereocast_tool_support SDL2::SDL2)
+                          stereocast_warnings stereocast_tool_support SDL2::SDL2
+                          nlohmann_json::nlohmann_json Threads::Threads)
     target_compile_definitions(stereocast-view PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
   else()
     message(STATUS "SDL2 not found: stereocast-view is not built")

@@ -65,6 +65,8 @@ if(STEREOCAST_BUILD_TOOLS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/multiview.sh ${PROJECT_BINARY_DIR})
   add_test(NAME cli.video_profile
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_profile.sh ${PROJECT_BINARY_DIR})
+  add_test(NAME cli.containers
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/containers.sh ${PROJECT_BINARY_DIR})
   add_test(NAME cli.hostile
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()

@@ -179,6 +179,7 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
       const auto frame_start = Clock::now();
       decoder.render(desired, images);
       summary.add_frame(seconds_since(frame_start));
+      if (settings.on_unit) settings.on_unit(decoder);
       // A lone unit's images are named after the camera alone: look one unit ahead.
       next = decoder.next_unit();
       const bool single = position == 0 && next.ok() && !*next;

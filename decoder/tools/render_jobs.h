@@ -3,6 +3,7 @@
 // synthesis of the next frame.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct RenderSettings {
   // the latency from tracker to display (0: the samples as they are).
   double predict_s = 0;
   bool verbose = false;
+  // render_cameras: called once each unit's views are rendered (a live receiver's bookkeeping).
+  std::function<void(const Decoder&)> on_unit;
 };
 
 struct RenderSummary {

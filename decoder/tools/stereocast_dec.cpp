@@ -9,6 +9,8 @@
 //   4 some poses or cameras could not be rendered (an eye on or behind the screen, a view
 //     that sees nothing of the scene; the others were);
 //   5 output failure (a file could not be written).
+// A URL (udp://, rtp://, srt://) is received live: joined wherever the programme is, waiting
+// for the sender up to --wait seconds (exit 2 after), ending when nothing comes for --idle.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "finite_option.h"
+#include "live_receive.h"
 #include "render_jobs.h"
 #include "stereocast/decoder.h"
 #include "stereocast/input_file.h"
@@ -38,6 +41,8 @@ enum ExitCode {
 
 struct Options {
   std::string input, output_dir, cameras, display, track, delta_dir, holes_dir, quilt;
+  std::string live_report;
+  double wait_s = 30, idle_s = 5;
   double view_cone = 40;
   std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
   int threads = 1;
@@ -64,6 +69,8 @@ DecoderOptions decoder_options(const Options& o) {
   DecoderOptions d;
   d.threads = o.threads;
   d.compensate_exposure = !o.no_exposure;
+  // A live programme is joined wherever it is: the next random-access unit is the first shown.
+  if (is_url(o.input)) d.start = StartMode::kMidStream;
   d.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
                                     : o.reconstruction == "splats" ? Reconstruction::kSplats
                                                                    : Reconstruction::kFacets;
@@ -147,8 +154,15 @@ int run(const Options& o) {
     if (!layout.ok()) return fail(kUsage, layout.status());
     quilt = *layout;
   }
-  Result<StreamFile> file = StreamFile::open(o.input);
+  ContainerReadOptions read_options;
+  read_options.wait_seconds = o.wait_s;
+  read_options.idle_seconds = o.idle_s;
+  if (is_url(o.input))
+    std::cerr << "stereocast-dec: waiting for the programme on " << o.input << " (up to "
+              << o.wait_s << " s)\n";
+  Result<StreamFile> file = StreamFile::open(o.input, read_options);
   if (!file.ok()) return fail(kUnreadable, file.status());
+  tools::LiveReport live(o.input, file->transport());
   // The other inputs are read before the stream, so that a mistake in them costs no decoding.
   std::vector<RigCamera> cameras;
   std::optional<DisplaySetup> display;
@@ -174,15 +188,18 @@ int run(const Options& o) {
   if (!settings.ok())
     return fail(settings.status().code() == ErrorCode::kInvalidArgument ? kUsage : kOutput,
                 settings.status());
+  settings->on_unit = [&live](const Decoder& d) { live.shown(d); };
 
   Decoder decoder(decoder_options(o));
   decoder.read_from(std::move(file).value());
   const Result<bool> first = decoder.next_unit();
   const bool damaged = report_stream_errors(decoder, o.input);
   if (!first.ok()) return fail(kUnreadable, first.status());
-  if (!*first)
+  if (!*first) {
+    live.print_summary("stereocast-dec");
     return fail(kUnreadable,
                 Status(ErrorCode::kCorruptStream, o.input + ": no access unit could be decoded"));
+  }
   if (o.verbose)
     std::cerr << "stereocast-dec: first access unit, " << decoder.unit().references.size()
               << " reference views\n";
@@ -197,7 +214,11 @@ int run(const Options& o) {
   } else {
     summary = render_cameras(decoder, cameras, *settings);
   }
-  summary.damaged = summary.damaged || damaged;
+  summary.damaged = summary.damaged || damaged || live.damaged();
+  live.print_summary("stereocast-dec");
+  if (!o.live_report.empty())
+    if (const Status written = live.write_json(o.live_report); !written.ok())
+      return fail(kOutput, written);
   return report(summary, quilt ? "quilts" : display ? "eye images" : "camera images", o.verbose);
 }
 
@@ -209,7 +230,20 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"stereocast-dec: synthesise each camera's or each tracked eye's view from a stream"};
   app.set_version_flag("--version", std::string("stereocast-dec ") + STEREOCAST_VERSION);
-  app.add_option("input", o.input, "Stream (.scast), '-' for standard input")->required();
+  app.add_option("input", o.input,
+                 "Stream (.scast, or .ts, .mkv, .mp4 carrying one), '-' for standard input, or a "
+                 "live programme's URL (udp://HOST:PORT, rtp://, srt://)")
+      ->required();
+  app.add_option("--wait", o.wait_s, "URL: seconds to wait for the sender before giving up")
+      ->check(stereocast::tools::finite_in(0.1, 86400))
+      ->capture_default_str();
+  app.add_option("--idle", o.idle_s,
+                 "URL: seconds without data after which the programme has ended")
+      ->check(stereocast::tools::finite_in(0.1, 86400))
+      ->capture_default_str();
+  app.add_option("--live-report", o.live_report,
+                 "Write JSON: when the receiver joined, the units shown and lost, the latency "
+                 "from the sender's output to each picture");
   app.add_option("-o,--output", o.output_dir, "Output directory (created if needed)")->required();
   app.add_option("--cameras", o.cameras, "Camera file (rig schema): render each camera");
   app.add_option("--display", o.display, "Display file (JSON): render tracked eyes");
@@ -266,6 +300,7 @@ int main(int argc, char** argv) {
       "      --track samples/tracks/sway.csv --layout anaglyph -o out/frames   # out/NNNNNN.png\n"
       "  stereocast-dec scene.scast --display lkg.json --quilt 5x9 --view-cone 40 -o out/q\n"
       "      # out/NNNNNN_qs5x9a<aspect>.png, one quilt per unit\n"
+      "  stereocast-dec udp://127.0.0.1:5000 --cameras rig.json -o out/live   # a live programme\n"
       "Exit codes: 0 ok, 1 usage, 2 unreadable input, 3 damaged stream (intact parts decoded),\n"
       "4 some poses not renderable (eye on or behind the screen), 5 output failure.");
   try {
