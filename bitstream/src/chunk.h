@@ -21,6 +21,7 @@ inline constexpr ChunkType kView{'V', 'I', 'E', 'W'};
 inline constexpr ChunkType kTexture{'T', 'X', 'T', 'R'};
 inline constexpr ChunkType kDelta{'D', 'L', 'T', 'A'};
 inline constexpr ChunkType kCorrespondences{'c', 'o', 'r', 'r'};
+inline constexpr ChunkType kViewingZone{'z', 'o', 'n', 'e'};
 }  // namespace chunk_type
 
 // length (4) + type (4) before the payload, CRC (4) after it.

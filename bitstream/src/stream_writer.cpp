@@ -155,6 +155,19 @@ struct StreamWriter::Impl {
   }
 };
 
+Status check_zone(const AccessUnit& unit) {
+  if (!unit.zone) return {};
+  const ViewingZone& z = *unit.zone;
+  if (!(z.min.x <= z.max.x && z.min.y <= z.max.y && z.min.z <= z.max.z) ||
+      !std::isfinite(z.min.x + z.min.y + z.min.z + z.max.x + z.max.y + z.max.z))
+    return {ErrorCode::kInvalidArgument, "viewing zone corners not finite with min <= max"};
+  for (const ReferenceView& rv : unit.views)
+    if (!z.contains(rv.view.C()))
+      return {ErrorCode::kInvalidArgument,
+              "the viewing zone does not contain the centre of view " + rv.name};
+  return {};
+}
+
 StreamWriter::StreamWriter(StreamOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->options_status = check_options(options);
@@ -181,6 +194,7 @@ Status StreamWriter::add(const AccessUnit& unit) {
   for (std::size_t v = 0; v < unit.views.size(); ++v)
     STEREOCAST_RETURN_IF_ERROR(check_view(unit, v));
   STEREOCAST_RETURN_IF_ERROR(impl_->fits_sent_header(unit));
+  STEREOCAST_RETURN_IF_ERROR(check_zone(unit));
   if (impl_->video) {
     STEREOCAST_RETURN_IF_ERROR(impl_->video->add(unit));
     for (const ReferenceView& rv : unit.views) {
@@ -198,6 +212,8 @@ Status StreamWriter::add(const AccessUnit& unit) {
     impl_->max_width = std::max(impl_->max_width, unit.views[v].view.width());
     impl_->max_height = std::max(impl_->max_height, unit.views[v].view.height());
   }
+  if (unit.zone) write_chunk(body, chunk_type::kViewingZone, write_viewing_zone(*unit.zone));
+
   impl_->max_views = std::max(impl_->max_views, static_cast<int>(unit.views.size()));
   UnitHeader uh;
   uh.index = unit.index;

@@ -283,4 +283,24 @@ std::vector<std::uint8_t> write_correspondences(const std::vector<SparseCorrespo
   return out;
 }
 
+ParseStatus read_viewing_zone(std::span<const std::uint8_t> payload, ViewingZone& out) {
+  if (payload.size() != kViewingZoneSize) return bad_length("zone", payload.size(), "48");
+  ByteReader r(payload);
+  const auto lo = read_vec3(r), hi = read_vec3(r);
+  for (int i = 0; i < 3; ++i)
+    if (!(std::isfinite(lo[i]) && std::isfinite(hi[i]) && lo[i] <= hi[i]))
+      return invalid("zone corners not finite with min <= max");
+  out.min = {lo[0], lo[1], lo[2]};
+  out.max = {hi[0], hi[1], hi[2]};
+  return std::nullopt;
+}
+
+std::vector<std::uint8_t> write_viewing_zone(const ViewingZone& z) {
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  write_vec3(w, {z.min.x, z.min.y, z.min.z});
+  write_vec3(w, {z.max.x, z.max.y, z.max.z});
+  return out;
+}
+
 }  // namespace stereocast::bitstream_internal

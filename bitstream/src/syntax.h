@@ -83,6 +83,12 @@ std::vector<std::uint8_t> write_delta_plane(const DeltaPlaneHeader& header,
                                             std::span<const std::uint8_t> data,
                                             std::span<const std::uint8_t> mask = {});
 
+// §8.1 viewing zone (zone, ancillary): min then max corner, f64 each. Checked for finite
+// corners with min <= max; containing the reference centres is the caller's check.
+inline constexpr std::size_t kViewingZoneSize = 48;
+ParseStatus read_viewing_zone(std::span<const std::uint8_t> payload, ViewingZone& out);
+std::vector<std::uint8_t> write_viewing_zone(const ViewingZone& zone);
+
 // §8 correspondences (corr, ancillary): 18 bytes per entry. other_view is checked by the
 // caller against the unit's view count.
 ParseStatus read_correspondences(std::span<const std::uint8_t> payload,

@@ -97,6 +97,7 @@ std::optional<StreamError> UnitBody::accept(const RawChunk& c, UnitInfo& info) {
   using namespace chunk_type;
   if (!is_critical(c.type)) {
     if (c.type == kCorrespondences) accept_correspondences(c, info);
+    if (c.type == kViewingZone) accept_viewing_zone(c, info);
     return std::nullopt;  // other ancillary chunks: skipped (spec §3.2)
   }
   if (!is_known(c.type))
@@ -244,6 +245,19 @@ void UnitBody::accept_correspondences(const RawChunk& c, UnitInfo& info) {
   v.correspondences = std::move(list);
 }
 
+// `zone` is ancillary too: a malformed one, or a second, is ignored with a note (spec §8.1).
+void UnitBody::accept_viewing_zone(const RawChunk& c, UnitInfo& info) {
+  ViewingZone z;
+  if (zone_) {
+    info.notes.push_back("zone at byte " + std::to_string(c.offset) + " ignored: a second zone");
+  } else if (auto e = read_viewing_zone(c.payload, z)) {
+    info.notes.push_back("zone at byte " + std::to_string(c.offset) + " ignored: " + e->message);
+  } else {
+    zone_ = z;
+    zone_offset_ = c.offset;
+  }
+}
+
 bool UnitBody::complete() const {
   return expect_ == Expect::kAfterDelta && views_.size() == unit_.view_count;
 }
@@ -306,6 +320,16 @@ std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
   }
   out.unit.placement = placement_;
   out.info.random_access = unit_.random_access;
+  if (zone_) {
+    bool contains = true;
+    for (const ReferenceView& rv : out.unit.views)
+      contains = contains && zone_->contains(rv.view.C());
+    if (contains)
+      out.unit.zone = zone_;
+    else
+      out.info.notes.push_back("zone at byte " + std::to_string(zone_offset_) +
+                               " ignored: it does not contain every reference centre");
+  }
   if (video_ && unit_.random_access) {
     video_->period.clear();
     for (const ViewChunks& v : views_)

@@ -56,6 +56,7 @@ class UnitBody {
   // The period's view a unit that is not random-access must match (null otherwise).
   const VideoPeriodView* period_view(std::size_t index) const;
   void accept_correspondences(const RawChunk& c, UnitInfo& info);
+  void accept_viewing_zone(const RawChunk& c, UnitInfo& info);
 
   const UnitHeader& unit_;
   const StreamHeader& header_;
@@ -63,6 +64,8 @@ class UnitBody {
   VideoState* video_;
   Expect expect_;
   std::optional<Placement> placement_;
+  std::optional<ViewingZone> zone_;  // as read: the reference centres are checked at the end
+  std::size_t zone_offset_ = 0;
   std::vector<ViewChunks> views_;
   std::uint64_t samples_ = 0;  // Σ width·height of the views so far (the decoded-size budget)
 };

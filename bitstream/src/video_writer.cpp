@@ -56,6 +56,7 @@ Layout layout_of(const AccessUnit& u) {
 struct PendingUnit {
   UnitHeader header;
   std::optional<Placement> placement;
+  std::optional<ViewingZone> zone;
   struct View {
     ViewHeader header;
     DeltaPlaneHeader mapping;
@@ -95,6 +96,7 @@ std::uint64_t side_bytes(const PendingUnit& u) {
     n += kChunkOverhead + 4 + kChunkOverhead + 24 + v.mask.size();  // TXTR, DLTA heads
     if (!v.correspondences.empty()) n += kChunkOverhead + 4 + 18 * v.correspondences.size();
   }
+  if (u.zone) n += kChunkOverhead + kViewingZoneSize;
   return n;
 }
 
@@ -190,6 +192,7 @@ struct VideoCoder::Impl {
       if (!v.correspondences.empty())
         write_chunk(body, chunk_type::kCorrespondences, write_correspondences(v.correspondences));
     }
+    if (u.zone) write_chunk(body, chunk_type::kViewingZone, write_viewing_zone(*u.zone));
     UnitHeader h = u.header;
     h.body_bytes = body.size();
     CodedUnit coded;
@@ -233,6 +236,7 @@ struct VideoCoder::Impl {
       p.header.has_placement = u.placement.has_value();
       p.header.random_access = i == 0;
       p.placement = u.placement;
+      p.zone = u.zone;
       for (std::size_t v = 0; v < u.views.size(); ++v) {
         PendingUnit::View pv;
         pv.header = view_header(u.views[v], v);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "stereocast/receiver.h"
+#include "stereocast/viewing_zone.h"
 
 namespace stereocast {
 
@@ -191,7 +192,9 @@ std::vector<Status> Decoder::render_eyes(std::span<const Pose> poses, std::span<
   std::vector<View> views;
   std::vector<WarpedImage*> targets;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const EyePair eyes = eyes_for_pose(s.display->display, poses[i]);
+    EyePair eyes = eyes_for_pose(s.display->display, poses[i]);
+    if (s.options.zone_easing && s.current->zone)
+      eyes = ease_eyes(eyes, *s.current->zone, *placed, s.display->display.viewer().ipd_m);
     const Result<View> left = s.display->display.eye_view(eyes.left);
     const Result<View> right = s.display->display.eye_view(eyes.right);
     if (!left.ok() || !right.ok()) {

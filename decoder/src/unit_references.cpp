@@ -9,6 +9,7 @@ Result<UnitReferences> prepare_references(AccessUnit unit, bool compensate_expos
   out.index = unit.index;
   out.timestamp = unit.timestamp;
   out.placement = unit.placement;
+  out.zone = unit.zone;
   for (ReferenceView& v : unit.views) {
     Result<Reference> ref =
         Reference::create(std::move(v.view), std::move(v.texture), std::move(v.delta));

@@ -39,12 +39,24 @@ struct ReferenceView {
   std::vector<SparseCorrespondence> correspondences;
 };
 
+// The region of virtual eye positions the broadcaster vouches for (spec/bitstream.md §8.1):
+// an axis-aligned box in the scene frame of the reference cameras, containing their centres.
+// Past it a receiver may ease the eyes back toward it (spec/display.md).
+struct ViewingZone {
+  Vec3 min, max;
+  bool contains(const Vec3& p) const {
+    return p.x >= min.x && p.y >= min.y && p.z >= min.z && p.x <= max.x && p.y <= max.y &&
+           p.z <= max.z;
+  }
+};
+
 // One frame: everything needed to render it, given the stream header.
 struct AccessUnit {
   std::uint64_t index = 0;
   std::int64_t timestamp = 0;  // in the stream's TimeBase
   std::vector<ReferenceView> views;
   std::optional<Placement> placement;  // scene -> tracker frame, if the producer sets one
+  std::optional<ViewingZone> zone;     // the declared viewing zone, if the producer sets one
 };
 
 }  // namespace stereocast

@@ -41,6 +41,9 @@ struct DecoderOptions {
   bool compensate_exposure = true;
   ReadLimits limits;
   StartMode start = StartMode::kStreamStart;
+  // Past the viewing zone a unit declares (spec/bitstream.md §8.1), ease the eyes back toward
+  // it (viewing_zone.h) in render_eyes. Off, measurements see what the references give.
+  bool zone_easing = false;
 };
 
 // One eye image pair of a tracked viewer.

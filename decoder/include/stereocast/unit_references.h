@@ -18,6 +18,7 @@ struct UnitReferences {
   std::vector<Reference> references;         // the unit's views, planes moved in (no copy)
   std::vector<ExposureCorrection> exposure;  // applied to each view: identity for view 0
   std::optional<Placement> placement;
+  std::optional<ViewingZone> zone;  // declared by the stream (spec/bitstream.md §8.1)
 };
 
 // Takes the unit's planes. With `compensate_exposure`, every view after the first has its
