@@ -68,6 +68,13 @@ if(STEREOCAST_BUILD_TOOLS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_profile.sh ${PROJECT_BINARY_DIR})
   add_test(NAME cli.containers
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/containers.sh ${PROJECT_BINARY_DIR})
+  # Live programmes on the loopback (spec/containers.md §5): serial, so that their real-time
+  # senders and receivers do not compete with other tests for the 2 cores.
+  add_test(NAME live.relay_8_receivers
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/relay_receivers.sh ${PROJECT_BINARY_DIR})
+  add_test(NAME live.bad_input
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live/bad_input.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(live.relay_8_receivers live.bad_input PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
   add_test(NAME cli.hostile
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()

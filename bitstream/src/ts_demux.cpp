@@ -3,7 +3,6 @@
 #include <algorithm>
 
 namespace stereocast::bitstream_internal {
-namespace {
 
 constexpr std::uint8_t kSyncByte = 0x47;
 constexpr int kStreamTypeHevc = 0x24, kStreamTypePrivate = 0x06;
@@ -53,20 +52,6 @@ std::optional<PesHeader> pes_header(std::span<const std::uint8_t> d) {
             std::int64_t(d[11] & 0xFE) << 14 | std::int64_t(d[12]) << 7 | (d[13] >> 1);
   h.payload_start = 9 + header_length;
   return h;
-}
-
-}  // namespace
-
-std::optional<TsPacketInfo> ts_packet_info(std::span<const std::uint8_t> packet) {
-  const std::optional<PacketFields> f = fields(packet);
-  if (!f) return std::nullopt;
-  TsPacketInfo info;
-  info.pid = f->pid;
-  info.unit_start = f->unit_start;
-  if (f->unit_start && f->has_payload)
-    if (const std::optional<PesHeader> h = pes_header(f->payload); h && h->pts >= 0)
-      info.pts = h->pts;
-  return info;
 }
 
 bool TsDemuxer::saw_data_stream() const {
@@ -191,3 +176,21 @@ void TsDemuxer::finish_pes(Stream& s, bool complete) {
 }
 
 }  // namespace stereocast::bitstream_internal
+
+namespace stereocast {
+
+std::optional<TsPacketInfo> ts_packet_info(std::span<const std::uint8_t> packet) {
+  const std::optional<bitstream_internal::PacketFields> f = bitstream_internal::fields(packet);
+  if (!f) return std::nullopt;
+  TsPacketInfo info;
+  info.pid = f->pid;
+  info.unit_start = f->unit_start;
+  if (f->unit_start && f->has_payload)
+    if (const std::optional<bitstream_internal::PesHeader> h =
+            bitstream_internal::pes_header(f->payload);
+        h && h->pts >= 0)
+      info.pts = h->pts;
+  return info;
+}
+
+}  // namespace stereocast

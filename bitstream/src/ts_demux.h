@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "stereocast/container.h"
+
 namespace stereocast::bitstream_internal {
 
 inline constexpr std::size_t kTsPacketSize = 188;
@@ -22,14 +24,6 @@ struct TsPes {
   bool damaged = false;  // packets lost inside it (continuity), or cut short
   bool complete = true;  // false: the input ended inside it (a prefix of it is in data)
 };
-
-// One TS packet's header fields, for the relay (which logs what it drops).
-struct TsPacketInfo {
-  int pid = -1;
-  bool unit_start = false;
-  std::optional<std::int64_t> pts;  // of the PES that starts in it
-};
-std::optional<TsPacketInfo> ts_packet_info(std::span<const std::uint8_t> packet);
 
 class TsDemuxer {
  public:

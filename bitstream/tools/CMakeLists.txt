@@ -28,3 +28,10 @@ if(STEREOCAST_BUILD_TOOLS)
   target_link_libraries(stereocast-mux PRIVATE stereocast_bitstream stereocast_warnings)
   target_compile_definitions(stereocast-mux PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 endif()
+
+if(STEREOCAST_BUILD_TOOLS)
+  # The fan-out of a live programme, with loss injection for tests (spec/containers.md §5).
+  add_executable(stereocast-relay stereocast_relay.cpp)
+  target_link_libraries(stereocast-relay PRIVATE stereocast_bitstream stereocast_warnings
+                        nlohmann_json::nlohmann_json)
+endif()

@@ -50,6 +50,7 @@ bool LiveReport::damaged() const {
 void LiveReport::print_summary(const char* tool) const {
   if (!log_) return;
   for (const std::string& note : log_->notes) std::cerr << tool << ": " << note << '\n';
+  if (!is_url(input_)) return;  // a file's sending times are its muxing's, long past
   const std::vector<std::uint64_t> lost = missing_between(shown_);
   std::fprintf(stderr,
                "%s: %s: %zu units shown (%s), %zu lost between them; transport: %llu records "

@@ -123,6 +123,15 @@ class ContainerReader {
   ContainerReader() = default;
 };
 
+// One MPEG-TS packet's PID and, when a PES packet starts in it, its PTS (90 kHz): what a relay
+// logs of the packets it drops. Nothing for a packet that is not 188 bytes starting 0x47.
+struct TsPacketInfo {
+  int pid = -1;
+  bool unit_start = false;
+  std::optional<std::int64_t> pts;
+};
+std::optional<TsPacketInfo> ts_packet_info(std::span<const std::uint8_t> packet);
+
 // A whole file or URL's elementary stream (whatever its container) in memory.
 Result<std::vector<std::uint8_t>> read_programme_bytes(const std::string& path);
 
