@@ -49,6 +49,7 @@ struct Options {
   double fps = 30;
   double predict_ms = 0;
   bool no_exposure = false, verbose = false, real_time = false;
+  std::string zone_easing = "off";
 };
 
 int fail(ExitCode code, const Status& status) {
@@ -77,6 +78,7 @@ DecoderOptions decoder_options(const Options& o) {
   d.synthesis.fetch =
       o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
   if (o.real_time) d.synthesis = real_time_synthesis();
+  d.zone_easing = o.zone_easing == "on";
   return d;
 }
 
@@ -292,6 +294,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_flag("--no-exposure", o.no_exposure, "Do not compensate exposure between references");
+  app.add_option("--zone-easing", o.zone_easing,
+                 "on: a head past the stream's declared viewing zone has its eyes eased back "
+                 "toward it (spec/display.md); off measures what the references give")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   app.add_flag("-v,--verbose", o.verbose, "Progress and details on standard error");
   app.footer(
       "Examples:\n"

@@ -3,6 +3,10 @@
 // stream and shown as an anaglyph, side by side or top-bottom, with the frame time on screen.
 //
 // Keys: arrows move the head 1 cm, W/S toward/away 1 cm, L next layout, R reset, Q/Esc quit.
+// A URL (udp://, rtp://, srt://) is watched live: joined wherever the programme is, the newest
+// unit shown each frame with its latency from the sender, until the programme ends.
+//
+// Exit codes: 0 ok; 1 usage; 2 unreadable input (also no sender within --wait); 3 no window.
 #include <SDL2/SDL.h>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "finite_option.h"
+#include "live_receive.h"
 #include "overlay_text.h"
 #include "stereocast/decoder.h"
 #include "stereocast/head_track.h"
@@ -29,8 +34,10 @@ namespace {
 
 struct Options {
   std::string input, display, track, layout = "anaglyph";
+  std::string zone_easing = "on";  // a viewer should not see past what the stream vouches for
   double fps = 30;
   long frames = 0;  // quit after this many frames (0: run until closed)
+  double wait_s = 30, idle_s = 5;
 };
 
 // The simulated head: an offset from the nominal eye in screen axes (right, up, toward).
@@ -45,28 +52,72 @@ struct Viewer {
   StereoLayout layout = StereoLayout::kAnaglyph;
   HeadOffset head;
   StereoFrame frame;
+  // Live input: read on a thread, and what the receiver has shown.
+  std::unique_ptr<tools::LiveFeed> feed;
+  std::unique_ptr<tools::LiveReport> report;
 };
 
 // Live rendering favours speed: the real-time configuration (splats, forward colours, the
 // other references only filling; stereocast-dec defaults to facets with colours read back
 // bicubically, for the best stills), both eyes at once on two threads.
-DecoderOptions live_options() {
+DecoderOptions live_options(const Options& o) {
   DecoderOptions options;
   options.threads = 2;
   options.synthesis = real_time_synthesis();
+  if (is_url(o.input)) options.start = StartMode::kMidStream;
+  options.zone_easing = o.zone_easing == "on";
   return options;
 }
 
+// Live: hands what has arrived to the decoder and makes the newest complete unit current.
+// False once the programme has ended and every unit is shown.
+Result<bool> follow_live(Viewer& v) {
+  const bool more = v.feed->pump(v.decoder);
+  while (true) {
+    STEREOCAST_ASSIGN_OR_RETURN(const bool next, v.decoder.next_unit());
+    if (!next) break;
+    v.report->shown(v.decoder);
+  }
+  for (const StreamError& e : v.decoder.take_errors())
+    std::cerr << "stereocast-view: " << stream_error_name(e.id) << " at byte " << e.offset
+              << " (skipped)\n";
+  STEREOCAST_RETURN_IF_ERROR(v.feed->status());
+  return more || !v.decoder.done();
+}
+
 Result<Viewer> load(const Options& o) {
-  STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, StreamFile::open(o.input));
+  const bool url = is_url(o.input);
+  ContainerReadOptions read_options;
+  read_options.wait_seconds = o.wait_s;
+  read_options.idle_seconds = o.idle_s;
+  if (url)
+    std::cerr << "stereocast-view: waiting for the programme on " << o.input << " (up to "
+              << o.wait_s << " s)\n";
+  STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, StreamFile::open(o.input, read_options));
   STEREOCAST_ASSIGN_OR_RETURN(DisplaySetup setup,
                               o.display.empty()
                                   ? Result<DisplaySetup>(DisplaySetup{
                                         centred_display(0.531, 0.299, 960, 540, 0.6).value(), {}})
                                   : read_display_file(o.display));
-  Viewer v{setup, Decoder(live_options()), std::nullopt, *parse_stereo_layout(o.layout), {}, {}};
-  v.decoder.read_from(std::move(file));
-  const Result<bool> first = v.decoder.next_unit();
+  Viewer v{setup,        Decoder(live_options(o)),
+           std::nullopt, *parse_stereo_layout(o.layout),
+           {},           {},
+           nullptr,      nullptr};
+  Result<bool> first = false;
+  if (url) {
+    v.report = std::make_unique<tools::LiveReport>(o.input, file.transport());
+    v.feed = std::make_unique<tools::LiveFeed>(std::move(file));
+    // The window opens with the first picture: the next random-access unit.
+    while (true) {
+      STEREOCAST_ASSIGN_OR_RETURN(const bool going, follow_live(v));
+      if (v.decoder.has_unit() || !going) break;
+      SDL_Delay(5);
+    }
+    first = v.decoder.has_unit();
+  } else {
+    v.decoder.read_from(std::move(file));
+    first = v.decoder.next_unit();
+  }
   for (const StreamError& e : v.decoder.take_errors())
     std::cerr << "stereocast-view: " << o.input << ": " << stream_error_name(e.id) << " at byte "
               << e.offset << " (skipped)\n";
@@ -109,9 +160,13 @@ Image render_frame(Viewer& v, double seconds, double last_ms, bool& eye_ok) {
   Image frame = v.layout == StereoLayout::kSeparate
                     ? v.frame.left.colour
                     : compose_stereo(v.frame.left.colour, v.frame.right.colour, v.layout);
-  char text[64];
-  std::snprintf(text, sizeof text, "%.1f MS %s", last_ms,
-                std::string(stereo_layout_name(v.layout)).c_str());
+  char text[96];
+  if (v.report && v.report->last_latency_ms() >= 0)
+    std::snprintf(text, sizeof text, "%.1f MS %s LATENCY %.0f MS", last_ms,
+                  std::string(stereo_layout_name(v.layout)).c_str(), v.report->last_latency_ms());
+  else
+    std::snprintf(text, sizeof text, "%.1f MS %s", last_ms,
+                  std::string(stereo_layout_name(v.layout)).c_str());
   draw_text(frame, 8, 8, text, 3);
   return frame;
 }
@@ -193,6 +248,14 @@ int run(const Options& o) {
       if (event.type == SDL_MOUSEMOTION && !v.track)
         handle_mouse(v, event.motion.x, event.motion.y, W, H);
     }
+    if (v.feed) {
+      const Result<bool> going = follow_live(v);
+      if (!going.ok()) {
+        std::cerr << "stereocast-view: " << going.status().to_string() << '\n';
+        break;
+      }
+      if (!*going) break;  // the programme has ended
+    }
     const auto t0 = std::chrono::steady_clock::now();
     bool eye_ok = true;
     const Image image =
@@ -216,6 +279,7 @@ int run(const Options& o) {
   SDL_DestroyRenderer(renderer);
   SDL_DestroyWindow(window);
   SDL_Quit();
+  if (v.report) v.report->print_summary("stereocast-view");
   return 0;
 }
 
@@ -226,7 +290,17 @@ int main(int argc, char** argv) {
   stereocast::view::Options o;
   CLI::App app{"stereocast-view: look at a stream with a simulated, or replayed, head"};
   app.set_version_flag("--version", std::string("stereocast-view ") + STEREOCAST_VERSION);
-  app.add_option("input", o.input, "Stream (.scast), '-' for standard input")->required();
+  app.add_option("input", o.input,
+                 "Stream (.scast, or .ts, .mkv, .mp4 carrying one), '-' for standard input, or a "
+                 "live programme's URL (udp://HOST:PORT, rtp://, srt://)")
+      ->required();
+  app.add_option("--wait", o.wait_s, "URL: seconds to wait for the sender before giving up")
+      ->check(stereocast::tools::finite_in(0.1, 86400))
+      ->capture_default_str();
+  app.add_option("--idle", o.idle_s,
+                 "URL: seconds without data after which the programme has ended")
+      ->check(stereocast::tools::finite_in(0.1, 86400))
+      ->capture_default_str();
   app.add_option("--display", o.display,
                  "Display file (default: a 24\" monitor at 960x540, 0.6 m)");
   app.add_option("--layout", o.layout, "Start layout (L switches)")
@@ -237,10 +311,15 @@ int main(int argc, char** argv) {
       ->check(stereocast::tools::finite_in(1e-3, 1e6))
       ->capture_default_str();
   app.add_option("--frames", o.frames, "Quit after this many frames (0: when closed)");
+  app.add_option("--zone-easing", o.zone_easing,
+                 "on: past the stream's declared viewing zone the eyes are eased back toward it")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   app.footer(
       "Mouse: the head follows it across the window. Arrows: 1 cm steps; W/S: toward/away;\n"
       "L: next layout; R: reset; Q or Esc: quit.\n"
-      "Example: stereocast-view out/demo/boxes.scast --layout side-by-side");
+      "Examples: stereocast-view out/demo/boxes.scast --layout side-by-side\n"
+      "          stereocast-view udp://127.0.0.1:5000     # a live programme");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

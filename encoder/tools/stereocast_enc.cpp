@@ -59,6 +59,7 @@ struct ToolOptions {
   double delta_precision_px = 0.05;
   int threads = 0;
   tools::VideoFlags video;
+  std::vector<double> zone;  // x0 y0 z0 x1 y1 z1: the declared viewing zone (spec §8.1)
 };
 
 int report(int code, const Status& status) {
@@ -331,6 +332,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     static_assert(TimeBase{}.numerator == 1 && TimeBase{}.denominator == 90000);
     unit.timestamp = input.timestamp;
     unit.views = std::move(views).value();
+    if (o.zone.size() == 6)
+      unit.zone = ViewingZone{{o.zone[0], o.zone[1], o.zone[2]}, {o.zone[3], o.zone[4], o.zone[5]}};
     const auto coding_start = std::chrono::steady_clock::now();
     const Status added = writer.add(unit);
     totals.coding +=
@@ -442,6 +445,12 @@ int main(int argc, char** argv) {
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
   tools::add_video_options(app, o.video);
+  app.add_option("--zone", o.zone,
+                 "declare the viewing zone: X0,Y0,Z0,X1,Y1,Z1, a box of eye positions in the rig's "
+                 "frame that holds every camera centre (receivers may ease heads back into it)")
+      ->delimiter(',')
+      ->expected(6)
+      ->check(finite_in(-1e6, 1e6));
   app.add_option("--fps", o.input.fps, "frame rate of image sequences without --timestamps")
       ->check(finite_in(1e-3, 1e6));
   app.add_option("--dump-delta", o.dump_delta, "write DIR/<camera name>.exr (channel 'delta')");
