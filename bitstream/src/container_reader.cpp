@@ -86,10 +86,11 @@ std::uint64_t wall_clock_us() {
                                         .count());
 }
 
-const TransportLog::Unit* TransportLog::find(std::uint64_t index) const {
+std::optional<TransportLog::Unit> TransportLog::find(std::uint64_t index) const {
+  std::lock_guard lock(mutex);
   for (auto u = units.rbegin(); u != units.rend(); ++u)
-    if (u->index == index) return &*u;
-  return nullptr;
+    if (u->index == index) return *u;
+  return std::nullopt;
 }
 
 struct ContainerReader::Impl {
@@ -138,6 +139,7 @@ struct ContainerReader::Impl {
     u.sent_us = r.sent_us;
     u.received_us = wall_clock_us();
     u.picture_missing = r.elided && !(picture && picture->size() == r.elided_length);
+    std::lock_guard lock(log->mutex);
     log->units.push_back(u);
   }
 

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 namespace stereocast::tools {
 namespace {
@@ -24,6 +26,49 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+struct LiveFeed::Shared {
+  std::mutex mutex;
+  std::vector<std::uint8_t> bytes;
+  bool ended = false, closed = false;
+  Status status;
+};
+
+LiveFeed::LiveFeed(StreamFile file) : shared_(std::make_shared<Shared>()) {
+  std::thread([shared = shared_, file = std::move(file)]() mutable {
+    std::vector<std::uint8_t> piece(1 << 16);
+    while (true) {
+      const Result<std::size_t> got = file.read(piece);
+      std::lock_guard lock(shared->mutex);
+      if (!got.ok() || (*got == 0 && file.at_end())) {
+        shared->ended = true;
+        if (!got.ok()) shared->status = got.status();
+        return;
+      }
+      shared->bytes.insert(shared->bytes.end(), piece.begin(),
+                           piece.begin() + std::ptrdiff_t(*got));
+      if (shared.use_count() == 1) return;  // nobody listens any more
+    }
+  }).detach();
+}
+
+LiveFeed::~LiveFeed() = default;
+
+bool LiveFeed::pump(Decoder& decoder) {
+  std::lock_guard lock(shared_->mutex);
+  if (!shared_->bytes.empty()) decoder.push(shared_->bytes);
+  shared_->bytes.clear();
+  if (shared_->ended && !shared_->closed) {
+    decoder.close();
+    shared_->closed = true;
+  }
+  return !shared_->ended;
+}
+
+Status LiveFeed::status() const {
+  std::lock_guard lock(shared_->mutex);
+  return shared_->status;
+}
+
 LiveReport::LiveReport(std::string input, std::shared_ptr<const TransportLog> log)
     : input_(std::move(input)), log_(std::move(log)) {}
 
@@ -34,12 +79,14 @@ void LiveReport::shown(const Decoder& decoder) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   shown_.push_back(index);
   if (!log_) return;
-  if (const TransportLog::Unit* u = log_->find(index); u && u->sent_us > 0)
+  if (const std::optional<TransportLog::Unit> u = log_->find(index); u && u->sent_us > 0)
     latency_ms_.push_back(double(std::int64_t(wall_clock_us() - u->sent_us)) / 1000);
 }
 
 bool LiveReport::damaged() const {
   if (!missing_between(shown_).empty()) return true;
+  if (!log_) return false;
+  std::lock_guard lock(log_->mutex);
   return log_ && (log_->records_lost > 0 || log_->pictures_lost > 0 ||
                   log_->continuity_errors > 0 || log_->resync_bytes > 0 ||
                   std::any_of(log_->notes.begin(), log_->notes.end(), [](const std::string& n) {
@@ -49,6 +96,7 @@ bool LiveReport::damaged() const {
 
 void LiveReport::print_summary(const char* tool) const {
   if (!log_) return;
+  std::lock_guard lock(log_->mutex);
   for (const std::string& note : log_->notes) std::cerr << tool << ": " << note << '\n';
   if (!is_url(input_)) return;  // a file's sending times are its muxing's, long past
   const std::vector<std::uint64_t> lost = missing_between(shown_);
@@ -76,6 +124,7 @@ Status LiveReport::write_json(const std::string& path) const {
   j["shown"] = shown_;
   j["lost"] = missing_between(shown_);
   j["latency_ms"] = latency_ms_;
+  std::lock_guard lock(log_ ? log_->mutex : dummy_mutex_);
   if (log_)
     j["transport"] = {{"records_lost", log_->records_lost},
                       {"pictures_lost", log_->pictures_lost},

@@ -6,13 +6,35 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "stereocast/container.h"
 #include "stereocast/decoder.h"
+#include "stereocast/stream_file.h"
 
 namespace stereocast::tools {
+
+// A live input read on a thread of its own, so that an interactive receiver keeps drawing
+// while the transport blocks: pump() hands what has arrived to a Decoder fed by push().
+class LiveFeed {
+ public:
+  explicit LiveFeed(StreamFile file);
+  // The thread may be blocked in a read (up to the input's idle time): it is left to finish
+  // on its own, owning what it uses.
+  ~LiveFeed();
+  LiveFeed(const LiveFeed&) = delete;
+  LiveFeed& operator=(const LiveFeed&) = delete;
+  // Pushes the bytes that have arrived into `decoder` (and closes it once the input has
+  // ended); false once ended. status() tells why it ended (ok: the programme ended).
+  bool pump(Decoder& decoder);
+  Status status() const;
+
+ private:
+  struct Shared;
+  std::shared_ptr<Shared> shared_;
+};
 
 class LiveReport {
  public:
@@ -20,6 +42,8 @@ class LiveReport {
   LiveReport(std::string input, std::shared_ptr<const TransportLog> log);
   // The decoder's current unit has just been shown.
   void shown(const Decoder& decoder);
+  // The last shown unit's latency in ms (-1 unknown), for an overlay.
+  double last_latency_ms() const { return latency_ms_.empty() ? -1 : latency_ms_.back(); }
   // Units the transport or the stream reported damaged, or that never came.
   bool damaged() const;
   // Notes of the transport (a cut file, the sender gone) and a summary line on stderr.
@@ -35,6 +59,7 @@ class LiveReport {
   double joined_after_s_ = -1;
   std::vector<std::uint64_t> shown_;
   std::vector<double> latency_ms_;
+  mutable std::mutex dummy_mutex_;  // locked instead of the log's when there is none
 };
 
 }  // namespace stereocast::tools

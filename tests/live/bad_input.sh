@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Live input that goes wrong, on the loopback only: a URL that cannot be reached, a receiver
 # started before its sender (a clean wait), a sender that never comes (--wait), a sender that
-# stops (the receiver ends cleanly), a relay given bad arguments or a port in use. Clear
+# stops (the receiver ends cleanly), stereocast-view watching live, a relay given bad arguments or a port in use. Clear
 # messages and documented exit codes, never a crash. Run by ctest as live.bad_input.
 # Usage: bad_input.sh BUILD_DIR
 set -u
@@ -42,6 +42,20 @@ rc=$(cat "$work/dec.rc")
 grep -q "waiting for the programme" "$work/dec.err" && pass "the receiver said it was waiting" || fail "no waiting message"
 grep -q "the programme has ended" "$work/dec.err" && pass "the receiver said the programme ended" || fail "no end message"
 grep -q "20 units shown (from unit 0" "$work/dec.err" && pass "it showed every unit" || { fail "units shown"; grep "units shown" "$work/dec.err"; }
+
+# stereocast-view watches a live programme (SDL's dummy video driver: no display needed).
+view=$build/decoder/stereocast-view
+if [ -x "$view" ]; then
+  (SDL_VIDEODRIVER=dummy timeout 60 "$view" udp://127.0.0.1:$p1 --wait 30 --idle 2 \
+     > "$work/view.out" 2> "$work/view.err"; echo $? > "$work/view.rc") &
+  sleep 1
+  "$enc" "${inputs[@]}" -o udp://127.0.0.1:$p1 > /dev/null 2>&1
+  wait
+  rc=$(cat "$work/view.rc")
+  [ "$rc" -eq 0 ] && grep -q "20 units shown (from unit 0" "$work/view.err" &&
+    pass "stereocast-view showed the live programme and ended with it" ||
+    { fail "stereocast-view live: exit $rc"; tail -3 "$work/view.err"; }
+fi
 
 check "relay: no receiver" 1 "bad arguments" "$relay" --listen udp://127.0.0.1:$p1
 check "relay: --drop 200" 1 "bad arguments" "$relay" --listen udp://127.0.0.1:$p1 --to udp://127.0.0.1:$p2 --drop 200

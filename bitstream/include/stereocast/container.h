@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -88,8 +89,10 @@ struct TransportLog {
   std::uint64_t continuity_errors = 0;
   std::uint64_t resync_bytes = 0;  // bytes skipped to regain TS packet sync
   std::vector<std::string> notes;  // for people: a cut file, a timeout, ...
-  // The unit whose record index is `index` (the last such), if any.
-  const Unit* find(std::uint64_t index) const;
+  // The unit whose record index is `index` (the last such), if any: a copy, since the reader
+  // may be adding units on another thread (it holds `mutex` while it adds).
+  std::optional<Unit> find(std::uint64_t index) const;
+  mutable std::mutex mutex;
 };
 
 struct ContainerReadOptions {
