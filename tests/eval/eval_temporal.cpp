@@ -3,6 +3,10 @@
 // have not changed.
 //
 //   stereocast-eval-temporal [--size WxH] [--frames N] [--euroc DIR] [--euroc-frames N]
+//                            [--require]
+//
+// --require: exit 1 unless, on the synthetic sequence, SequenceEncoder's temporal noise is at
+// most a quarter of the from-scratch figure and its bad-1 at most 0.5 points above it.
 //
 // Synthetic: the moving boxes before a static rig, exact δ known. The temporal noise is the
 // mean |ΔD| in pixels of disparity between consecutive frames over the left view's pixels that
@@ -61,7 +65,9 @@ int parse_size(const std::string& s, int& w, int& h) {
   return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w >= 64 && h >= 64 ? 0 : 1;
 }
 
-void synthetic(int width, int height, int frames) {
+// Returns {temporal noise, bad-1} of from scratch, then of SequenceEncoder.
+std::vector<std::pair<double, double>> synthetic(int width, int height, int frames) {
+  std::vector<std::pair<double, double>> figures;
   const synth::Sequence seq = synth::make_sequence("boxes", {}).value();
   const synth::Rig rig = synth::default_rig(seq.scene, width, height);
   const double baseline = norm(rig.right.C() - rig.left.C());
@@ -126,11 +132,14 @@ void synthetic(int width, int height, int frames) {
         ++static_pixels;
       }
     }
+    const double mean_noise = noise / double(std::max(static_pixels, 1L));
+    const double bad1 = 100.0 * bad / double(pixels);
     std::printf("| %s | %.4f | %.3f | %.2f | %.1f |\n",
-                temporal ? "SequenceEncoder" : "encode_frame (from scratch)",
-                noise / double(std::max(static_pixels, 1L)), error / double(pixels),
-                100.0 * bad / double(pixels), 100.0 * kept / std::max(frames - 1, 1));
+                temporal ? "SequenceEncoder" : "encode_frame (from scratch)", mean_noise,
+                error / double(pixels), bad1, 100.0 * kept / std::max(frames - 1, 1));
+    figures.emplace_back(mean_noise, bad1);
   }
+  return figures;
 }
 
 void euroc(const std::string& dir, int frames) {
@@ -196,6 +205,7 @@ void euroc(const std::string& dir, int frames) {
 int main(int argc, char** argv) {
   int width = 480, height = 270, frames = 6, euroc_frames = 4;
   std::string euroc_dir;
+  bool require = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has = i + 1 < argc;
@@ -203,6 +213,8 @@ int main(int argc, char** argv) {
       ++i;
     } else if (a == "--frames" && has && (frames = std::atoi(argv[i + 1])) >= 2) {
       ++i;
+    } else if (a == "--require") {
+      require = true;
     } else if (a == "--euroc" && has) {
       euroc_dir = argv[++i];
     } else if (a == "--euroc-frames" && has && (euroc_frames = std::atoi(argv[i + 1])) >= 2) {
@@ -210,11 +222,17 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: stereocast-eval-temporal [--size WxH] [--frames N>=2] [--euroc DIR] "
-                   "[--euroc-frames N>=2]\n");
+                   "[--euroc-frames N>=2] [--require]\n");
       return 1;
     }
   }
-  synthetic(width, height, frames);
+  const auto f = synthetic(width, height, frames);
   if (!euroc_dir.empty()) euroc(euroc_dir, euroc_frames);
+  if (require && !(f[1].first <= 0.25 * f[0].first && f[1].second <= f[0].second + 0.5)) {
+    std::fprintf(stderr,
+                 "eval-temporal: the temporal noise is not a quarter of the "
+                 "from-scratch figure, or bad-1 got worse\n");
+    return 1;
+  }
   return 0;
 }
