@@ -186,6 +186,18 @@ Result<PairDisparities> dense_stage(const Image& first, const Image& second, Dis
   DenseParameters parameters;
   parameters.max_volume = options.max_full_resolution_volume;
   parameters.threads = threads;
+  switch (options.preset) {
+    case EncoderPreset::kBest:
+      break;
+    case EncoderPreset::kBalanced:
+      parameters.repair_segments = false;
+      break;
+    case EncoderPreset::kLive:
+      parameters.max_volume = options.max_full_resolution_volume / 4;
+      parameters.repair_mismatching = parameters.repair_segments = false;
+      parameters.smoothing_radius = 2;
+      break;
+  }
   PairDisparities disparities = dense_disparities(first, second, range, parameters);
   diagnostics.times.densification += clock.lap();
   return disparities;

@@ -60,6 +60,7 @@ struct ToolOptions {
   int threads = 0;
   tools::VideoFlags video;
   std::vector<double> zone;  // x0 y0 z0 x1 y1 z1: the declared viewing zone (spec §8.1)
+  std::string preset = "best";
 };
 
 int report(int code, const Status& status) {
@@ -254,6 +255,9 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                  "right (rectified from its matches if their rows do not line up)\n");
   EncoderOptions options;
   options.features = features;
+  options.preset = o.preset == "live"       ? EncoderPreset::kLive
+                   : o.preset == "balanced" ? EncoderPreset::kBalanced
+                                            : EncoderPreset::kBest;
   options.threads = o.threads;
 #ifdef STEREOCAST_HAVE_BITSTREAM
   StreamOptions stream_options;
@@ -444,6 +448,11 @@ int main(int argc, char** argv) {
                  "measuring a live chain");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
   app.add_option("--features", o.features, "sift | orb | akaze");
+  app.add_option("--preset", o.preset,
+                 "δ estimation: best (every stage), balanced (no segment-plane repair), live "
+                 "(coarser matching, no repairs): docs/encoder_presets.md")
+      ->check(CLI::IsMember({"best", "balanced", "live"}))
+      ->capture_default_str();
   tools::add_video_options(app, o.video);
   app.add_option("--zone", o.zone,
                  "declare the viewing zone: X0,Y0,Z0,X1,Y1,Z1, a box of eye positions in the rig's "

@@ -3,7 +3,7 @@
 // both views. bad-T is the percentage of pixels with known ground truth (> 0) whose
 // disparity is off by more than T px; a pixel a method leaves invalid counts as wrong.
 //
-//   stereocast-eval-disparity DATA_DIR [--require-better]
+//   stereocast-eval-disparity DATA_DIR [--require-better] [--preset best|balanced|live]
 //
 // DATA_DIR holds middlebury2003/{cones,teddy}/{im2.png,im6.png,disp2.pgm,disp6.pgm}
 // (ground truth: grey / 4 px, 0 unknown). With --require-better the exit status is 1 unless
@@ -92,7 +92,8 @@ struct Row {
 };
 
 bool evaluate_scene(const std::filesystem::path& dir, const std::string& scene,
-                    std::vector<Row>& rows, double& seconds) {
+                    const stereocast::EncoderOptions& options, std::vector<Row>& rows,
+                    double& seconds) {
   const auto left_r = stereocast::read_image((dir / "im2.png").string());
   const auto right_r = stereocast::read_image((dir / "im6.png").string());
   if (!left_r.ok() || !right_r.ok()) {
@@ -107,7 +108,7 @@ bool evaluate_scene(const std::filesystem::path& dir, const std::string& scene,
       stereocast::default_right_camera(right.width(), right.height()), right, {}};
   const auto start = std::chrono::steady_clock::now();
   stereocast::EncodeDiagnostics diagnostics;
-  auto views = stereocast::encode_frame(l, r, stereocast::EncoderOptions{}, &diagnostics);
+  auto views = stereocast::encode_frame(l, r, options, &diagnostics);
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!views.ok()) {
     std::fprintf(stderr, "%s: %s\n", scene.c_str(), views.status().to_string().c_str());
@@ -134,7 +135,26 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path root = std::filesystem::path(argv[1]) / "middlebury2003";
-  const bool require_better = argc > 2 && std::string(argv[2]) == "--require-better";
+  bool require_better = false;
+  stereocast::EncoderOptions options;
+  std::string preset = "best";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--require-better") {
+      require_better = true;
+    } else if (a == "--preset" && i + 1 < argc) {
+      preset = argv[++i];
+      if (preset == "live")
+        options.preset = stereocast::EncoderPreset::kLive;
+      else if (preset == "balanced")
+        options.preset = stereocast::EncoderPreset::kBalanced;
+      else if (preset != "best")
+        return std::fprintf(stderr, "unknown preset %s\n", preset.c_str()), 2;
+    } else {
+      return std::fprintf(stderr, "unexpected argument %s\n", a.c_str()), 2;
+    }
+  }
+  std::printf("preset %s\n", preset.c_str());
   if (!std::filesystem::is_directory(root)) {
     std::printf("eval-disparity: %s not found, skipped\n", root.string().c_str());
     return 0;
@@ -142,7 +162,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   double seconds = 0;
   for (const char* scene : {"cones", "teddy"})
-    if (!evaluate_scene(root / scene, scene, rows, seconds)) return 1;
+    if (!evaluate_scene(root / scene, scene, options, rows, seconds)) return 1;
   std::printf("%-10s | %-21s | %-21s\n", "view", "stereocast bad-1 bad-2",
               "SGBM       bad-1 bad-2");
   bool better = true;
