@@ -100,6 +100,11 @@ stereocast_test(test_pose_prediction unit/test_pose_prediction.cpp)
 target_link_libraries(test_pose_prediction PRIVATE stereocast_decoder)
 target_compile_definitions(test_pose_prediction PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Containers (spec/containers.md): the record, the NAL framing and the SEI, internal.
+stereocast_test(test_container_record unit/test_container_record.cpp)
+target_link_libraries(test_container_record PRIVATE stereocast_bitstream)
+target_include_directories(test_container_record PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)
+
 # The video profile (spec §13): HEVC planes, random access and damage.
 stereocast_test(test_bitstream_video unit/test_bitstream_video.cpp)
 target_link_libraries(test_bitstream_video PRIVATE stereocast_bitstream stereocast_synth)

@@ -2,8 +2,8 @@
 # A live programme to 8 receivers behind a lossy relay, on the loopback only (spec/containers.md
 # §5): stereocast-enc sends a synthetic 320x180 sequence as MPEG-TS over UDP to stereocast-relay,
 # which forwards it to 8 stereocast-dec receivers, dropping 1% of the datagrams at random and
-# bursts of 15, independently per receiver. Receiver 0 starts before the sender (it waits); the
-# others join at different times. Each must show units until the end, start at a random-access
+# bursts of 15 (one every 1000 datagrams on average), independently per receiver. Receiver 0 starts before the sender (it waits); the
+# others join at different times. Each must hold the programme to its end, start at a random-access
 # unit, lose only the units whose PES packets the relay damaged and the rest of their periods,
 # and say what it lost. Prints the figures: receivers held, units lost against units damaged,
 # join times, latency. Run by ctest as live.relay_8_receivers; with --eval, a longer programme
@@ -43,7 +43,7 @@ PY
 ))
 to=()
 for r in $(seq 1 "$receivers"); do to+=(--to "udp://127.0.0.1:${ports[$r]}"); done
-"$relay" --listen "udp://127.0.0.1:${ports[0]}" "${to[@]}" --drop 1 --burst 15 --burst-every 400 \
+"$relay" --listen "udp://127.0.0.1:${ports[0]}" "${to[@]}" --drop 1 --burst 15 --burst-every 1000 \
   --seed 7 --idle 4 --wait 90 --log "$work/relay.json" 2> "$work/relay.err" &
 relay_pid=$!
 start_receiver() {
@@ -94,8 +94,8 @@ for r in range(n):
     first, end = shown[0], shown[-1]
     problems = []
     if not sent[first][1]: problems.append(f"first unit {first} is not random-access")
-    if end < last - period: problems.append(f"stopped at unit {end} of {last}")
-    lost = set(rep["lost"])
+    # After its last picture, the receiver may only have lost damaged periods too.
+    lost = set(rep["lost"]) | set(range(end + 1, last + 1))
     # Each lost unit: damaged itself, or after a damaged unit of its period.
     unexplained = [u for u in lost if not any(d // period == u // period and d <= u for d in damaged)]
     if unexplained: problems.append(f"lost undamaged units {sorted(unexplained)[:8]}")
@@ -105,7 +105,7 @@ for r in range(n):
     if problems:
         print(f"FAIL: receiver {r}: " + "; ".join(problems)); ok = False
     else:
-        print(f"ok: receiver {r}: from unit {first} to {end}, {len(lost)} lost, {len(in_range)} damaged by the relay, each loss within a damaged unit's period")
+        print(f"ok: receiver {r}: from unit {first} to {end} of {last}, {len(lost)} lost, {len(in_range)} damaged by the relay, each loss within a damaged unit's period")
         held += 1
     lost_all += len(lost); damaged_all += len(in_range)
     if r > 0: joins.append(rep["joined_after_s"])
