@@ -217,6 +217,12 @@ struct ContainerReader::Impl {
       return std::size_t{0};
     }
     if (got == AVERROR_EOF) return std::size_t{0};
+    if (got < 0 && any_byte) {
+      // A connection the sender closed (SRT) ends the programme as silence does.
+      log->notes.push_back(name + ": the sender closed the connection (" + av_error_text(got) +
+                           "): the programme has ended");
+      return std::size_t{0};
+    }
     if (got < 0) return Status(ErrorCode::kIoError, name + ": " + av_error_text(got));
     any_byte = true;
     return std::size_t(got);

@@ -43,6 +43,17 @@ grep -q "waiting for the programme" "$work/dec.err" && pass "the receiver said i
 grep -q "the programme has ended" "$work/dec.err" && pass "the receiver said the programme ended" || fail "no end message"
 grep -q "20 units shown (from unit 0" "$work/dec.err" && pass "it showed every unit" || { fail "units shown"; grep "units shown" "$work/dec.err"; }
 
+# Over SRT: the sender listens, the receiver calls; every unit arrives (SRT repairs loss itself).
+if ffmpeg -hide_banner -protocols 2> /dev/null | grep -qw srt; then
+  (timeout 60 "$dec" "srt://127.0.0.1:$p2?mode=caller" --cameras "$s/rig.json" -o "$work/srt" --wait 30 \
+     --idle 2 > /dev/null 2> "$work/srt.err"; echo $? > "$work/srt.rc") &
+  sleep 0.5
+  "$enc" "${inputs[@]}" -o "srt://127.0.0.1:$p2?mode=listener" > /dev/null 2>&1
+  wait
+  [ "$(cat "$work/srt.rc")" -eq 0 ] && grep -q "20 units shown (from unit 0" "$work/srt.err" &&
+    pass "a live programme over SRT, every unit shown" || { fail "SRT live"; tail -3 "$work/srt.err"; }
+fi
+
 # stereocast-view watches a live programme (SDL's dummy video driver: no display needed).
 view=$build/decoder/stereocast-view
 if [ -x "$view" ]; then
