@@ -69,8 +69,10 @@ ParseStatus HevcDecoder::decode(std::span<const std::uint8_t> data, const Pictur
   Impl& s = *impl_;
   if (random_access) avcodec_flush_buffers(s.context);
   // Limits before allocation (spec §11): a hostile SPS may declare any size HEVC allows, and
-  // libavcodec would allocate its pictures before we see them. Only the view's size is taken.
-  s.context->max_pixels = std::int64_t{format.width} * format.height;
+  // libavcodec would allocate its pictures before we see them. Only the view's size is
+  // taken, with room for the alignment libavcodec adds to the width (up to 64 samples) and to
+  // the coding blocks.
+  s.context->max_pixels = std::int64_t{format.width + 128} * (format.height + 64);
   if (data.size() > std::size_t{1} << 30) return failed("too large");
   if (av_new_packet(s.packet, static_cast<int>(data.size())) < 0) return failed("out of memory");
   std::memcpy(s.packet->data, data.data(), data.size());
