@@ -61,20 +61,6 @@ Status check_view(const AccessUnit& unit, std::size_t v) {
   return {};
 }
 
-ViewHeader view_header_of(const ReferenceView& rv, std::size_t index) {
-  ViewHeader h;
-  h.view_index = static_cast<std::uint16_t>(index);
-  h.width = static_cast<std::uint32_t>(rv.view.width());
-  h.height = static_cast<std::uint32_t>(rv.view.height());
-  const auto arr = [](const Vec3& v) { return std::array<double, 3>{v.x, v.y, v.z}; };
-  h.C = arr(rv.view.C());
-  h.U = arr(rv.view.U());
-  h.V = arr(rv.view.V());
-  h.O = arr(rv.view.O());
-  h.name = rv.name;
-  return h;
-}
-
 }  // namespace
 
 struct StreamWriter::Impl {

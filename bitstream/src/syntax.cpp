@@ -149,6 +149,20 @@ ParseStatus read_view_header(std::span<const std::uint8_t> payload, ViewHeader& 
   return std::nullopt;
 }
 
+ViewHeader view_header_of(const ReferenceView& rv, std::size_t index) {
+  ViewHeader h;
+  h.view_index = static_cast<std::uint16_t>(index);
+  h.width = static_cast<std::uint32_t>(rv.view.width());
+  h.height = static_cast<std::uint32_t>(rv.view.height());
+  const auto arr = [](const Vec3& v) { return std::array<double, 3>{v.x, v.y, v.z}; };
+  h.C = arr(rv.view.C());
+  h.U = arr(rv.view.U());
+  h.V = arr(rv.view.V());
+  h.O = arr(rv.view.O());
+  h.name = rv.name;
+  return h;
+}
+
 std::vector<std::uint8_t> write_view_header(const ViewHeader& h) {
   std::vector<std::uint8_t> out;
   ByteWriter w(out);

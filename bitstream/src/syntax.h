@@ -54,6 +54,8 @@ struct ViewHeader {
 };
 ParseStatus read_view_header(std::span<const std::uint8_t> payload, ViewHeader& out);
 std::vector<std::uint8_t> write_view_header(const ViewHeader& header);
+// The VIEW of a reference view, `index` in its unit (both profiles' writers).
+ViewHeader view_header_of(const ReferenceView& view, std::size_t index);
 
 // §6.1 texture_plane (TXTR): a 4-byte plane header, then the coded data.
 struct TexturePlaneHeader {

@@ -72,20 +72,6 @@ struct PendingUnit {
   }
 };
 
-ViewHeader view_header(const ReferenceView& rv, std::size_t index) {
-  ViewHeader h;
-  h.view_index = static_cast<std::uint16_t>(index);
-  h.width = static_cast<std::uint32_t>(rv.view.width());
-  h.height = static_cast<std::uint32_t>(rv.view.height());
-  const auto arr = [](const Vec3& v) { return std::array<double, 3>{v.x, v.y, v.z}; };
-  h.C = arr(rv.view.C());
-  h.U = arr(rv.view.U());
-  h.V = arr(rv.view.V());
-  h.O = arr(rv.view.O());
-  h.name = rv.name;
-  return h;
-}
-
 // Bytes of a unit that are not coded pictures (framing, headers, masks, correspondences).
 std::uint64_t side_bytes(const PendingUnit& u) {
   std::uint64_t n = kSyncChunkSize + kChunkOverhead + kUnitHeaderSize;
@@ -239,7 +225,7 @@ struct VideoCoder::Impl {
       p.zone = u.zone;
       for (std::size_t v = 0; v < u.views.size(); ++v) {
         PendingUnit::View pv;
-        pv.header = view_header(u.views[v], v);
+        pv.header = view_header_of(u.views[v], v);
         pv.mapping = mappings[v];
         pv.mask = encode_unknown_mask(u.views[v].delta, options.zstd_level);
         pv.correspondences = u.views[v].correspondences;
