@@ -327,7 +327,7 @@ Status ContainerWriter::finish() {
     avio_flush(s.oc->pb);
     // A transport may still hold the last units (SRT's latency window): let them leave
     // before the connection closes.
-    if (s.options.live) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    if (s.options.live) std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     if (s.oc->pb->error < 0)
       return {ErrorCode::kIoError, s.target + ": write failed: " + av_error_text(s.oc->pb->error)};
     avio_closep(&s.oc->pb);

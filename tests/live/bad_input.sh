@@ -17,6 +17,14 @@ s=$work/s
 inputs=(--left "$s/left_%04d.png" --right "$s/right_%04d.png" --delta-left "$s/left_delta_%04d.exr"
         --delta-right "$s/right_delta_%04d.exr" --rig "$s/rig.json" --fps 10 --quality 30 --gop 0.5
         --video-preset ultrafast)
+# One small camera in the real-time configuration: receivers that keep up on a loaded machine.
+python3 - "$s/rig.json" "$work/eye.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["cameras"][0]
+k = 0.25
+K = [[c["K"][0][0] * k, 0, (c["K"][0][2] + 0.5) * k - 0.5], [0, c["K"][1][1] * k, (c["K"][1][2] + 0.5) * k - 0.5], [0, 0, 1]]
+json.dump({"cameras": [{"name": "eye", "width": 80, "height": 45, "C": c["C"], "K": K, "R": c["R"]}]}, open(sys.argv[2], "w"))
+PY
 read -r p1 p2 < <(python3 -c '
 import socket
 a, b = socket.socket(socket.AF_INET, socket.SOCK_DGRAM), socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -32,7 +40,7 @@ fi
 check "a live Matroska output" 1 "MPEG-TS" "$enc" "${inputs[@]}" --container mkv -o udp://127.0.0.1:$p1
 
 # The receiver first: it waits, then shows the programme and ends when the sender stops.
-(timeout 60 "$dec" udp://127.0.0.1:$p1 --cameras "$s/rig.json" -o "$work/live" --wait 30 --idle 2 \
+(timeout 60 "$dec" udp://127.0.0.1:$p1 --cameras "$work/eye.json" --real-time -o "$work/live" --wait 30 --idle 2 \
    > "$work/dec.out" 2> "$work/dec.err"; echo $? > "$work/dec.rc") &
 sleep 1
 check "the sender, 1 s after the receiver" 0 "sending live" "$enc" "${inputs[@]}" -o udp://127.0.0.1:$p1
@@ -45,7 +53,7 @@ grep -q "20 units shown (from unit 0" "$work/dec.err" && pass "it showed every u
 
 # Over SRT: the sender listens, the receiver calls; every unit arrives (SRT repairs loss itself).
 if ffmpeg -hide_banner -protocols 2> /dev/null | grep -qw srt; then
-  (timeout 60 "$dec" "srt://127.0.0.1:$p2?mode=caller" --cameras "$s/rig.json" -o "$work/srt" --wait 30 \
+  (timeout 60 "$dec" "srt://127.0.0.1:$p2?mode=caller" --cameras "$work/eye.json" --real-time -o "$work/srt" --wait 30 \
      --idle 2 > /dev/null 2> "$work/srt.err"; echo $? > "$work/srt.rc") &
   sleep 0.5
   "$enc" "${inputs[@]}" -o "srt://127.0.0.1:$p2?mode=listener" > /dev/null 2>&1
@@ -72,9 +80,12 @@ check "relay: no receiver" 1 "bad arguments" "$relay" --listen udp://127.0.0.1:$
 check "relay: --drop 200" 1 "bad arguments" "$relay" --listen udp://127.0.0.1:$p1 --to udp://127.0.0.1:$p2 --drop 200
 python3 -c '
 import socket, sys, time
-s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", int(sys.argv[1]))); time.sleep(3)' "$p2" &
-sleep 0.5
-check "relay: a port in use" 2 "cannot listen" "$relay" --listen udp://127.0.0.1:$p2 --to udp://127.0.0.1:$p1
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", int(sys.argv[1])))
+open(sys.argv[2], "w").close(); time.sleep(10)' "$p2" "$work/bound" &
+holder=$!
+for _ in $(seq 100); do [ -e "$work/bound" ] && break; sleep 0.1; done
+check "relay: a port in use" 2 "cannot listen" "$relay" --listen udp://127.0.0.1:$p2 --to udp://127.0.0.1:$p1 --wait 1
+kill "$holder" 2> /dev/null
 check "relay: nothing to relay within --wait" 0 "0 datagrams" "$relay" --listen udp://127.0.0.1:$p1 --to udp://127.0.0.1:$p2 --wait 1
 wait
 finish
