@@ -3,6 +3,8 @@
 // whole unit's structure (every CRC, every size against the limits) is valid.
 #include "unit_body.h"
 
+#include <future>
+
 #include "plane_coding.h"
 #include "video_planes.h"
 
@@ -262,43 +264,70 @@ bool UnitBody::complete() const {
   return expect_ == Expect::kAfterDelta && views_.size() == unit_.view_count;
 }
 
-std::optional<StreamError> UnitBody::decode_video_view(const ViewChunks& v, std::size_t index,
-                                                       ReferenceView& rv, ViewCodingInfo& info) {
+// The pictures of one plane sequence each: independent decoders, so the planes of a unit are
+// decoded concurrently (the calling thread takes the first).
+std::optional<StreamError> UnitBody::decode_video_planes(std::vector<ReferenceView>& views,
+                                                         std::vector<ViewCodingInfo>& infos) {
   const bool ra = unit_.random_access;
-  if (ra && video_->texture.size() <= index) {
+  while (ra && video_->texture.size() < views_.size()) {
     // Each plane sequence of a view gets its decoder at the first random-access unit.
     auto texture = HevcDecoder::open(2);
     auto delta = HevcDecoder::open(2);
     if (!texture.ok() || !delta.ok())
-      return error_at(v.texture_offset, StreamErrorId::kPlaneDecodeFailed,
+      return error_at(views_.front().texture_offset, StreamErrorId::kPlaneDecodeFailed,
                       "no HEVC decoder: " + (texture.ok() ? delta : texture).status().message());
     video_->texture.push_back(std::move(texture).value());
     video_->delta.push_back(std::move(delta).value());
   }
-  const int w = rv.view.width(), h = rv.view.height();
-  VideoPicture picture;
-  ParseStatus e =
-      video_->texture[index].decode(v.texture_data, texture_picture_format(w, h), ra, picture);
-  if (e) return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
-  picture_to_texture(picture, rv.texture);
-  if (video_->keep_pictures) info.texture_picture = picture_bytes(picture);
-  e = video_->delta[index].decode(v.delta_data, delta_picture_format(w, h), ra, picture);
-  if (!e) e = picture_to_delta(picture, v.delta.mask, v.delta, rv.delta, info.unknown_samples);
-  if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
-  if (video_->keep_pictures) info.delta_picture = picture_bytes(picture);
+  const auto plane = [&](std::size_t task) -> std::optional<StreamError> {
+    const std::size_t index = task / 2;
+    const ViewChunks& v = views_[index];
+    ReferenceView& rv = views[index];
+    ViewCodingInfo& info = infos[index];
+    const int w = rv.view.width(), h = rv.view.height();
+    VideoPicture picture;
+    if (task % 2 == 0) {
+      if (ParseStatus e = video_->texture[index].decode(v.texture_data,
+                                                        texture_picture_format(w, h), ra, picture))
+        return error_at(v.texture_offset, e->id, "TXTR: " + e->message);
+      picture_to_texture(picture, rv.texture);
+      if (video_->keep_pictures) info.texture_picture = picture_bytes(picture);
+      return std::nullopt;
+    }
+    ParseStatus e =
+        video_->delta[index].decode(v.delta_data, delta_picture_format(w, h), ra, picture);
+    if (!e) e = picture_to_delta(picture, v.delta.mask, v.delta, rv.delta, info.unknown_samples);
+    if (e) return error_at(v.delta_offset, e->id, "DLTA: " + e->message);
+    if (video_->keep_pictures) info.delta_picture = picture_bytes(picture);
+    return std::nullopt;
+  };
+  const std::size_t tasks = 2 * views_.size();
+  std::vector<std::future<std::optional<StreamError>>> others;
+  for (std::size_t t = 1; t < tasks; ++t)
+    others.push_back(std::async(std::launch::async, plane, t));
+  std::vector<std::optional<StreamError>> errors{plane(0)};
+  for (auto& f : others) errors.push_back(f.get());
+  // The first failure in stream order, as a serial decoder would report it.
+  for (auto& e : errors)
+    if (e) return e;
   return std::nullopt;
 }
 
 std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
+  std::vector<ReferenceView> views;
+  std::vector<ViewCodingInfo> infos(views_.size());
+  for (const ViewChunks& v : views_) {
+    const View& view = *v.view;
+    views.push_back({v.header.name, view, Image(view.width(), view.height(), 3),
+                     DeltaMap(view.width(), view.height()), v.correspondences});
+  }
+  if (video_)
+    if (auto e = decode_video_planes(views, infos)) return e;
   for (std::size_t index = 0; index < views_.size(); ++index) {
     const ViewChunks& v = views_[index];
-    const View& view = *v.view;
-    ReferenceView rv{v.header.name, view, Image(view.width(), view.height(), 3),
-                     DeltaMap(view.width(), view.height()), v.correspondences};
-    ViewCodingInfo info;
-    if (video_) {
-      if (auto e = decode_video_view(v, index, rv, info)) return e;
-    } else {
+    ReferenceView& rv = views[index];
+    ViewCodingInfo& info = infos[index];
+    if (!video_) {
       ParseStatus e = v.texture.coding == TextureCoding::kJpeg
                           ? decode_texture_jpeg(v.texture_data, rv.texture)
                           : decode_texture_lossless(v.texture_data, v.texture, rv.texture);

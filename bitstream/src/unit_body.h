@@ -51,8 +51,8 @@ class UnitBody {
   std::optional<StreamError> accept_view(const RawChunk& c);
   std::optional<StreamError> accept_texture(const RawChunk& c);
   std::optional<StreamError> accept_delta(const RawChunk& c);
-  std::optional<StreamError> decode_video_view(const ViewChunks& v, std::size_t index,
-                                               ReferenceView& rv, ViewCodingInfo& info);
+  std::optional<StreamError> decode_video_planes(std::vector<ReferenceView>& views,
+                                                 std::vector<ViewCodingInfo>& infos);
   // The period's view a unit that is not random-access must match (null otherwise).
   const VideoPeriodView* period_view(std::size_t index) const;
   void accept_correspondences(const RawChunk& c, UnitInfo& info);

@@ -54,27 +54,36 @@ VideoPicture texture_to_picture(const Image& t) {
 }
 
 void picture_to_texture(const VideoPicture& p, Image& t) {
-  const int cw = p.cb.width(), ch = p.cb.height();
+  const int cw = p.cb.width(), ch = p.cb.height(), w = t.width();
+  // Two passes per row, each a straight loop the compiler vectorises: the chroma at every
+  // pixel (×16), then the matrix.
   std::vector<int> cb4(static_cast<std::size_t>(cw)), cr4(static_cast<std::size_t>(cw));
+  std::vector<int> u(static_cast<std::size_t>(2 * cw)), v(static_cast<std::size_t>(2 * cw));
   for (int y = 0; y < t.height(); ++y) {
     // Vertically: chroma sits between luma rows 2k and 2k+1, so weights 3/4 and 1/4.
     const int k = y >> 1;
     const int nb = (y & 1) ? std::min(k + 1, ch - 1) : std::max(k - 1, 0);
+    const std::uint16_t *cb_k = p.cb.row(k), *cb_n = p.cb.row(nb);
+    const std::uint16_t *cr_k = p.cr.row(k), *cr_n = p.cr.row(nb);
     for (int i = 0; i < cw; ++i) {
-      cb4[i] = 3 * p.cb.at(i, k) + p.cb.at(i, nb);
-      cr4[i] = 3 * p.cr.at(i, k) + p.cr.at(i, nb);
+      cb4[i] = 3 * cb_k[i] + cb_n[i];
+      cr4[i] = 3 * cr_k[i] + cr_n[i];
+    }
+    // Horizontally: co-sited with even columns, the mean of two neighbours at odd ones.
+    for (int j = 0; j < cw; ++j) {
+      const int jr = std::min(j + 1, cw - 1);
+      u[2 * j] = 4 * cb4[j] - 2048;
+      u[2 * j + 1] = 2 * (cb4[j] + cb4[jr]) - 2048;
+      v[2 * j] = 4 * cr4[j] - 2048;
+      v[2 * j + 1] = 2 * (cr4[j] + cr4[jr]) - 2048;
     }
     const std::uint16_t* luma = p.y.row(y);
     std::uint8_t* out = t.row(y);
-    for (int x = 0; x < t.width(); ++x) {
-      // Horizontally: co-sited with even columns, the mean of two neighbours at odd ones.
-      const int j = x >> 1, jr = std::min(j + 1, cw - 1);
-      const int cb16 = (x & 1) ? 2 * (cb4[j] + cb4[jr]) : 4 * cb4[j];
-      const int cr16 = (x & 1) ? 2 * (cr4[j] + cr4[jr]) : 4 * cr4[j];
-      const int yv = kY * 16 * (luma[x] - 16), u = cb16 - 2048, v = cr16 - 2048;
-      out[3 * x + 0] = clip8((yv + kRv * v + (1 << 16)) >> 17);
-      out[3 * x + 1] = clip8((yv - kGu * u - kGv * v + (1 << 16)) >> 17);
-      out[3 * x + 2] = clip8((yv + kBu * u + (1 << 16)) >> 17);
+    for (int x = 0; x < w; ++x) {
+      const int yv = kY * 16 * (luma[x] - 16);
+      out[3 * x + 0] = clip8((yv + kRv * v[x] + (1 << 16)) >> 17);
+      out[3 * x + 1] = clip8((yv - kGu * u[x] - kGv * v[x] + (1 << 16)) >> 17);
+      out[3 * x + 2] = clip8((yv + kBu * u[x] + (1 << 16)) >> 17);
     }
   }
 }
