@@ -23,7 +23,7 @@ stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
                 unit/test_composite.cpp unit/test_display_file.cpp
                 unit/test_stereo_layout.cpp unit/test_view_synthesis.cpp
                 unit/test_decoder_api.cpp unit/test_quilt.cpp unit/test_hmd_track.cpp
-                unit/test_viewing_zone.cpp)
+                unit/test_viewing_zone.cpp unit/test_hole_fill.cpp)
 target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)
 target_compile_definitions(test_decoder PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

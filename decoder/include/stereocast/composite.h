@@ -26,12 +26,25 @@ void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage
 void composite(WarpedImage& accumulated, float accumulated_weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance = 0.02);
 
-// Fills every hole from the background side: of the nearest covered pixels to its left,
-// right, above and below, those within 10% of the farthest (smallest δ') are blended by
-// inverse distance, and the hole takes the farthest δ'. Disocclusions reveal background, so
-// foreground is never smeared into them. `holes` is left as it was: it still says which
-// pixels were synthesised rather than warped.
-void fill_holes_from_background(WarpedImage& image);
+// How fill_holes_from_background() colours a hole. Both take, of the nearest covered pixels
+// to a hole's left, right, above and below, those within 10% of the farthest (smallest δ')
+// and blend what they give by inverse distance; they differ in what a candidate gives.
+enum class HoleFill {
+  // Its own colour: smooth, but a wide disocclusion becomes streaks along rows and columns.
+  kNearestBackground,
+  // The hole mirrored about its edge: the hole pixel k samples from the candidate takes the
+  // background sample k - 1 beyond it, so the background's texture continues (as its mirror
+  // image) into the hole; where that sample is not covered background, the candidate's own
+  // colour. O(1) more per hole pixel.
+  kBackgroundReflection,
+};
+
+// Fills every hole from the background side by `rule` (HoleFill), and gives it the farthest
+// δ'. Disocclusions reveal background, so foreground is never smeared into them; covered
+// pixels are left as they are, and are all the fill reads, so filling again with another rule
+// replaces the first fill. `holes` is left as it was: it still says which pixels were
+// synthesised rather than warped. synthesize_view() uses the default rule.
+void fill_holes_from_background(WarpedImage& image, HoleFill rule = HoleFill::kNearestBackground);
 
 // How a synthesised pixel gets its colour.
 enum class ColourFetch {
