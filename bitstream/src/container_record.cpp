@@ -124,6 +124,10 @@ Result<UnitRecord> read_unit_record(std::span<const std::uint8_t> data, bool pre
        std::any_of(out.framing.zeros_before.begin(), out.framing.zeros_before.end(),
                    [](auto z) { return z < 2; })))
     return bad("a base picture elided outside the record or with no NAL unit");
+  // The demuxer allocates the picture's place before it has the picture (restore_unit): a
+  // record may not make it allocate more than any broadcast picture needs.
+  if (out.elided && out.elided_length > kMaxElidedBytes)
+    return bad("a base picture elided beyond 64 MiB");
   out.bytes.assign(rest.begin(), rest.end());
   return out;
 }

@@ -58,6 +58,9 @@ struct UnitRecord {
   std::vector<std::uint8_t> bytes;
 };
 std::vector<std::uint8_t> write_unit_record(const UnitRecord& record);
+// The largest base picture a record may elide (spec/containers.md §2): 64 MiB, 15 Gbit/s at
+// 30 pictures a second.
+inline constexpr std::uint32_t kMaxElidedBytes = 64u << 20;
 // kCorruptStream for anything that is not a complete record of version 1; with `prefix` (the
 // transport ended inside it) its bytes may end before the base picture's place.
 Result<UnitRecord> read_unit_record(std::span<const std::uint8_t> data, bool prefix);

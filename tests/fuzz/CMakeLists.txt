@@ -18,6 +18,7 @@ target_link_libraries(stereocast_fuzz_display_readers PUBLIC stereocast_common
                       PRIVATE stereocast_warnings nlohmann_json::nlohmann_json)
 
 stereocast_fuzzer(fuzz_read_stream stereocast_bitstream)
+stereocast_fuzzer(fuzz_container stereocast_bitstream)
 stereocast_fuzzer(fuzz_rig stereocast_common)
 stereocast_fuzzer(fuzz_display stereocast_fuzz_display_readers)
 stereocast_fuzzer(fuzz_track stereocast_fuzz_display_readers)
