@@ -95,7 +95,7 @@ TEST(ViewingZone, TheDecoderEasesAHeadThatLeavesTheZone) {
     return f;
   };
   Pose inside, outside;
-  inside.p = {0, 0, 0.6};    // the nominal eye of the centred display
+  inside.p = {0, 0, 0.6};     // the nominal eye of the centred display
   outside.p = {0.5, 0, 0.6};  // half a metre to the right: scene units past the zone
   EXPECT_EQ(render(true, inside).left.colour, render(false, inside).left.colour);
   const StereoFrame eased = render(true, outside), raw = render(false, outside);
