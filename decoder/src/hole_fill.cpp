@@ -13,11 +13,11 @@ namespace {
 // std::lround(x) for 0 <= x < 256 (as composite.cpp's): halves round up.
 inline std::uint8_t round_to_byte(float x) { return std::uint8_t(int(double(x) + 0.5)); }
 
-// One of a hole pixel's nearest covered pixels along a row or column, and the pixel whose
-// colour it contributes: itself, or (kBackgroundReflection) its mirror image.
+// One of a hole pixel's nearest covered pixels along a row or column.
 struct Candidate {
   int x, y;
   float distance, delta;
+  int period;  // kPeriodicExtension's period of the background beyond it (0: none)
 };
 
 // Within 10% of the farthest δ' (the smallest): the background side of the hole.
@@ -39,6 +39,78 @@ const std::uint8_t* reflected_colour(const WarpedImage& image, const Candidate& 
   return &image.colour.at(c.x, c.y);
 }
 
+constexpr int kMaxPeriod = 24, kPeriodSamples = 2 * kMaxPeriod;
+
+// The period (2..kMaxPeriod samples) of the covered pixels on (cx, cy)'s surface (δ' within
+// 10%) from it along (dx, dy), away from the hole; 0 where they do not repeat. Of the lags
+// past the autocorrelation's first negative value (of the channel sum), the smallest within
+// 90% of the best, if that best is at least 0.6: a texture's multiples of its period score
+// as well as the period.
+int background_period(const WarpedImage& image, int cx, int cy, int dx, int dy) {
+  const float surface = image.delta.at(cx, cy);
+  float a[kPeriodSamples];
+  int n = 0;
+  for (int x = cx, y = cy;
+       n < kPeriodSamples && image.colour.contains(x, y) && !image.holes.at(x, y) &&
+       std::abs(image.delta.at(x, y) - surface) <= 0.1f * surface;
+       x += dx, y += dy) {
+    const std::uint8_t* c = &image.colour.at(x, y);
+    a[n++] = float(c[0] + c[1] + c[2]);
+  }
+  const int max_lag = std::min(kMaxPeriod, n / 2);
+  if (max_lag < 2) return 0;
+  float mean = 0;
+  for (int i = 0; i < n; ++i) mean += a[i];
+  mean /= float(n);
+  for (int i = 0; i < n; ++i) a[i] -= mean;
+  // r[lag]: normalised autocorrelation. A period shows as a rise after r has turned
+  // negative (half a period away the texture is in opposite phase); a smooth gradient, whose
+  // r only falls from lag 1, has none.
+  float r[kMaxPeriod + 1] = {}, best = 0;
+  int first_negative = 0;
+  for (int lag = 1; lag <= max_lag; ++lag) {
+    float ab = 0, aa = 0, bb = 0;
+    for (int i = 0; i + lag < n; ++i) {
+      ab += a[i] * a[i + lag];
+      aa += a[i] * a[i];
+      bb += a[i + lag] * a[i + lag];
+    }
+    // Below about one grey level per sample there is no texture to continue.
+    r[lag] = aa > 9.0f * float(n - lag) && bb > 0 ? ab / std::sqrt(aa * bb) : 0;
+    if (first_negative == 0 && r[lag] < 0) first_negative = lag;
+    if (first_negative != 0) best = std::max(best, r[lag]);
+  }
+  if (first_negative == 0 || best < 0.6f) return 0;
+  for (int lag = std::max(2, first_negative + 1); lag <= max_lag; ++lag)
+    if (r[lag] >= 0.9f * best) return lag;
+  return 0;
+}
+
+// background_period() of the pixels a column's nearest covered pixel above (or below) takes
+// in turn, recomputed only when that pixel changes.
+struct PeriodCache {
+  std::vector<int> row, period;
+  void reset(int W) {
+    row.assign(W, -1);
+    period.assign(W, 0);
+  }
+  int at(const WarpedImage& image, int x, int y, int dy) {
+    if (row[x] != y) row[x] = y, period[x] = background_period(image, x, y, 0, dy);
+    return period[x];
+  }
+};
+
+// The pixel whose colour candidate `c` (period `period` away from the hole, 0: none) gives
+// the hole pixel (x, y) under kPeriodicExtension.
+const std::uint8_t* extended_colour(const WarpedImage& image, const Candidate& c, int x, int y,
+                                    int period) {
+  if (period == 0) return &image.colour.at(c.x, c.y);
+  const int k = int(c.distance);
+  const int dx = (c.x > x) - (c.x < x), dy = (c.y > y) - (c.y < y);
+  const int beyond = period * ((k + period - 1) / period) - k;  // 0 <= beyond < period
+  return &image.colour.at(c.x + beyond * dx, c.y + beyond * dy);
+}
+
 }  // namespace
 
 void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
@@ -49,6 +121,9 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
   thread_local std::vector<int> above, below;
   above.assign(W, -1);
   below.assign(W, -1);
+  const bool periodic = rule == HoleFill::kPeriodicExtension;
+  thread_local PeriodCache above_period, below_period;
+  if (periodic) above_period.reset(W), below_period.reset(W);
   const auto covered_below = [&](int x, int y) {  // at or below y (y a hole: below it), or -1
     int& b = below[x];
     if (b < y && b != H) {
@@ -73,17 +148,22 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
       while (run_end < W && holes[run_end]) ++run_end;
       // The nearest covered pixels left and right of every hole of the run.
       const int left = run_begin - 1, right = run_end < W ? run_end : -1;
+      const int left_period = periodic && left >= 0 ? background_period(image, left, y, -1, 0) : 0;
+      const int right_period =
+          periodic && right >= 0 ? background_period(image, right, y, 1, 0) : 0;
       for (int x = run_begin; x < run_end; ++x) {
         // The nearest covered pixel in each of the four directions.
         Candidate c[4];
         int n = 0;
-        const auto add = [&](int cx, int cy) {
-          c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy)};
+        const auto add = [&](int cx, int cy, int period) {
+          c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy),
+                    period};
         };
-        if (left >= 0) add(left, y);
-        if (right >= 0) add(right, y);
-        if (above[x] >= 0) add(x, above[x]);
-        if (const int b = covered_below(x, y); b >= 0) add(x, b);
+        if (left >= 0) add(left, y, left_period);
+        if (right >= 0) add(right, y, right_period);
+        if (above[x] >= 0) add(x, above[x], periodic ? above_period.at(image, x, above[x], -1) : 0);
+        if (const int b = covered_below(x, y); b >= 0)
+          add(x, b, periodic ? below_period.at(image, x, b, 1) : 0);
         if (n == 0) continue;  // nothing covered in any direction
         // The background side: the candidates within 10% of the farthest (smallest δ'),
         // blended by inverse distance, so the fill is smooth but never takes the occluder's
@@ -96,7 +176,8 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
           const float w = 1.0f / c[i].distance;
           const std::uint8_t* src = rule == HoleFill::kBackgroundReflection
                                         ? reflected_colour(image, c[i], x, y, farthest)
-                                        : &image.colour.at(c[i].x, c[i].y);
+                                    : periodic ? extended_colour(image, c[i], x, y, c[i].period)
+                                               : &image.colour.at(c[i].x, c[i].y);
           for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
           total += w;
         }

@@ -10,6 +10,8 @@ namespace {
 
 constexpr float kFar = 0.1f, kNear = 1.0f;
 constexpr std::uint8_t kForeground = 200;
+constexpr HoleFill kAllRules[] = {HoleFill::kNearestBackground, HoleFill::kBackgroundReflection,
+                                  HoleFill::kPeriodicExtension};
 
 // Vertical stripes of period 4 (30, 30, 220, 220, ...), the background's texture.
 std::uint8_t stripe(int x) { return (x / 2) % 2 ? 220 : 30; }
@@ -49,7 +51,38 @@ TEST(HoleFill, ReflectionContinuesStripesWhereTheNearestRuleSmearsOneColour) {
   EXPECT_EQ(reflected_colours, (std::set<int>{30, 220})) << "stripes, both phases";
 }
 
-TEST(HoleFill, ReflectionPastTheBackgroundFallsBackAndNeverTakesTheForeground) {
+TEST(HoleFill, PeriodicExtensionContinuesStripesInPhase) {
+  WarpedImage image = disocclusion(32, 0, 10, 18);
+  fill_holes_from_background(image, HoleFill::kPeriodicExtension);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 10; x < 18; ++x) {
+      EXPECT_EQ(image.colour.at(x, y), stripe(x)) << x << ", " << y;  // as if never occluded
+      EXPECT_FLOAT_EQ(image.delta.at(x, y), kFar);
+    }
+}
+
+TEST(HoleFill, PeriodicExtensionOfAnAperiodicBackgroundIsTheNearestRule) {
+  WarpedImage periodic = disocclusion(32, 0, 10, 18);
+  for (int y = 0; y < 4; ++y)  // a ramp: no period
+    for (int x = 0; x < 10; ++x)
+      for (int c = 0; c < 3; ++c) periodic.colour.at(x, y, c) = std::uint8_t(20 * x);
+  WarpedImage nearest = periodic;
+  fill_holes_from_background(periodic, HoleFill::kPeriodicExtension);
+  fill_holes_from_background(nearest, HoleFill::kNearestBackground);
+  EXPECT_EQ(periodic.colour, nearest.colour);
+}
+
+TEST(HoleFill, NoRuleTakesTheForeground) {
+  // Background only at x = 3..5, foreground on both sides of it and the hole.
+  for (const HoleFill rule : kAllRules) {
+    WarpedImage image = disocclusion(24, 3, 6, 14);
+    fill_holes_from_background(image, rule);
+    for (int y = 0; y < 4; ++y)
+      for (int x = 6; x < 14; ++x) EXPECT_NE(image.colour.at(x, y), kForeground) << x << ", " << y;
+  }
+}
+
+TEST(HoleFill, ReflectionPastTheBackgroundFallsBackToTheNearestRule) {
   // Background only at x = 3..5: deeper than 3 px into the hole the mirror would reach the
   // foreground at x < 3, so those pixels take the edge's colour (the nearest rule).
   WarpedImage image = disocclusion(24, 3, 6, 14);
@@ -64,7 +97,7 @@ TEST(HoleFill, ReflectionPastTheBackgroundFallsBackAndNeverTakesTheForeground) {
 
 TEST(HoleFill, CoveredPixelsAndTheHoleMaskStayAsTheyWere) {
   const WarpedImage before = disocclusion(32, 0, 10, 18);
-  for (const HoleFill rule : {HoleFill::kNearestBackground, HoleFill::kBackgroundReflection}) {
+  for (const HoleFill rule : kAllRules) {
     WarpedImage after = before;
     fill_holes_from_background(after, rule);
     EXPECT_EQ(after.holes, before.holes);

@@ -37,6 +37,13 @@ enum class HoleFill {
   // image) into the hole; where that sample is not covered background, the candidate's own
   // colour. O(1) more per hole pixel.
   kBackgroundReflection,
+  // The background's periodic extension: where the covered background beyond the candidate
+  // (on its surface, along the line from the hole) repeats with a period P of 2..24
+  // samples (normalised autocorrelation >= 0.6 over up to 48 samples), the hole pixel k
+  // samples from it takes the sample P * ceil(k / P) - k beyond it, so a periodic texture
+  // continues in phase, whatever its orientation; elsewhere the candidate's own colour.
+  // Each candidate's period is estimated once per run of holes it serves.
+  kPeriodicExtension,
 };
 
 // Fills every hole from the background side by `rule` (HoleFill), and gives it the farthest
