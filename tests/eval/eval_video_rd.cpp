@@ -6,7 +6,8 @@
 // true view there.
 //
 //   stereocast-eval-video-rd [DATA_DIR] [--size WxH] [--frames N] [--fps F] [--every K]
-//       [--euroc-frames N] [--preset P] [--no-ssim] [--threads N] [--csv FILE] [--svg FILE]
+//       [--euroc-frames N] [--crf LIST] [--preset P] [--no-ssim] [--threads N] [--csv FILE] [--svg
+//       FILE]
 //   stereocast-eval-video-rd --plot CSV --svg FILE      (the figure again from a CSV)
 //
 // Sources (video_rd_sources.h): the photo-textured synthetic sequence with its exact δ (so the
@@ -61,7 +62,7 @@ std::vector<Coding> codings_for(const Source& source, const Settings& settings) 
     return o;
   };
   for (const double gop : {0.0, 1.0})
-    for (const int crf : {22, 27, 32, 37})
+    for (const int crf : settings.crfs)
       out.push_back(
           {gop > 0 ? "video" : "all-intra", "CRF " + std::to_string(crf), video(gop, crf, 0)});
   if (source.target_rate > 0) {
@@ -215,6 +216,7 @@ void print_summary(const Source& s, const std::vector<Measured>& all, const Sett
   const auto video = curve(all, "video"), intra = curve(all, "all-intra"),
              jpeg = curve(all, "jpeg");
   const std::optional<double> vs_intra = bd_rate(intra, video);
+  if (!s.note.empty()) std::printf("\n%s: %s", s.name.c_str(), s.note.c_str());
   std::printf("\n%s: BD-rate (classic cubic fit of log rate in PSNR all, VCEG-M33):\n",
               s.name.c_str());
   std::printf("  video vs all-intra: %s\n  video vs JPEG: %s\n  all-intra vs JPEG: %s\n",
@@ -279,7 +281,7 @@ int replot(const Settings& settings) {
 
 int run(const Settings& settings) {
   std::vector<Source> sources;
-  {
+  if (settings.frames > 0) {
     Result<Source> photo = photo_source(settings);
     if (!photo.ok()) {
       std::fprintf(stderr, "stereocast-eval-video-rd: %s\n", photo.status().to_string().c_str());

@@ -72,8 +72,11 @@ void draw_grid(std::ostringstream& svg, const Axes& a) {
       if (std::log10(rate) > a.log_hi + 1e-9) break;
       const double x = a.x(rate);
       svg << "<line x1='" << x << "' y1='" << kTop << "' x2='" << x << "' y2='" << plot_bottom
-          << "' stroke='#ddd'/>\n<text x='" << x << "' y='" << plot_bottom + 16
-          << "' text-anchor='middle'>" << number(rate, "%g") << "</text>\n";
+          << "' stroke='#ddd'/>\n";
+      // Beyond three decades the 2 and 5 labels would run into each other.
+      if (m == 1 || a.log_hi - a.log_lo <= 3)
+        svg << "<text x='" << x << "' y='" << plot_bottom + 16 << "' text-anchor='middle'>"
+            << number(rate, "%g") << "</text>\n";
     }
   const double step = a.q_hi - a.q_lo > 12 ? 4 : a.q_hi - a.q_lo > 6 ? 2 : 1;
   for (double q = a.q_lo; q <= a.q_hi + 1e-9; q += step) {

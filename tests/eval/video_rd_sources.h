@@ -18,11 +18,12 @@ struct Settings {
   std::string data = "../shared/data";
   // The photo sequence. The defaults are sized for CI; docs/video_rd.md gives the 1080p command.
   int width = 320, height = 180;
-  int frames = 20;
+  int frames = 20;  // 0 = leave the photo sequence out
   double fps = 30;
   int every = 2;         // synthesise and compare every K-th unit (all are decoded)
   int euroc_frames = 2;  // 0 = leave EuRoC out; each frame's δ is estimated (seconds a frame)
   std::string preset = "medium";
+  std::vector<int> crfs = {22, 27, 32, 37};  // the HEVC curves' points (BD-rates need 4)
   bool ssim = true;
   int threads = 2;  // the receiver's and the encoder's
   std::string csv, svg;
@@ -47,6 +48,7 @@ struct Source {
   std::vector<AccessUnit> units;
   std::vector<Target> targets;
   std::vector<std::vector<Image>> truth;  // [unit][target]; empty for units not compared
+  std::string note;                       // how the input was made, for the summary
 };
 
 // The photo-textured synthetic sequence (Cones' im2 and Tsukuba's view1 as textures), its
@@ -55,9 +57,10 @@ struct Source {
 // 1920x1080 at 30 fps by pixels and frame rate.
 Result<Source> photo_source(const Settings& settings);
 
-// EuRoC V1_01's left camera, undistorted onto its ideal pinhole with δ estimated by
-// encode_frame from each stereo pair, as a one-view stream; the truth is the right camera's
-// image undistorted onto its ideal camera (what encode_frame returns for it).
+// EuRoC V1_01's left camera, undistorted onto its ideal pinhole with δ estimated from each
+// stereo pair by SequenceEncoder (as stereocast-enc encodes sequences), as a one-view stream; the
+// truth is the right camera's image undistorted onto its ideal camera (what encode_frame returns
+// for it).
 Result<Source> euroc_source(const Settings& settings);
 
 }  // namespace stereocast::eval
