@@ -7,10 +7,19 @@
 // rendered ground truth. The range is the largest displacement up to which every step keeps
 // the PSNR of both eyes at or above 30 dB.
 //
-// Usage: stereocast-eval-head-motion [--scene NAME|all] [--csv FILE]
+// Usage: stereocast-eval-head-motion [--scene NAME|all] [--csv FILE] [--figure DIR] [--bench]
+//
+// With two references and the head up to kFillIpd away along each axis, the residual hole
+// filling's rules (HoleFill) are compared on the same synthesised views: each view's holes
+// are filled again with each rule (the fill reads covered pixels only), and PSNR and SSIM
+// are reported over the disoccluded pixels apart from the rest. --figure writes a crop of
+// the truth and each fill at a wide disocclusion; --bench times each rule at 1080p.
 //
 // What bounds the range is what no reference saw: moving sideways by one IPD in front of the
 // "boxes" scene uncovers 9% of the view, which holds nearly 90% of the squared error.
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,6 +30,7 @@
 
 #include "stereocast/composite.h"
 #include "stereocast/display.h"
+#include "stereocast/image_io.h"
 #include "stereocast/image_metrics.h"
 #include "stereocast/synth.h"
 
@@ -30,6 +40,82 @@ namespace {
 constexpr double kPsnrFloor = 30.0;
 constexpr double kStepIpd = 0.25;
 constexpr double kMaxIpd = 16.0;
+constexpr double kFillIpd = 4.0;  // the hole-fill comparison's range
+constexpr HoleFill kRules[] = {HoleFill::kNearestBackground, HoleFill::kBackgroundReflection,
+                               HoleFill::kPeriodicExtension};
+constexpr int kRuleCount = 3;
+
+// SSIM (Wang et al. 2004) of the luma of two RGB images, per pixel: 11x11 Gaussian window,
+// sigma 1.5, the image's edge clamped.
+Plane<float> ssim_map(const Image& a, const Image& b) {
+  const int W = a.width(), H = a.height();
+  float g[11], total = 0;
+  for (int i = 0; i < 11; ++i)
+    total += g[i] = float(std::exp(-(i - 5) * (i - 5) / (2 * 1.5 * 1.5)));
+  for (float& v : g) v /= total;
+  // The five local moments' sources, then a separable blur of each.
+  std::array<Plane<float>, 5> m;
+  for (Plane<float>& p : m) p = Plane<float>(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const auto luma = [&](const Image& i) {
+        return 0.299f * i.at(x, y, 0) + 0.587f * i.at(x, y, 1) + 0.114f * i.at(x, y, 2);
+      };
+      const float u = luma(a), v = luma(b);
+      m[0].at(x, y) = u, m[1].at(x, y) = v, m[2].at(x, y) = u * u, m[3].at(x, y) = v * v;
+      m[4].at(x, y) = u * v;
+    }
+  Plane<float> tmp(W, H);
+  for (Plane<float>& p : m) {
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        float s = 0;
+        for (int i = 0; i < 11; ++i) s += g[i] * p.at(std::clamp(x + i - 5, 0, W - 1), y);
+        tmp.at(x, y) = s;
+      }
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        float s = 0;
+        for (int i = 0; i < 11; ++i) s += g[i] * tmp.at(x, std::clamp(y + i - 5, 0, H - 1));
+        p.at(x, y) = s;
+      }
+  }
+  const float c1 = 6.5025f, c2 = 58.5225f;  // (0.01 * 255)^2, (0.03 * 255)^2
+  Plane<float> out(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float mu = m[0].at(x, y), mv = m[1].at(x, y);
+      const float su = m[2].at(x, y) - mu * mu, sv = m[3].at(x, y) - mv * mv;
+      const float cov = m[4].at(x, y) - mu * mv;
+      out.at(x, y) =
+          (2 * mu * mv + c1) * (2 * cov + c2) / ((mu * mu + mv * mv + c1) * (su + sv + c2));
+    }
+  return out;
+}
+
+// Squared error and SSIM summed over a set of pixels, to pool over views.
+struct Pooled {
+  double sse = 0, ssim = 0, pixels = 0;
+  double psnr() const { return sse > 0 ? 10 * std::log10(255.0 * 255.0 * 3 * pixels / sse) : 99; }
+  double mean_ssim() const { return pixels > 0 ? ssim / pixels : 1; }
+};
+
+// [rule (kRules)][0: disoccluded (out.holes), 1: the rest]
+using FillQuality = std::array<std::array<Pooled, 2>, kRuleCount>;
+
+void pool(const Image& got, const Image& truth, const Mask& holes, std::array<Pooled, 2>& into) {
+  const Plane<float> ssim = ssim_map(got, truth);
+  for (int y = 0; y < got.height(); ++y)
+    for (int x = 0; x < got.width(); ++x) {
+      Pooled& p = into[holes.at(x, y) ? 0 : 1];
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(got.at(x, y, c)) - truth.at(x, y, c);
+        p.sse += d * d;
+      }
+      p.ssim += ssim.at(x, y);
+      p.pixels += 1;
+    }
+}
 
 struct StereoQuality {
   double whole = 99, interior = 99;  // the worse eye's PSNR: whole image, resolved pixels only
@@ -63,7 +149,9 @@ Setup make_setup(const std::string& scene_name) {
 // The worse of the two eyes' PSNR for a head at `head`; nothing if an eye is behind the screen.
 // "Interior" leaves out silhouettes, creases and grazing surfaces (synth::resolved_pixels),
 // whose point-sampled edges cost a full-contrast error for any sub-pixel shift.
-std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, int reference_count) {
+// When `fill` is given, each eye's holes are filled again with each rule and pooled into it.
+std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, int reference_count,
+                                         FillQuality* fill = nullptr) {
   Pose pose;
   pose.p = head;
   const EyePair eyes = eyes_for_pose(s.display, pose);
@@ -81,6 +169,11 @@ std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, int r
     worst.interior =
         std::min(worst.interior,
                  psnr(out.colour, truth.colour, synth::resolved_pixels(s.scene, desired, truth)));
+    for (int r = 0; fill && r < kRuleCount; ++r) {
+      WarpedImage refilled = out;
+      fill_holes_from_background(refilled, kRules[r]);
+      pool(refilled.colour, truth.colour, out.holes, (*fill)[r]);
+    }
   }
   return worst;
 }
@@ -90,19 +183,120 @@ struct Direction {
   Vec3 axis;  // tracker frame: x right, y up, z toward the viewer
 };
 
+// `image`'s w x h window at (x0, y0), each pixel repeated `zoom` times, into `out` at (ox, 0).
+void paste_zoomed(const Image& image, int x0, int y0, int w, int h, int zoom, int ox, Image& out) {
+  for (int y = 0; y < h * zoom; ++y)
+    for (int x = 0; x < w * zoom; ++x)
+      for (int c = 0; c < 3; ++c) out.at(ox + x, y, c) = image.at(x0 + x / zoom, y0 + y / zoom, c);
+}
+
+// The left eye for a head at `head`, two references: where its holes are densest, a crop of
+// (holes in magenta over the truth | truth | each rule of kRules).
+Status write_figure(const Setup& s, const Vec3& head, const std::string& path) {
+  Pose pose;
+  pose.p = head;
+  const View desired =
+      s.placement.view_to_scene(*s.display.eye_view(eyes_for_pose(s.display, pose).left));
+  const Reference* refs[] = {&s.references[0], &s.references[1]};
+  WarpedImage out;
+  SynthesisScratch scratch;
+  synthesize_view(refs, desired, WarpOptions{}, out, scratch);
+  const Image truth = synth::render(s.scene, desired).colour;
+  constexpr int kW = 120, kH = 90, kZoom = 3, kGap = 4;
+  int best = -1, bx = 0, by = 0;
+  for (int y0 = 0; y0 + kH <= desired.height(); y0 += 6)
+    for (int x0 = 0; x0 + kW <= desired.width(); x0 += 6) {
+      int n = 0;
+      for (int y = y0; y < y0 + kH; ++y)
+        for (int x = x0; x < x0 + kW; ++x) n += out.holes.at(x, y);
+      if (n > best) best = n, bx = x0, by = y0;
+    }
+  Image marked = truth;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x)
+      if (out.holes.at(x, y)) marked.at(x, y, 0) = marked.at(x, y, 2) = 255, marked.at(x, y, 1) = 0;
+  const int panel = kW * kZoom;
+  constexpr int kPanels = 2 + kRuleCount;
+  Image figure(kPanels * panel + (kPanels - 1) * kGap, kH * kZoom, 3, 255);
+  const Image* panels[kPanels] = {&marked, &truth};
+  std::array<WarpedImage, kRuleCount> filled;
+  for (int r = 0; r < kRuleCount; ++r) {
+    filled[r] = out;
+    fill_holes_from_background(filled[r], kRules[r]);
+    panels[2 + r] = &filled[r].colour;
+  }
+  for (int i = 0; i < kPanels; ++i)
+    paste_zoomed(*panels[i], bx, by, kW, kH, kZoom, i * (panel + kGap), figure);
+  std::printf("figure %s: crop %dx%d at (%d, %d) of the left eye, %.1f%% of it disoccluded\n",
+              path.c_str(), kW, kH, bx, by, 100.0 * best / (kW * kH));
+  return write_image(path, figure);
+}
+
+// The fill's cost at 1080p: the left reference alone warped to a view one baseline to its
+// left (wide disocclusions), filled by each rule; the median of 11 runs.
+void bench_1080p(const std::string& scene_name) {
+  const synth::Scene scene = synth::make_scene(scene_name).value();
+  const synth::Rig rig = synth::default_rig(scene, 1920, 1080);
+  synth::Rendering r = synth::render(scene, rig.left);
+  const Reference ref =
+      Reference::create(rig.left, std::move(r.colour), std::move(r.delta)).value();
+  const View desired =
+      View::from_p(rig.left.C() * 2.0 - rig.right.C(), rig.left.P(), 1920, 1080).value();
+  const WarpedImage warped = warp(ref, desired);
+  std::printf("| %s | %.1f%% |", scene_name.c_str(), 100 * warped.hole_fraction());
+  for (const HoleFill rule : kRules) {
+    std::vector<double> ms;
+    for (int i = 0; i < 11; ++i) {
+      WarpedImage image = warped;
+      const auto t0 = std::chrono::steady_clock::now();
+      fill_holes_from_background(image, rule);
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::nth_element(ms.begin(), ms.begin() + 5, ms.end());
+    std::printf(" %.2f |", ms[5]);
+  }
+  std::printf("\n");
+}
+
+void print_fill_row(const char* name, const FillQuality& q) {
+  const double disoccluded = q[0][0].pixels / (q[0][0].pixels + q[0][1].pixels);
+  std::printf("| %s | %.2f%% |", name, 100 * disoccluded);
+  for (int r = 0; r < kRuleCount; ++r) std::printf("%s%.2f", r ? " / " : " ", q[r][0].psnr());
+  std::printf(" |");
+  for (int r = 0; r < kRuleCount; ++r) std::printf("%s%.4f", r ? " / " : " ", q[r][0].mean_ssim());
+  std::printf(" | %.2f |", q[0][1].psnr());
+  for (int r = 0; r < kRuleCount; ++r) std::printf("%s%.4f", r ? " / " : " ", q[r][1].mean_ssim());
+  std::printf(" |\n");
+}
+
+// Whole-image PSNR of each rule (disoccluded and the rest pooled).
+double whole_psnr(const FillQuality& q, int rule) {
+  Pooled p = q[rule][0];
+  p.sse += q[rule][1].sse;
+  p.pixels += q[rule][1].pixels;
+  return p.psnr();
+}
+
 }  // namespace
 }  // namespace stereocast
 
 int main(int argc, char** argv) {
   using namespace stereocast;
-  std::string scene_arg = "all", csv_path;
+  std::string scene_arg = "all", csv_path, figure_dir;
+  bool bench = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--scene") && i + 1 < argc)
       scene_arg = argv[++i];
     else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
       csv_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--figure") && i + 1 < argc)
+      figure_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--bench"))
+      bench = true;
     else {
-      std::fprintf(stderr, "usage: %s [--scene NAME|all] [--csv FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--scene NAME|all] [--csv FILE] [--figure DIR] [--bench]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -130,13 +324,19 @@ int main(int argc, char** argv) {
     std::printf(
         "| direction | 1 reference, whole image | 2 references, whole image | "
         "1 reference, interior | 2 references, interior |\n|---|---|---|---|---|\n");
+    FillQuality all_fill{}, nominal_fill{};
+    std::vector<FillQuality> direction_fill;
     for (const Direction& d : directions) {
+      FillQuality& fill = direction_fill.emplace_back();
       double range[2][2] = {{0, 0}, {0, 0}};  // [references - 1][whole, interior]
       for (int refs = 1; refs <= 2; ++refs) {
         bool within[2] = {true, true};
         for (double k = 0; k <= kMaxIpd + 1e-9; k += kStepIpd) {
+          const bool compare_fill = refs == 2 && k <= kFillIpd + 1e-9;
+          FillQuality step{};
           const std::optional<StereoQuality> q =
-              stereo_psnr(s, s.display.nominal_eye() + d.axis * (k * ipd), refs);
+              stereo_psnr(s, s.display.nominal_eye() + d.axis * (k * ipd), refs,
+                          compare_fill ? &step : nullptr);
           if (!q) break;  // an eye reached the screen
           if (csv.is_open())
             csv << scene << ',' << d.name << ',' << refs << ',' << k << ',' << q->whole << ','
@@ -146,13 +346,63 @@ int main(int argc, char** argv) {
             within[m] = within[m] && measures[m] >= kPsnrFloor;
             if (within[m]) range[refs - 1][m] = k;
           }
-          if (!within[0] && !within[1]) break;
+          for (int r = 0; r < kRuleCount; ++r)
+            for (int m = 0; m < 2; ++m) {
+              // The nominal position is every direction's first step: counted once.
+              FillQuality* sums[] = {
+                  &fill, k == 0 ? (&d == directions ? &nominal_fill : nullptr) : &all_fill};
+              for (FillQuality* sum : sums) {
+                if (!sum) continue;
+                (*sum)[r][m].sse += step[r][m].sse;
+                (*sum)[r][m].ssim += step[r][m].ssim;
+                (*sum)[r][m].pixels += step[r][m].pixels;
+              }
+            }
+          if (!within[0] && !within[1] && !compare_fill) break;
         }
       }
       std::printf("| %s | %.2f | %.2f | %.2f | %.2f |\n", d.name, range[0][0], range[1][0],
                   range[0][1], range[1][1]);
     }
-    std::printf("\n");
+    std::printf(
+        "\nResidual hole filling on '%s', two references, both eyes, head 0..%.0f IPD along each "
+        "axis (steps of %.2f): PSNR (pooled) and mean SSIM (luma, 11x11 Gaussian) over the "
+        "disoccluded pixels and over the rest; nearest background / background reflection / "
+        "periodic "
+        "extension\n\n",
+        scene.c_str(), kFillIpd, kStepIpd);
+    std::printf(
+        "| direction | disoccluded | PSNR disoccluded (dB) | SSIM disoccluded | PSNR rest (dB) | "
+        "SSIM rest |\n|---|---|---|---|---|---|\n");
+    for (std::size_t i = 0; i < direction_fill.size(); ++i)
+      print_fill_row(directions[i].name, direction_fill[i]);
+    // all_fill holds every direction's steps past the nominal one, which nominal_fill holds.
+    for (int r = 0; r < kRuleCount; ++r)
+      for (int m = 0; m < 2; ++m) {
+        all_fill[r][m].sse += nominal_fill[r][m].sse;
+        all_fill[r][m].ssim += nominal_fill[r][m].ssim;
+        all_fill[r][m].pixels += nominal_fill[r][m].pixels;
+      }
+    print_fill_row("all", all_fill);
+    print_fill_row("nominal", nominal_fill);
+    std::printf("\nWhole image at the nominal position: %.3f / %.3f / %.3f dB\n\n",
+                whole_psnr(nominal_fill, 0), whole_psnr(nominal_fill, 1),
+                whole_psnr(nominal_fill, 2));
+    if (!figure_dir.empty()) {
+      const Status written = write_figure(s, s.display.nominal_eye() + Vec3{1, 0, 0} * (3 * ipd),
+                                          figure_dir + "/hole_fill_" + scene + ".png");
+      if (!written.ok()) {
+        std::fprintf(stderr, "%s\n", written.message().c_str());
+        return 1;
+      }
+    }
+  }
+  if (bench) {
+    std::printf(
+        "Residual hole filling at 1920x1080 (one reference warped one baseline beyond it), "
+        "median ms\n\n| scene | holes | nearest background | background reflection | periodic "
+        "extension |\n|---|---|---|---|---|\n");
+    for (const std::string& scene : scenes) bench_1080p(scene);
   }
   return 0;
 }
