@@ -60,8 +60,10 @@ Quality measure(const Image& test, const Image& truth) {
   const cv::Mat mu_a = blur(a), mu_b = blur(b);
   const cv::Mat aa = blur(a.mul(a)) - mu_a.mul(mu_a), bb = blur(b.mul(b)) - mu_b.mul(mu_b);
   const cv::Mat ab = blur(a.mul(b)) - mu_a.mul(mu_b);
-  cv::Mat num = (2 * mu_a.mul(mu_b) + c1).mul(2 * ab + c2);
-  cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + c1).mul(aa + bb + c2);
+  // Scalar::all: a bare double added to a 3-channel Mat goes to the first channel only.
+  const cv::Scalar k1 = cv::Scalar::all(c1), k2 = cv::Scalar::all(c2);
+  cv::Mat num = (2 * mu_a.mul(mu_b) + k1).mul(2 * ab + k2);
+  cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + k1).mul(aa + bb + k2);
   cv::Mat ssim_map;
   cv::divide(num, den, ssim_map);
   const auto psnr_of = [](const cv::Mat& x, const cv::Mat& y) {
