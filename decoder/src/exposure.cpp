@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace stereocast {
@@ -54,9 +55,40 @@ LineFit fit_line(const std::vector<double>& a, const std::vector<double>& b,
   return f;
 }
 
+// Every k-th sample of every k-th row of `r`, as the view whose pixel (x, y) is r's (kx, ky):
+// the same C and O, U and V k times longer (spec/conventions.md's P = [U | V | O]).
+Reference decimated(const Reference& r, int k) {
+  const View& v = r.view();
+  const int w = (v.width() + k - 1) / k, h = (v.height() + k - 1) / k;
+  Image colour(w, h, 3);
+  DeltaMap delta(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 3; ++c) colour.at(x, y, c) = r.colour().at(k * x, k * y, c);
+      delta.at(x, y) = r.delta().at(k * x, k * y);
+    }
+  const View small =
+      View::from_uvo(v.C(), v.U() * double(k), v.V() * double(k), v.O(), w, h).value();
+  return Reference::create(small, std::move(colour), std::move(delta)).value();
+}
+
 }  // namespace
 
-ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other, long min_samples) {
+ExposureCorrection fit_exposure(const Reference& anchor_in, const Reference& other_in,
+                                long min_samples) {
+  // A global gain and offset per channel: a few hundred thousand co-visible samples fix them
+  // as well as millions, so large references are fitted on a regular subsample of both (the
+  // receiver does this for every unit; at 1080p the full warp cost as much as the eyes).
+  constexpr double kSampleBudget = 1 << 18;
+  const double pixels = double(anchor_in.view().width()) * anchor_in.view().height();
+  const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(pixels / kSampleBudget))));
+  const std::optional<Reference> small_anchor =
+      k > 1 ? std::optional(decimated(anchor_in, k)) : std::nullopt;
+  const std::optional<Reference> small_other =
+      k > 1 ? std::optional(decimated(other_in, k)) : std::nullopt;
+  const Reference& anchor = small_anchor ? *small_anchor : anchor_in;
+  const Reference& other = small_other ? *small_other : other_in;
+  min_samples = std::max(1L, min_samples / (long(k) * k));
   ExposureCorrection correction;
   const WarpedImage warped = warp(other, anchor.view());
   const std::vector<std::size_t> samples = co_visible_samples(anchor, warped);
