@@ -1,6 +1,7 @@
 #include "stereocast/exposure.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -112,11 +113,18 @@ ExposureCorrection fit_exposure(const Reference& anchor_in, const Reference& oth
 }
 
 Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction) {
+  // One table per channel: the same rounding as per sample, 256 evaluations instead of 3·w·h.
+  std::array<std::array<std::uint8_t, 256>, 3> table;
+  for (int c = 0; c < 3; ++c)
+    for (int u = 0; u < 256; ++u)
+      table[c][u] = std::uint8_t(
+          std::clamp(std::lround(correction.gain[c] * u + correction.offset[c]), 0L, 255L));
   Image texture = reference.colour();
-  for (std::size_t i = 0; i < texture.size(); ++i) {
-    const int c = int(i % 3);
-    const double v = correction.gain[c] * texture.data()[i] + correction.offset[c];
-    texture.data()[i] = std::uint8_t(std::clamp(std::lround(v), 0L, 255L));
+  std::uint8_t* p = texture.data();
+  for (std::size_t i = 0; i + 2 < texture.size(); i += 3) {
+    p[i] = table[0][p[i]];
+    p[i + 1] = table[1][p[i + 1]];
+    p[i + 2] = table[2][p[i + 2]];
   }
   return Reference::create(reference.view(), std::move(texture), reference.delta()).value();
 }
