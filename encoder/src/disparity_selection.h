@@ -1,6 +1,9 @@
 // From aggregated costs to disparities for both views, and the checks on them.
 #pragma once
 
+#include <algorithm>
+#include <type_traits>
+
 #include "sgm.h"
 
 namespace stereocast::encoder_internal {
@@ -12,12 +15,19 @@ namespace stereocast::encoder_internal {
 PairDisparities select_disparities(const AggregatedCost& cost, int threads);
 
 // Sub-pixel offset of the minimum of a parabola through (−1, before), (0, at), (1, after),
-// in [−0.5, 0.5]; 0 where the three do not bound a minimum.
-inline float parabola_offset(int before, int at, int after) {
-  const int curvature = before - 2 * at + after;
-  if (curvature <= 0) return 0.0f;
-  const float offset = static_cast<float>(before - after) / static_cast<float>(2 * curvature);
-  return offset < -0.5f ? -0.5f : (offset > 0.5f ? 0.5f : offset);
+// in [−0.5, 0.5]; 0 where the three do not bound a minimum. Integer costs (the aggregated
+// volumes) are divided in float, real ones (support-weight costs) in double.
+template <typename Cost>
+float parabola_offset(Cost before, Cost at, Cost after) {
+  const Cost curvature = before - 2 * at + after;
+  if (!(curvature > 0)) return 0.0f;
+  if constexpr (std::is_integral_v<Cost>) {
+    const float offset = static_cast<float>(before - after) / static_cast<float>(2 * curvature);
+    return offset < -0.5f ? -0.5f : (offset > 0.5f ? 0.5f : offset);
+  } else {
+    return static_cast<float>(
+        std::clamp(static_cast<double>(before - after) / (2.0 * curvature), -0.5, 0.5));
+  }
 }
 
 // Marks as invalid (NaN) every disparity whose counterpart in the other view disagrees by

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "disparity_selection.h"
 #include "parallel_rows.h"
 
 namespace stereocast::encoder_internal {
@@ -77,12 +78,8 @@ DisparityMap rematch(const Side& side, DisparityRange range,
       if (!(cost[best] < p.improvement * current_cost)) continue;
       float offset = 0;
       if (best > 0 && best + 1 < range.count() && std::isfinite(cost[best - 1]) &&
-          std::isfinite(cost[best + 1])) {
-        const double curvature = cost[best - 1] - 2 * cost[best] + cost[best + 1];
-        if (curvature > 0)
-          offset =
-              float(std::clamp(0.5 * (cost[best - 1] - cost[best + 1]) / curvature, -0.5, 0.5));
-      }
+          std::isfinite(cost[best + 1]))
+        offset = parabola_offset(cost[best - 1], cost[best], cost[best + 1]);
       result.at(x, y) = float(range.min + best) + offset;
     }
   });
