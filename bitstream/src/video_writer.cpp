@@ -121,9 +121,10 @@ struct VideoCoder::Impl {
       video_rate = video.bitrate - *side_rate;
       if (video_rate < 0.05 * video.bitrate)
         return {ErrorCode::kInvalidArgument,
-                "a bit rate of " + std::to_string(video.bitrate) + " bit/s leaves nothing for " +
-                    "the pictures: the stream's side data alone takes " +
-                    std::to_string(*side_rate) + " bit/s"};
+                "a bit rate of " + std::to_string(std::llround(video.bitrate)) +
+                    " bit/s leaves nothing for the pictures: the stream's side data alone " +
+                    "(headers, masks, correspondences) takes " +
+                    std::to_string(std::llround(*side_rate)) + " bit/s"};
     }
     const double views = double(l.sizes.size());
     const int fps_den = 1001, fps_num = static_cast<int>(std::lround(video.frame_rate * 1001));

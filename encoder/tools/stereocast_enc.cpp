@@ -61,6 +61,7 @@ struct ToolOptions {
   tools::VideoFlags video;
   std::vector<double> zone;  // x0 y0 z0 x1 y1 z1: the declared viewing zone (spec §8.1)
   std::string preset = "best";
+  bool correspondences = false;  // the video profile: keep the sparse matches in the stream
 };
 
 int report(int code, const Status& status) {
@@ -336,6 +337,10 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     static_assert(TimeBase{}.numerator == 1 && TimeBase{}.denominator == 90000);
     unit.timestamp = input.timestamp;
     unit.views = std::move(views).value();
+    // A broadcast leaves the sparse matches out unless asked: ~18 bytes each, 500 a view, are
+    // about 3 Mbit/s at 20 units/s, more than a video-profile programme's δ.
+    if (stream_options.video && !o.correspondences)
+      for (ReferenceView& v : unit.views) v.correspondences.clear();
     if (o.zone.size() == 6)
       unit.zone = ViewingZone{{o.zone[0], o.zone[1], o.zone[2]}, {o.zone[3], o.zone[4], o.zone[5]}};
     const auto coding_start = std::chrono::steady_clock::now();
@@ -454,6 +459,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"best", "balanced", "live"}))
       ->capture_default_str();
   tools::add_video_options(app, o.video);
+  app.add_flag("--correspondences", o.correspondences,
+               "video profile: keep the sparse correspondences in the stream (the intra profile "
+               "always does)");
   app.add_option("--zone", o.zone,
                  "declare the viewing zone: X0,Y0,Z0,X1,Y1,Z1, a box of eye positions in the rig's "
                  "frame that holds every camera centre (receivers may ease heads back into it)")
