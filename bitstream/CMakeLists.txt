@@ -22,6 +22,7 @@ add_library(stereocast_bitstream
   src/hevc_decode.cpp
   src/hevc_encode.cpp
   src/hevc_structure.cpp
+  src/hevc_track.cpp
   src/jpeg_decode.cpp
   src/jpeg_encode.cpp
   src/jpeg_structure.cpp

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "hevc.h"
+#include "hevc_track.h"
 #include "stereocast/bitstream.h"
 
 extern "C" {
@@ -67,33 +68,6 @@ std::string extension_of(const std::string& path) {
   return e;
 }
 
-// The VPS, SPS and PPS NAL units of a random-access picture, with their start codes: what
-// Matroska and MP4 keep in the track header (libavformat converts them to hvcC).
-std::vector<std::uint8_t> parameter_sets(const std::vector<std::uint8_t>& d) {
-  std::vector<std::uint8_t> out;
-  std::size_t i = 0;
-  const auto start_at = [&](std::size_t k) {
-    return k + 2 < d.size() && d[k] == 0 && d[k + 1] == 0 && d[k + 2] == 1;
-  };
-  while (i < d.size() && !start_at(i)) ++i;
-  while (i < d.size()) {
-    std::size_t j = i + 3;
-    while (j < d.size() && !start_at(j)) ++j;
-    std::size_t end = j;
-    while (end > i + 3 && d[end - 1] == 0) --end;  // a 4-byte start code's zero belongs after
-    if (i + 3 < end) {
-      const int type = (d[i + 3] >> 1) & 0x3F;
-      if (type >= 32 && type <= 34) {
-        out.insert(out.end(), {0, 0, 0, 1});
-        out.insert(out.end(), d.begin() + static_cast<std::ptrdiff_t>(i + 3),
-                   d.begin() + static_cast<std::ptrdiff_t>(end));
-      }
-    }
-    i = j;
-  }
-  return out;
-}
-
 Status write_raw(const BaseView& view, const std::string& path) {
   std::ofstream f(path, std::ios::binary);
   for (const BaseViewPicture& p : view.pictures)
@@ -121,22 +95,8 @@ Status mux(const BaseView& view, const std::string& path, const char* format) {
   const AVRational time_base{static_cast<int>(view.time_base.numerator),
                              static_cast<int>(view.time_base.denominator)};
   st->time_base = time_base;
-  AVCodecParameters* par = st->codecpar;
-  par->codec_type = AVMEDIA_TYPE_VIDEO;
-  par->codec_id = AV_CODEC_ID_HEVC;
-  par->width = view.width;
-  par->height = view.height;
-  par->format = AV_PIX_FMT_YUV420P;
-  par->color_range = AVCOL_RANGE_MPEG;
-  par->color_primaries = AVCOL_PRI_BT709;
-  par->color_trc = AVCOL_TRC_BT709;
-  par->color_space = AVCOL_SPC_BT709;
-  const std::vector<std::uint8_t> sets = parameter_sets(view.pictures.front().data);
-  par->extradata =
-      static_cast<std::uint8_t*>(av_mallocz(sets.size() + AV_INPUT_BUFFER_PADDING_SIZE));
-  if (!par->extradata) return {ErrorCode::kLimitExceeded, "out of memory"};
-  std::memcpy(par->extradata, sets.data(), sets.size());
-  par->extradata_size = static_cast<int>(sets.size());
+  STEREOCAST_RETURN_IF_ERROR(bitstream_internal::describe_base_view_track(
+      st->codecpar, view.width, view.height, view.pictures.front().data));
   if (avio_open(&oc->pb, path.c_str(), AVIO_FLAG_WRITE) < 0)
     return {ErrorCode::kIoError, "cannot open " + path + " for writing"};
   if (avformat_write_header(oc, nullptr) < 0)

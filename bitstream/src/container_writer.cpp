@@ -11,6 +11,7 @@
 #include "container_record.h"
 #include "elementary_units.h"
 #include "hevc.h"
+#include "hevc_track.h"
 #include "stereocast/container.h"
 
 extern "C" {
@@ -26,19 +27,6 @@ std::string av_error_text(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, text, sizeof text);
   return text;
-}
-
-// The parameter sets of a random-access picture (Matroska and MP4 keep them in the track
-// header as hvcC, which libavformat builds from these).
-std::vector<std::uint8_t> parameter_sets(std::span<const std::uint8_t> picture) {
-  std::vector<std::uint8_t> out;
-  if (const std::optional<AnnexB> split = split_annex_b(picture))
-    for (const std::span<const std::uint8_t> nal : split->nals)
-      if (const int type = (nal[0] >> 1) & 0x3F; type >= 32 && type <= 34) {
-        out.insert(out.end(), {0, 0, 0, 1});
-        out.insert(out.end(), nal.begin(), nal.end());
-      }
-  return out;
 }
 
 // The record of a unit (spec/containers.md §2), its base picture elided when it has one whose
@@ -139,25 +127,11 @@ struct ContainerWriter::Impl {
       video = avformat_new_stream(oc, nullptr);
       if (!video) return {ErrorCode::kLimitExceeded, "out of memory"};
       video->time_base = time_base;
-      AVCodecParameters* par = video->codecpar;
-      par->codec_type = AVMEDIA_TYPE_VIDEO;
-      par->codec_id = AV_CODEC_ID_HEVC;
       const PictureFormat f = texture_picture_format(first.width, first.height);
-      par->width = f.width;
-      par->height = f.height;
-      par->format = AV_PIX_FMT_YUV420P;
-      par->color_range = AVCOL_RANGE_MPEG;
-      par->color_primaries = AVCOL_PRI_BT709;
-      par->color_trc = AVCOL_TRC_BT709;
-      par->color_space = AVCOL_SPC_BT709;
-      const std::vector<std::uint8_t> sets =
-          parameter_sets(std::span<const std::uint8_t>(first.bytes)
-                             .subspan(first.picture_offset, first.picture_length));
-      par->extradata =
-          static_cast<std::uint8_t*>(av_mallocz(sets.size() + AV_INPUT_BUFFER_PADDING_SIZE));
-      if (!par->extradata) return {ErrorCode::kLimitExceeded, "out of memory"};
-      std::memcpy(par->extradata, sets.data(), sets.size());
-      par->extradata_size = static_cast<int>(sets.size());
+      STEREOCAST_RETURN_IF_ERROR(
+          describe_base_view_track(video->codecpar, f.width, f.height,
+                                   std::span<const std::uint8_t>(first.bytes)
+                                       .subspan(first.picture_offset, first.picture_length)));
     }
     if (container == Container::kMpegTs) {
       data = avformat_new_stream(oc, nullptr);
