@@ -8,8 +8,8 @@
 
 #include "back_projection.h"
 #include "delta_refinement.h"
-#include "resample.h"
 #include "stereocast/composite.h"
+#include "warp_kernels.h"
 
 namespace stereocast {
 namespace {
@@ -87,47 +87,6 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
   fill_holes_from_background(out);
 }
 
-// A reference's part in the backward fetch.
-struct FetchSource {
-  detail::BackProjection projection;
-  double weight;
-};
-
-// The colour `source` sees at desired pixel (px, py) whose surface has δ' `delta_prime`;
-// false where it does not see that surface (BackProjection::sees).
-bool fetch(const FetchSource& source, int px, int py, float delta_prime,
-           const SynthesisOptions& options, std::array<float, 3>& rgb) {
-  double u, v;
-  if (!source.projection.locate(px, py, delta_prime, u, v)) return false;
-  if (!source.projection.sees(px, py, u, v, options.visibility_px)) return false;
-  rgb = detail::sample_bicubic(source.projection.reference().colour(), u, v);
-  return true;
-}
-
-// Replaces the colour of every pixel of `out` that a reference covered by the weighted blend
-// of what the references that see its surface show there. Holes keep their background fill:
-// their δ' is a guess, and texture fetched with it measured worse than the fill.
-void fetch_backward(const std::vector<FetchSource>& sources, const View& desired,
-                    const SynthesisOptions& options, WarpedImage& out) {
-  for (int y = 0; y < desired.height(); ++y) {
-    for (int x = 0; x < desired.width(); ++x) {
-      const float delta_prime = out.delta.at(x, y);
-      if (!is_known_delta(delta_prime) || out.holes.at(x, y)) continue;
-      std::array<double, 3> sum{0, 0, 0};
-      double total = 0;
-      for (const FetchSource& source : sources) {
-        std::array<float, 3> rgb;
-        if (!fetch(source, x, y, delta_prime, options, rgb)) continue;
-        for (int c = 0; c < 3; ++c) sum[c] += source.weight * rgb[c];
-        total += source.weight;
-      }
-      if (!(total > 0)) continue;
-      for (int c = 0; c < 3; ++c)
-        out.colour.at(x, y, c) = std::uint8_t(std::clamp(std::lround(sum[c] / total), 0L, 255L));
-    }
-  }
-}
-
 // Returns `out`'s colours from the common exposure to the one interpolated at `desired`.
 void restore_view_exposure(std::span<const Reference* const> references, const View& desired,
                            const std::vector<ExposureCorrection>& applied, WarpedImage& out) {
@@ -170,11 +129,10 @@ void synthesize_view(std::span<const Reference* const> references, const View& d
     detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired,
                                               options.refinement, out.delta, scratch);
   if (options.fetch == ColourFetch::kBackwardBicubic) {
-    std::vector<FetchSource> sources;
+    std::vector<detail::FetchSource> sources;
     for (const Reference* r : by_distance)
-      sources.push_back({detail::BackProjection(*r, desired),
-                         blend_weight(*r, desired, options.distance_exponent)});
-    fetch_backward(sources, desired, options, out);
+      sources.push_back({r, blend_weight(*r, desired, options.distance_exponent)});
+    detail::active_warp_kernels().fetch_backward(sources, desired, options.visibility_px, out);
   }
   if (!options.exposure.empty()) restore_view_exposure(references, desired, options.exposure, out);
 }

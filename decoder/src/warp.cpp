@@ -59,7 +59,8 @@ namespace detail {
 
 const WarpKernels& plain_warp_kernels() {
   static const WarpKernels kernels{
-      "plain", plain::paint_points, plain::paint_splats, plain::paint_facets, nullptr, nullptr};
+      "plain", plain::paint_points,  plain::paint_splats, plain::paint_facets, nullptr,
+      nullptr, plain::fetch_backward};
   return kernels;
 }
 
@@ -69,7 +70,8 @@ const WarpKernels& fast_warp_kernels() {
                                    fast::paint_splats,
                                    fast::paint_facets,
                                    fast::paint_points_into_holes,
-                                   fast::paint_splats_into_holes};
+                                   fast::paint_splats_into_holes,
+                                   fast::fetch_backward};
   return kernels;
 }
 

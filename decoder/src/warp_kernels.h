@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "fetch_backward.h"
 #include "stereocast/warp.h"
 
 namespace stereocast::detail {
@@ -41,6 +42,8 @@ struct WarpKernels {
                             WarpedImage& out);
   void (*splats_into_holes)(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                             const WarpOptions& options, WarpedImage& out);
+  // The backward colour fetch of view synthesis (fetch_backward.h).
+  FetchBackward fetch_backward;
 };
 
 const WarpKernels& plain_warp_kernels();

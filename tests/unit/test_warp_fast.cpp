@@ -5,7 +5,8 @@
 // shrinking views, 1- and 2-pixel images. Points must be bit-identical: colour, δ' (NaN where
 // nothing landed) and holes; Jacobian splats and facets, computed in single precision by the
 // fast kernels, within the tolerance expect_within() states. The vectorised composite()
-// against its plain definition likewise.
+// against its plain definition likewise, and the backward colour fetch (single precision)
+// against its plain twin within a level of rounding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "../support/synthetic_pair.h"
 #include "composite_plain.h"
+#include "stereocast/composite.h"
 #include "stereocast/receiver.h"
 #include "stereocast/synth.h"
 #include "warp_kernels.h"
@@ -213,6 +215,86 @@ TEST_P(FastKernels, SyntheticScenesMatchPlain) {
   expect_within(differences.facets, 0.0001, 0.005, 1e-4, "synthetic scenes, facets");
 }
 
+// The backward fetch's differences from its plain twin over the synthetic scenes' pairs: the
+// surfaces come from the forward warps (facets, composited, holes filled), and each fetch
+// reads back into its own copy. Returns how many pixels differ by more than one level in
+// some channel (where a source's visibility test or nearest sample flips under float
+// rounding) and how many by exactly one (the blend rounding the other way).
+struct FetchDifference {
+  std::size_t pixels = 0, by_one = 0, beyond_one = 0;
+};
+
+FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, const View& desired) {
+  SynthesisOptions forward;
+  forward.fetch = ColourFetch::kForwardWarp;
+  WarpedImage surfaces;
+  SynthesisScratch scratch;
+  synthesize_view(refs, desired, forward, surfaces, scratch);
+  const std::array<detail::FetchSource, 2> sources{detail::FetchSource{refs[0], 2.0},
+                                                   detail::FetchSource{refs[1], 1.0}};
+  WarpedImage plain = surfaces, fast = surfaces;
+  plain_warp_kernels().fetch_backward(sources, desired, 2.0, plain);
+  fast_warp_kernels().fetch_backward(sources, desired, 2.0, fast);
+  EXPECT_EQ(fast.holes, plain.holes);
+  EXPECT_TRUE(same_floats(fast.delta, plain.delta));
+  FetchDifference d;
+  d.pixels = plain.holes.size();
+  for (int y = 0; y < desired.height(); ++y)
+    for (int x = 0; x < desired.width(); ++x) {
+      int largest = 0;
+      for (int c = 0; c < 3; ++c)
+        largest = std::max(largest,
+                           std::abs(int(fast.colour.at(x, y, c)) - int(plain.colour.at(x, y, c))));
+      d.by_one += largest == 1;
+      d.beyond_one += largest > 1;
+    }
+  return d;
+}
+
+TEST_P(FastKernels, FetchBackwardMatchesPlain) {
+  FetchDifference total;
+  for (const std::string& name : synth::scene_names()) {
+    const testing::SyntheticPair pair = testing::synthetic_pair(name, 240, 180);
+    const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
+    for (const Vec3& C : {Vec3{0.5, 0.02, 0.05}, Vec3{-0.4, 0.1, -0.3}, Vec3{1.6, -0.1, 0.4}}) {
+      const FetchDifference d = fetch_difference(refs, View::pinhole(240, 180, 260, C).value());
+      total.pixels += d.pixels;
+      total.by_one += d.by_one;
+      total.by_one += d.by_one;
+      total.beyond_one += d.beyond_one;
+    }
+  }
+  ASSERT_GT(total.pixels, 0u);
+  // Measured: 162 of 388 800 pixels one level apart, none more.
+  EXPECT_LE(double(total.by_one), 0.002 * double(total.pixels));
+  EXPECT_LE(double(total.beyond_one), 0.0005 * double(total.pixels));
+}
+
+// Random references (edge values of δ, colours of full contrast) seen from random views:
+// nothing but rounding may differ, and no sample is read outside a texture (ASan).
+TEST_P(FastKernels, FetchBackwardOnRandomReferences) {
+  std::mt19937 rng(5);
+  FetchDifference total;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 1 + int(rng() % 40), h = 1 + int(rng() % 30);
+    std::vector<Reference> refs;
+    for (int k = 0; k < 2; ++k) {
+      const View view = View::pinhole(w, h, w, {0.1 * k, 0, 0}).value();
+      refs.push_back(
+          Reference::create(view, random_colour(rng, w, h), random_delta(rng, w, h)).value());
+    }
+    const View desired = random_desired(rng, refs[0].view());
+    const FetchDifference d = fetch_difference({&refs[0], &refs[1]}, desired);
+    total.pixels += d.pixels;
+    total.by_one += d.by_one;
+    total.beyond_one += d.beyond_one;
+  }
+  ASSERT_GT(total.pixels, 0u);
+  // Measured: 2 of 14 207 pixels one level apart, none more.
+  EXPECT_LE(double(total.by_one), 0.002 * double(total.pixels));
+  EXPECT_LE(double(total.beyond_one), 0.001 * double(total.pixels));
+}
+
 // A warped image of random colours with holes, and δ' at a few levels with small offsets, so
 // that both sides of every same-surface test occur.
 WarpedImage random_warped(std::mt19937& rng, int w, int h) {
@@ -352,6 +434,20 @@ TEST(FastKernelLevels, EveryLevelGivesTheBaselinesImages) {
       EXPECT_TRUE(same_floats(out.delta, baseline.delta)) << where;
       EXPECT_EQ(out.holes, baseline.holes) << where;
     }
+  }
+  // The backward fetch likewise, onto the facets' surfaces.
+  WarpedImage surfaces;
+  detail::warp_with(fast_warp_kernels(), pair.left, desired, WarpOptions{}, surfaces);
+  const std::array<detail::FetchSource, 2> sources{detail::FetchSource{&pair.left, 1.0},
+                                                   detail::FetchSource{&pair.right, 0.5}};
+  WarpedImage baseline = surfaces;
+  detail::fast::force_cpu_level(CpuLevel::kBaseline);
+  fast_warp_kernels().fetch_backward(sources, desired, 2.0, baseline);
+  for (CpuLevel level : levels_of_this_cpu()) {
+    detail::fast::force_cpu_level(level);
+    WarpedImage out = surfaces;
+    fast_warp_kernels().fetch_backward(sources, desired, 2.0, out);
+    EXPECT_EQ(out.colour, baseline.colour) << "fetch, " << detail::fast::cpu_level_name(level);
   }
   detail::fast::force_cpu_level(std::nullopt);
 }
