@@ -5,14 +5,14 @@ target_link_libraries(stereocast-eval-disparity PRIVATE stereocast_encoder stere
                       opencv_core opencv_calib3d)
 
 find_package(OpenCV 4.5 REQUIRED COMPONENTS photo)
-add_executable(stereocast-eval-views eval_views.cpp)
+add_executable(stereocast-eval-views eval_views.cpp ssim.cpp)
 target_include_directories(stereocast-eval-views SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(stereocast-eval-views PRIVATE stereocast_encoder stereocast_bitstream
                       stereocast_decoder stereocast_warnings opencv_core opencv_imgproc opencv_photo)
 
 # Rate against synthesised-view quality for the stream's codings (docs/video_rd.md).
 add_executable(stereocast-eval-video-rd eval_video_rd.cpp video_rd_metrics.cpp video_rd_plot.cpp
-                                        video_rd_sources.cpp)
+                                        video_rd_sources.cpp ssim.cpp)
 target_include_directories(stereocast-eval-video-rd SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(stereocast-eval-video-rd PRIVATE stereocast_encoder stereocast_bitstream
                       stereocast_decoder stereocast_synth stereocast_warnings opencv_core

@@ -25,6 +25,7 @@
 #include <tuple>
 #include <vector>
 
+#include "ssim.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/composite.h"
 #include "stereocast/decoder.h"
@@ -45,35 +46,20 @@ struct Quality {
   double psnr = 0, ssim = 0, psnr_interior = 0, ssim_interior = 0;
 };
 
-// Mean SSIM (Wang et al. 2004: 11x11 Gaussian window, σ = 1.5, K1 = 0.01, K2 = 0.03) over the
-// three channels, and PSNR, within `roi`.
+// PSNR and mean SSIM (ssim.h) over the three channels, on the whole image and its interior
+// (the SSIM map of the whole image, averaged over the interior).
 Quality measure(const Image& test, const Image& truth) {
   cv::Mat a, b;
   as_mat(test).convertTo(a, CV_64F);
   as_mat(truth).convertTo(b, CV_64F);
-  const double c1 = std::pow(0.01 * 255, 2), c2 = std::pow(0.03 * 255, 2);
-  const auto blur = [](const cv::Mat& m) {
-    cv::Mat r;
-    cv::GaussianBlur(m, r, cv::Size(11, 11), 1.5);
-    return r;
-  };
-  const cv::Mat mu_a = blur(a), mu_b = blur(b);
-  const cv::Mat aa = blur(a.mul(a)) - mu_a.mul(mu_a), bb = blur(b.mul(b)) - mu_b.mul(mu_b);
-  const cv::Mat ab = blur(a.mul(b)) - mu_a.mul(mu_b);
-  // Scalar::all: a bare double added to a 3-channel Mat goes to the first channel only.
-  const cv::Scalar k1 = cv::Scalar::all(c1), k2 = cv::Scalar::all(c2);
-  cv::Mat num = (2 * mu_a.mul(mu_b) + k1).mul(2 * ab + k2);
-  cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + k1).mul(aa + bb + k2);
-  cv::Mat ssim_map;
-  cv::divide(num, den, ssim_map);
+  const cv::Mat map = eval::ssim_map(a, b);
   const auto psnr_of = [](const cv::Mat& x, const cv::Mat& y) {
     const double mse = cv::norm(x, y, cv::NORM_L2SQR) / double(x.total() * x.channels());
     return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
   };
-  const auto mean3 = [](const cv::Scalar& s) { return (s[0] + s[1] + s[2]) / 3; };
   const cv::Rect inner(kBorder, kBorder, a.cols - 2 * kBorder, a.rows - 2 * kBorder);
-  return {psnr_of(a, b), mean3(cv::mean(ssim_map)), psnr_of(a(inner), b(inner)),
-          mean3(cv::mean(ssim_map(inner)))};
+  return {psnr_of(a, b), eval::mean_of_channels(map), psnr_of(a(inner), b(inner)),
+          eval::mean_of_channels(map(inner))};
 }
 
 struct Pair {

@@ -6,6 +6,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "ssim.h"
+
 namespace stereocast::eval {
 namespace {
 
@@ -17,26 +19,6 @@ cv::Mat interior_of(const Image& image) {
   cv::Mat f;
   whole(inner).convertTo(f, CV_32F);
   return f;
-}
-
-double mean_ssim(const cv::Mat& a, const cv::Mat& b) {
-  // Scalar::all: a plain double added to a 3-channel Mat reaches only its first channel.
-  const cv::Scalar c1 = cv::Scalar::all(std::pow(0.01 * 255, 2));
-  const cv::Scalar c2 = cv::Scalar::all(std::pow(0.03 * 255, 2));
-  const auto blur = [](const cv::Mat& m) {
-    cv::Mat r;
-    cv::GaussianBlur(m, r, cv::Size(11, 11), 1.5);
-    return r;
-  };
-  const cv::Mat mu_a = blur(a), mu_b = blur(b);
-  const cv::Mat aa = blur(a.mul(a)) - mu_a.mul(mu_a), bb = blur(b.mul(b)) - mu_b.mul(mu_b);
-  const cv::Mat ab = blur(a.mul(b)) - mu_a.mul(mu_b);
-  const cv::Mat num = (2 * mu_a.mul(mu_b) + c1).mul(2 * ab + c2);
-  const cv::Mat den = (mu_a.mul(mu_a) + mu_b.mul(mu_b) + c1).mul(aa + bb + c2);
-  cv::Mat map;
-  cv::divide(num, den, map);
-  const cv::Scalar m = cv::mean(map);
-  return (m[0] + m[1] + m[2]) / 3;
 }
 
 // The cubic through `points` (x, log10 rate) by least squares, as coefficients c0..c3 of
@@ -82,7 +64,7 @@ ViewQuality interior_quality(const Image& test, const Image& truth, bool with_ss
   const double mse = cv::norm(a, b, cv::NORM_L2SQR) / double(a.total() * 3);
   ViewQuality q;
   q.psnr = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
-  if (with_ssim) q.ssim = mean_ssim(a, b);
+  if (with_ssim) q.ssim = mean_of_channels(ssim_map(a, b));
   return q;
 }
 
