@@ -94,13 +94,43 @@ void sees_row_body(const BackWarp& from_source, const float* __restrict u,
 STEREOCAST_ROW_KERNEL(sees_row)
 
 // Keys' cubic convolution weights (a = −0.5) for taps −1, 0, 1, 2 from floor(t), t ∈ [0, 1).
-inline void keys_weights(float t, float (&w)[4]) {
+STEREOCAST_ROW_BODY void keys_weights(float t, float (&w)[4]) {
   const float s = 1 + t, r = 2 - t, q = 1 - t;
   w[0] = ((-0.5f * s + 2.5f) * s - 4.0f) * s + 2.0f;
   w[1] = (1.5f * t - 2.5f) * t * t + 1;
   w[2] = (1.5f * q - 2.5f) * q * q + 1;
   w[3] = ((-0.5f * r + 2.5f) * r - 4.0f) * r + 2.0f;
 }
+
+// The bicubic taps of every position of the row: its tap origin (x0, y0) = (⌊u⌋, ⌊v⌋) and
+// Keys' weights across (w[0..3]) and down (w[4..7]). Positions located in the source are
+// > −0.5 on both axes, so truncation of u + 1 gives the floor (and the baseline level calls
+// no libm); the others are never read.
+struct Taps {
+  std::int32_t* x0;
+  std::int32_t* y0;
+  float* w[8];
+};
+
+STEREOCAST_ROW_BODY
+void taps_row_body(const float* __restrict u, const float* __restrict v, int n, const Taps& taps) {
+  const Taps t = taps;
+  STEREOCAST_ROW_LOOP_IVDEP
+  for (int x = 0; x < n; ++x) {
+    const float cu = clamp_to(u[x], -1.0f, 1e8f), cv = clamp_to(v[x], -1.0f, 1e8f);
+    const std::int32_t x0 = std::int32_t(cu + 1.0f) - 1, y0 = std::int32_t(cv + 1.0f) - 1;
+    float wx[4], wy[4];
+    keys_weights(cu - float(x0), wx);
+    keys_weights(cv - float(y0), wy);
+    t.x0[x] = x0;
+    t.y0[x] = y0;
+    for (int k = 0; k < 4; ++k) {
+      t.w[k][x] = wx[k];
+      t.w[4 + k][x] = wy[k];
+    }
+  }
+}
+STEREOCAST_ROW_KERNEL(taps_row)
 
 // The bicubic sample of the RGB texture at (u, v), as sample_bicubic (resample.h): edge
 // pixels repeated beyond the border.
@@ -169,6 +199,12 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
   float* const own = thread_buffer(own_buffer, W);
   std::int32_t* const at = thread_buffer(at_buffer, W);
   std::int32_t* const seen = thread_buffer(seen_buffer, W);
+  thread_local std::vector<std::int32_t> origin_buffer;
+  thread_local std::vector<float> weight_buffer;
+  std::int32_t* const origins = thread_buffer(origin_buffer, 2 * W);
+  float* const weights = thread_buffer(weight_buffer, 8 * W);
+  Taps taps{origins, origins + W, {}};
+  for (int k = 0; k < 8; ++k) taps.w[k] = weights + std::size_t(k) * std::size_t(W);
   std::vector<WarpPlan> to_source, from_source;
   for (const FetchSource& s : sources) {
     to_source.push_back(WarpPlan::create(desired, s.reference->view()));
@@ -185,16 +221,15 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
       const float* source_delta = ref.delta().data();
       for (int x = 0; x < W; ++x) own[x] = at[x] >= 0 ? source_delta[at[x]] : kUnknownDelta;
       sees_row(BackWarp(from_source[i]), u, v, at, own, W, y, tolerance_squared, seen);
+      taps_row(u, v, W, taps);
       const float weight = float(sources[i].weight);
       const std::size_t stride = std::size_t(3) * std::size_t(TW);
       for (int x = 0; x < W; ++x) {
         if (!seen[x]) continue;
-        // floor() by truncation: a located position is > −0.5 on both axes (and the
-        // baseline level would call libm for std::floor).
-        const int x0 = int(u[x] + 1.0f) - 1, y0 = int(v[x] + 1.0f) - 1;
-        float wx[4], wy[4], rgb[3];
-        keys_weights(u[x] - float(x0), wx);
-        keys_weights(v[x] - float(y0), wy);
+        const int x0 = taps.x0[x], y0 = taps.y0[x];
+        const float wx[4] = {taps.w[0][x], taps.w[1][x], taps.w[2][x], taps.w[3][x]};
+        const float wy[4] = {taps.w[4][x], taps.w[5][x], taps.w[6][x], taps.w[7][x]};
+        float rgb[3];
         if (x0 >= 1 && x0 + 2 < TW && y0 >= 1 && y0 + 2 < TH)
           sample_interior(texture.data() + std::size_t(y0 - 1) * stride + 3 * std::size_t(x0 - 1),
                           stride, wx, wy, rgb);
