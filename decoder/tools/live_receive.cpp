@@ -26,6 +26,30 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+void add_input_options(CLI::App& app, InputOptions& options) {
+  app.add_option("input", options.input,
+                 "Stream (.scast, or .ts, .mkv, .mp4 carrying one), '-' for standard input, or a "
+                 "live programme's URL (udp://HOST:PORT, rtp://, srt://)")
+      ->required();
+  app.add_option("--wait", options.wait_s, "URL: seconds to wait for the sender before giving up")
+      ->check(finite_in(0.1, 86400))
+      ->capture_default_str();
+  app.add_option("--idle", options.idle_s,
+                 "URL: seconds without data after which the programme has ended")
+      ->check(finite_in(0.1, 86400))
+      ->capture_default_str();
+}
+
+Result<StreamFile> open_input(const InputOptions& options, const char* tool) {
+  ContainerReadOptions read_options;
+  read_options.wait_seconds = options.wait_s;
+  read_options.idle_seconds = options.idle_s;
+  if (is_url(options.input))
+    std::cerr << tool << ": waiting for the programme on " << options.input << " (up to "
+              << options.wait_s << " s)\n";
+  return StreamFile::open(options.input, read_options);
+}
+
 struct LiveFeed::Shared {
   std::mutex mutex;
   std::vector<std::uint8_t> bytes;

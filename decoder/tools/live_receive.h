@@ -1,4 +1,5 @@
-// What stereocast-dec and stereocast-view say about a programme received from a transport
+// The input of stereocast-dec and stereocast-view (a stream, standard input or a live
+// programme), and what they say about a programme received from a transport
 // (spec/containers.md §5): when they joined, which units they showed and lost, and the latency
 // from the sender's output to each picture.
 #pragma once
@@ -10,11 +11,25 @@
 #include <string>
 #include <vector>
 
+#include "finite_option.h"
 #include "stereocast/container.h"
 #include "stereocast/decoder.h"
 #include "stereocast/stream_file.h"
 
 namespace stereocast::tools {
+
+// What a receiver reads: a stream file, '-' (standard input) or a live programme's URL, and
+// for a URL how long to wait for the sender and for its data.
+struct InputOptions {
+  std::string input;
+  double wait_s = 30, idle_s = 5;
+};
+
+// Declares the input argument, --wait and --idle on `app`.
+void add_input_options(CLI::App& app, InputOptions& options);
+
+// Opens the input; for a URL it first says on stderr that `tool` waits for the programme.
+Result<StreamFile> open_input(const InputOptions& options, const char* tool);
 
 // A live input read on a thread of its own, so that an interactive receiver keeps drawing
 // while the transport blocks: pump() hands what has arrived to a Decoder fed by push().

@@ -39,10 +39,9 @@ enum ExitCode {
   kOutput = 5
 };
 
-struct Options {
-  std::string input, output_dir, cameras, display, track, delta_dir, holes_dir, quilt;
+struct Options : tools::InputOptions {
+  std::string output_dir, cameras, display, track, delta_dir, holes_dir, quilt;
   std::string live_report;
-  double wait_s = 30, idle_s = 5;
   double view_cone = 40;
   std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
   int threads = 1;
@@ -156,13 +155,7 @@ int run(const Options& o) {
     if (!layout.ok()) return fail(kUsage, layout.status());
     quilt = *layout;
   }
-  ContainerReadOptions read_options;
-  read_options.wait_seconds = o.wait_s;
-  read_options.idle_seconds = o.idle_s;
-  if (is_url(o.input))
-    std::cerr << "stereocast-dec: waiting for the programme on " << o.input << " (up to "
-              << o.wait_s << " s)\n";
-  Result<StreamFile> file = StreamFile::open(o.input, read_options);
+  Result<StreamFile> file = tools::open_input(o, "stereocast-dec");
   if (!file.ok()) return fail(kUnreadable, file.status());
   tools::LiveReport live(o.input, file->transport());
   // The other inputs are read before the stream, so that a mistake in them costs no decoding.
@@ -232,17 +225,7 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{"stereocast-dec: synthesise each camera's or each tracked eye's view from a stream"};
   app.set_version_flag("--version", std::string("stereocast-dec ") + STEREOCAST_VERSION);
-  app.add_option("input", o.input,
-                 "Stream (.scast, or .ts, .mkv, .mp4 carrying one), '-' for standard input, or a "
-                 "live programme's URL (udp://HOST:PORT, rtp://, srt://)")
-      ->required();
-  app.add_option("--wait", o.wait_s, "URL: seconds to wait for the sender before giving up")
-      ->check(stereocast::tools::finite_in(0.1, 86400))
-      ->capture_default_str();
-  app.add_option("--idle", o.idle_s,
-                 "URL: seconds without data after which the programme has ended")
-      ->check(stereocast::tools::finite_in(0.1, 86400))
-      ->capture_default_str();
+  stereocast::tools::add_input_options(app, o);
   app.add_option("--live-report", o.live_report,
                  "Write JSON: when the receiver joined, the units shown and lost, the latency "
                  "from the sender's output to each picture");

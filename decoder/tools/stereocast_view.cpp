@@ -32,12 +32,11 @@
 namespace stereocast::view {
 namespace {
 
-struct Options {
-  std::string input, display, track, layout = "anaglyph";
+struct Options : tools::InputOptions {
+  std::string display, track, layout = "anaglyph";
   std::string zone_easing = "on";  // a viewer should not see past what the stream vouches for
   double fps = 30;
   long frames = 0;  // quit after this many frames (0: run until closed)
-  double wait_s = 30, idle_s = 5;
 };
 
 // The simulated head: an offset from the nominal eye in screen axes (right, up, toward).
@@ -87,13 +86,7 @@ Result<bool> follow_live(Viewer& v) {
 
 Result<Viewer> load(const Options& o) {
   const bool url = is_url(o.input);
-  ContainerReadOptions read_options;
-  read_options.wait_seconds = o.wait_s;
-  read_options.idle_seconds = o.idle_s;
-  if (url)
-    std::cerr << "stereocast-view: waiting for the programme on " << o.input << " (up to "
-              << o.wait_s << " s)\n";
-  STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, StreamFile::open(o.input, read_options));
+  STEREOCAST_ASSIGN_OR_RETURN(StreamFile file, tools::open_input(o, "stereocast-view"));
   STEREOCAST_ASSIGN_OR_RETURN(DisplaySetup setup,
                               o.display.empty()
                                   ? Result<DisplaySetup>(DisplaySetup{
@@ -290,17 +283,7 @@ int main(int argc, char** argv) {
   stereocast::view::Options o;
   CLI::App app{"stereocast-view: look at a stream with a simulated, or replayed, head"};
   app.set_version_flag("--version", std::string("stereocast-view ") + STEREOCAST_VERSION);
-  app.add_option("input", o.input,
-                 "Stream (.scast, or .ts, .mkv, .mp4 carrying one), '-' for standard input, or a "
-                 "live programme's URL (udp://HOST:PORT, rtp://, srt://)")
-      ->required();
-  app.add_option("--wait", o.wait_s, "URL: seconds to wait for the sender before giving up")
-      ->check(stereocast::tools::finite_in(0.1, 86400))
-      ->capture_default_str();
-  app.add_option("--idle", o.idle_s,
-                 "URL: seconds without data after which the programme has ended")
-      ->check(stereocast::tools::finite_in(0.1, 86400))
-      ->capture_default_str();
+  stereocast::tools::add_input_options(app, o);
   app.add_option("--display", o.display,
                  "Display file (default: a 24\" monitor at 960x540, 0.6 m)");
   app.add_option("--layout", o.layout, "Start layout (L switches)")
