@@ -12,7 +12,7 @@
 namespace stereocast::detail::plain {
 
 void fetch_backward(std::span<const FetchSource> sources, const View& desired, double visibility_px,
-                    WarpedImage& out) {
+                    FetchFilter filter, WarpedImage& out) {
   std::vector<BackProjection> projections;
   for (const FetchSource& s : sources) projections.emplace_back(*s.reference, desired);
   for (int y = 0; y < desired.height(); ++y) {
@@ -26,7 +26,10 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
         double u, v;
         if (!projection.locate(x, y, delta_prime, u, v)) continue;
         if (!projection.sees(x, y, u, v, visibility_px)) continue;
-        const std::array<float, 3> rgb = sample_bicubic(sources[i].reference->colour(), u, v);
+        const Image& texture = sources[i].reference->colour();
+        const std::array<float, 3> rgb = filter == FetchFilter::kBicubic
+                                             ? sample_bicubic(texture, u, v)
+                                             : sample_bilinear(texture, u, v);
         for (int c = 0; c < 3; ++c) sum[c] += sources[i].weight * rgb[c];
         total += sources[i].weight;
       }

@@ -1,11 +1,13 @@
-// The backward colour fetch of synthesize_view() (ColourFetch::kBackwardBicubic): the forward
-// warps have given every desired pixel its surface (δ'); its colour is read back from every
-// reference that sees that surface, at the surface's exact position there, bicubically, and
-// blended by the references' weights. Internal to the decoder.
+// The backward colour fetch of synthesize_view() (ColourFetch::kBackwardBicubic and
+// kBackwardBilinear): the forward warps have given every desired pixel its surface (δ'); its
+// colour is read back from every reference that sees that surface, at the surface's exact
+// position there, bicubically or bilinearly, and blended by the references' weights. Internal
+// to the decoder.
 //
 // Two twins, as for the warp kernels (warp_kernels.h): the plain definition in double
 // precision (fetch_backward.cpp) and a fast one in single precision whose location and
-// visibility pass is a row kernel compiled per CPU level (fetch_backward_fast.cpp);
+// visibility passes are row kernels compiled per CPU level, and whose taps are gathered eight
+// pixels at a time where the CPU has AVX2 (fetch_backward_fast.cpp);
 // tests/unit/test_warp_fast.cpp checks the fast one against the plain one at every level.
 #pragma once
 
@@ -14,6 +16,10 @@
 #include "stereocast/warp.h"
 
 namespace stereocast::detail {
+
+// How a texture is read between its pixel centres (edge pixels repeated beyond the border):
+// Keys' cubic convolution (a = −0.5, resample.h), or bilinear interpolation.
+enum class FetchFilter { kBicubic, kBilinear };
 
 // A reference's part in the fetch: its blending weight (> 0).
 struct FetchSource {
@@ -28,15 +34,15 @@ struct FetchSource {
 // so do the holes (their δ' is a guess, and texture fetched with it measured worse than the
 // fill).
 using FetchBackward = void (*)(std::span<const FetchSource> sources, const View& desired,
-                               double visibility_px, WarpedImage& out);
+                               double visibility_px, FetchFilter filter, WarpedImage& out);
 
 namespace plain {
 void fetch_backward(std::span<const FetchSource> sources, const View& desired, double visibility_px,
-                    WarpedImage& out);
+                    FetchFilter filter, WarpedImage& out);
 }  // namespace plain
 namespace fast {
 void fetch_backward(std::span<const FetchSource> sources, const View& desired, double visibility_px,
-                    WarpedImage& out);
+                    FetchFilter filter, WarpedImage& out);
 }  // namespace fast
 
 }  // namespace stereocast::detail

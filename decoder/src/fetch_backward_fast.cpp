@@ -16,8 +16,8 @@
 #include "fetch_backward.h"
 #include "warp_rows_fast.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 namespace stereocast::detail::fast {
@@ -94,7 +94,7 @@ void sees_row_body(const BackWarp& from_source, const float* __restrict u,
 STEREOCAST_ROW_KERNEL(sees_row)
 
 // Keys' cubic convolution weights (a = −0.5) for taps −1, 0, 1, 2 from floor(t), t ∈ [0, 1).
-STEREOCAST_ROW_BODY void keys_weights(float t, float (&w)[4]) {
+inline void keys_weights(float t, float (&w)[4]) {
   const float s = 1 + t, r = 2 - t, q = 1 - t;
   w[0] = ((-0.5f * s + 2.5f) * s - 4.0f) * s + 2.0f;
   w[1] = (1.5f * t - 2.5f) * t * t + 1;
@@ -102,153 +102,281 @@ STEREOCAST_ROW_BODY void keys_weights(float t, float (&w)[4]) {
   w[3] = ((-0.5f * r + 2.5f) * r - 4.0f) * r + 2.0f;
 }
 
-// The bicubic taps of every position of the row: its tap origin (x0, y0) = (⌊u⌋, ⌊v⌋) and
-// Keys' weights across (w[0..3]) and down (w[4..7]). Positions located in the source are
-// > −0.5 on both axes, so truncation of u + 1 gives the floor (and the baseline level calls
-// no libm); the others are never read.
+// A located position's tap origin (x0, y0) = (⌊u⌋, ⌊v⌋) and the weights across and down:
+// Keys' for taps x0 − 1 .. x0 + 2, or for bilinear interpolation 1 − t and t for taps x0,
+// x0 + 1 (the first two). A located position is > −0.5 on both axes, so truncation of u + 1
+// gives the floor (and the baseline level calls no libm).
 struct Taps {
-  std::int32_t* x0;
-  std::int32_t* y0;
-  float* w[8];
-};
-
-STEREOCAST_ROW_BODY
-void taps_row_body(const float* __restrict u, const float* __restrict v, int n, const Taps& taps) {
-  const Taps t = taps;
-  STEREOCAST_ROW_LOOP_IVDEP
-  for (int x = 0; x < n; ++x) {
-    const float cu = clamp_to(u[x], -1.0f, 1e8f), cv = clamp_to(v[x], -1.0f, 1e8f);
-    const std::int32_t x0 = std::int32_t(cu + 1.0f) - 1, y0 = std::int32_t(cv + 1.0f) - 1;
-    float wx[4], wy[4];
-    keys_weights(cu - float(x0), wx);
-    keys_weights(cv - float(y0), wy);
-    t.x0[x] = x0;
-    t.y0[x] = y0;
-    for (int k = 0; k < 4; ++k) {
-      t.w[k][x] = wx[k];
-      t.w[4 + k][x] = wy[k];
+  int x0, y0;
+  float wx[4], wy[4];
+  Taps(float u, float v, bool bicubic) : x0(int(u + 1.0f) - 1), y0(int(v + 1.0f) - 1) {
+    const float tx = u - float(x0), ty = v - float(y0);
+    if (bicubic) {
+      keys_weights(tx, wx);
+      keys_weights(ty, wy);
+    } else {
+      wx[0] = 1 - tx, wx[1] = tx, wx[2] = wx[3] = 0;
+      wy[0] = 1 - ty, wy[1] = ty, wy[2] = wy[3] = 0;
     }
   }
-}
-STEREOCAST_ROW_KERNEL(taps_row)
+};
 
-// The bicubic sample of the RGB texture at (u, v), as sample_bicubic (resample.h): edge
-// pixels repeated beyond the border.
-inline void sample_clamped(const Image& texture, int x0, int y0, const float (&wx)[4],
-                           const float (&wy)[4], float (&rgb)[3]) {
+// The per-pixel definitions of the two filters, in the order of arithmetic the gathered
+// path repeats: bicubic sums each tap column down (rows in order), weighs the columns and adds
+// them in pairs; bilinear interpolates across the top and the bottom row, then down. Taps
+// outside the texture repeat its edge pixels.
+void sample_bicubic(const Image& texture, int x0, int y0, const float (&wx)[4],
+                    const float (&wy)[4], float (&rgb)[3]) {
   const int W = texture.width(), H = texture.height();
+  const std::uint8_t* rows[4];
   int xs[4];
-  for (int i = 0; i < 4; ++i) xs[i] = 3 * std::clamp(x0 - 1 + i, 0, W - 1);
-  rgb[0] = rgb[1] = rgb[2] = 0;
-  for (int j = 0; j < 4; ++j) {
-    const std::uint8_t* row = texture.row(std::clamp(y0 - 1 + j, 0, H - 1));
-    float across[3] = {0, 0, 0};
-    for (int i = 0; i < 4; ++i)
-      for (int c = 0; c < 3; ++c) across[c] += wx[i] * float(row[xs[i] + c]);
-    for (int c = 0; c < 3; ++c) rgb[c] += wy[j] * across[c];
+  for (int k = 0; k < 4; ++k) {
+    rows[k] = texture.row(std::clamp(y0 - 1 + k, 0, H - 1));
+    xs[k] = 3 * std::clamp(x0 - 1 + k, 0, W - 1);
+  }
+  for (int c = 0; c < 3; ++c) {
+    float column[4];
+    for (int i = 0; i < 4; ++i) {
+      float sum = 0;
+      for (int j = 0; j < 4; ++j) sum += wy[j] * float(rows[j][xs[i] + c]);
+      column[i] = sum;
+    }
+    rgb[c] = (wx[0] * column[0] + wx[1] * column[1]) + (wx[2] * column[2] + wx[3] * column[3]);
   }
 }
 
-// The same for taps that are all inside the texture: the four rows' twelve bytes are summed
-// with the vertical weights first, then weighed horizontally, four lanes at a time.
-inline void sample_interior(const std::uint8_t* first_tap, std::size_t stride, const float (&wx)[4],
-                            const float (&wy)[4], float (&rgb)[3]) {
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  __m128 a0 = _mm_setzero_ps(), a1 = _mm_setzero_ps(), a2 = _mm_setzero_ps();
-  for (int j = 0; j < 4; ++j) {
-    const std::uint8_t* p = first_tap + std::size_t(j) * stride;
-    std::int32_t tail;
-    std::memcpy(&tail, p + 8, 4);
-    const __m128i bytes = _mm_unpacklo_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)),
-                                             _mm_cvtsi32_si128(tail));
-    const __m128i lo = _mm_unpacklo_epi8(bytes, zero), hi = _mm_unpackhi_epi8(bytes, zero);
-    const __m128 w = _mm_set1_ps(wy[j]);
-    a0 = _mm_add_ps(a0, _mm_mul_ps(w, _mm_cvtepi32_ps(_mm_unpacklo_epi16(lo, zero))));
-    a1 = _mm_add_ps(a1, _mm_mul_ps(w, _mm_cvtepi32_ps(_mm_unpackhi_epi16(lo, zero))));
-    a2 = _mm_add_ps(a2, _mm_mul_ps(w, _mm_cvtepi32_ps(_mm_unpacklo_epi16(hi, zero))));
+void sample_bilinear(const Image& texture, int x0, int y0, const float (&wx)[4],
+                     const float (&wy)[4], float (&rgb)[3]) {
+  const int W = texture.width(), H = texture.height();
+  const std::uint8_t* top = texture.row(std::clamp(y0, 0, H - 1));
+  const std::uint8_t* bottom = texture.row(std::clamp(y0 + 1, 0, H - 1));
+  const int left = 3 * std::clamp(x0, 0, W - 1), right = 3 * std::clamp(x0 + 1, 0, W - 1);
+  for (int c = 0; c < 3; ++c) {
+    const float t = wx[0] * float(top[left + c]) + wx[1] * float(top[right + c]);
+    const float b = wx[0] * float(bottom[left + c]) + wx[1] * float(bottom[right + c]);
+    rgb[c] = wy[0] * t + wy[1] * b;
   }
-  // Lanes: a0 = r0 g0 b0 r1, a1 = g1 b1 r2 g2, a2 = b2 r3 g3 b3.
-  alignas(16) float s[12];
-  _mm_store_ps(s, _mm_mul_ps(a0, _mm_setr_ps(wx[0], wx[0], wx[0], wx[1])));
-  _mm_store_ps(s + 4, _mm_mul_ps(a1, _mm_setr_ps(wx[1], wx[1], wx[2], wx[2])));
-  _mm_store_ps(s + 8, _mm_mul_ps(a2, _mm_setr_ps(wx[2], wx[3], wx[3], wx[3])));
-  rgb[0] = (s[0] + s[3]) + (s[6] + s[9]);
-  rgb[1] = (s[1] + s[4]) + (s[7] + s[10]);
-  rgb[2] = (s[2] + s[5]) + (s[8] + s[11]);
-#else
-  float column[12] = {};
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 12; ++i) column[i] += wy[j] * float(first_tap[std::size_t(j) * stride + i]);
-  for (int c = 0; c < 3; ++c)
-    rgb[c] = (wx[0] * column[c] + wx[1] * column[3 + c]) +
-             (wx[2] * column[6 + c] + wx[3] * column[9 + c]);
+}
+
+// The row's sums of weighted colour and weight per pixel.
+struct RowSums {
+  float* r;
+  float* g;
+  float* b;
+  float* total;
+  void add(int x, float weight, const float (&rgb)[3]) const {
+    r[x] += weight * rgb[0];
+    g[x] += weight * rgb[1];
+    b[x] += weight * rgb[2];
+    total[x] += weight;
+  }
+};
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define STEREOCAST_FETCH_GATHERS 1
+
+// The three channels of eight gathered pixels (four bytes each, the fourth another pixel's).
+__attribute__((target("avx2"))) inline void channels(__m256i pixels, __m256& r, __m256& g,
+                                                     __m256& b) {
+  const __m256i byte = _mm256_set1_epi32(0xff);
+  r = _mm256_cvtepi32_ps(_mm256_and_si256(pixels, byte));
+  g = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(pixels, 8), byte));
+  b = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(pixels, 16), byte));
+}
+
+__attribute__((target("avx2"))) inline __m256i gather(const std::uint8_t* texture, __m256i offset,
+                                                      __m256i mask) {
+  return _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(texture),
+                                     offset, mask, 1);
+}
+
+// Adds the interior pixels the source sees, eight at a time, to `sums`, in the arithmetic of
+// sample_bicubic / sample_bilinear (multiplies and adds, no fused multiply-add, as the
+// per-pixel code is compiled), so that every level gives the same sums.
+// Keys' weights of eight positions, in keys_weights' arithmetic.
+__attribute__((target("avx2"))) inline void keys_weights(__m256 t, __m256 (&w)[4]) {
+  const auto mul = _mm256_mul_ps;
+  const auto add = _mm256_add_ps;
+  const auto sub = _mm256_sub_ps;
+  const auto c = _mm256_set1_ps;
+  const __m256 s = add(c(1), t), r = sub(c(2), t), q = sub(c(1), t);
+  w[0] = add(mul(sub(mul(add(mul(c(-0.5f), s), c(2.5f)), s), c(4.0f)), s), c(2.0f));
+  w[1] = add(mul(mul(sub(mul(c(1.5f), t), c(2.5f)), t), t), c(1));
+  w[2] = add(mul(mul(sub(mul(c(1.5f), q), c(2.5f)), q), q), c(1));
+  w[3] = add(mul(sub(mul(add(mul(c(-0.5f), r), c(2.5f)), r), c(4.0f)), r), c(2.0f));
+}
+
+// Adds the interior pixels the source sees, eight at a time, to `sums`, in the arithmetic of
+// Taps, sample_bicubic and sample_bilinear (multiplies and adds, no fused multiply-add, as the
+// per-pixel code is compiled), so that every level gives the same sums; clears their `seen`,
+// leaving the per-pixel loop the others.
+__attribute__((target("avx2"))) void accumulate_gathered(const Image& texture, bool bicubic,
+                                                         std::int32_t* seen, const float* u,
+                                                         const float* v, float weight, int n,
+                                                         const RowSums& sums) {
+  const int W = texture.width(), H = texture.height();
+  const std::uint8_t* data = texture.data();
+  const __m256i stride = _mm256_set1_epi32(3 * W);
+  const __m256 w = _mm256_set1_ps(weight);
+  // Lanes whose taps all lie inside the texture, and not on its last row (a gather reads four
+  // bytes for a three-byte pixel, which stays inside the image only before its last pixel):
+  // reach <= x0 <= last_x and reach <= y0 <= last_y. The others are the per-pixel loop's.
+  const int reach = bicubic ? 1 : 0;  // taps before the origin
+  const __m256i first = _mm256_set1_epi32(reach);
+  const __m256i last_x = _mm256_set1_epi32(bicubic ? W - 3 : W - 2);
+  const __m256i last_y = _mm256_set1_epi32(bicubic ? H - 4 : H - 3);
+  const __m256i one = _mm256_set1_epi32(1);
+  for (int x = 0; x + 8 <= n; x += 8) {
+    const __m256i s = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(seen + x));
+    const __m256i visible = _mm256_cmpgt_epi32(s, _mm256_setzero_si256());
+    if (_mm256_testz_si256(visible, visible)) continue;
+    // Lanes the source does not see may hold anything: they are masked below.
+    const __m256 fu = _mm256_and_ps(_mm256_loadu_ps(u + x), _mm256_castsi256_ps(visible));
+    const __m256 fv = _mm256_and_ps(_mm256_loadu_ps(v + x), _mm256_castsi256_ps(visible));
+    const __m256 one_f = _mm256_set1_ps(1.0f);
+    const __m256i x0 = _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(fu, one_f)), one);
+    const __m256i y0 = _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(fv, one_f)), one);
+    const __m256i outside = _mm256_or_si256(
+        _mm256_or_si256(_mm256_cmpgt_epi32(first, x0), _mm256_cmpgt_epi32(x0, last_x)),
+        _mm256_or_si256(_mm256_cmpgt_epi32(first, y0), _mm256_cmpgt_epi32(y0, last_y)));
+    const __m256i inside = _mm256_andnot_si256(outside, visible);
+    if (_mm256_testz_si256(inside, inside)) continue;
+    const __m256 tx = _mm256_sub_ps(fu, _mm256_cvtepi32_ps(x0));
+    const __m256 ty = _mm256_sub_ps(fv, _mm256_cvtepi32_ps(y0));
+    const __m256i origin = _mm256_add_epi32(
+        _mm256_mullo_epi32(_mm256_sub_epi32(y0, _mm256_set1_epi32(reach)), stride),
+        _mm256_mullo_epi32(_mm256_sub_epi32(x0, _mm256_set1_epi32(reach)), _mm256_set1_epi32(3)));
+    __m256 rgb[3];
+    if (bicubic) {
+      __m256 wx[4], wy[4], column[4][3];
+      keys_weights(tx, wx);
+      keys_weights(ty, wy);
+      for (int i = 0; i < 4; ++i) {
+        for (int c = 0; c < 3; ++c) column[i][c] = _mm256_setzero_ps();
+        for (int j = 0; j < 4; ++j) {
+          const __m256i at = _mm256_add_epi32(
+              origin, _mm256_add_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(j), stride),
+                                       _mm256_set1_epi32(3 * i)));
+          __m256 ch[3];
+          channels(gather(data, at, inside), ch[0], ch[1], ch[2]);
+          for (int c = 0; c < 3; ++c)
+            column[i][c] = _mm256_add_ps(column[i][c], _mm256_mul_ps(wy[j], ch[c]));
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+        rgb[c] = _mm256_add_ps(
+            _mm256_add_ps(_mm256_mul_ps(wx[0], column[0][c]), _mm256_mul_ps(wx[1], column[1][c])),
+            _mm256_add_ps(_mm256_mul_ps(wx[2], column[2][c]), _mm256_mul_ps(wx[3], column[3][c])));
+    } else {
+      const __m256 wx0 = _mm256_sub_ps(one_f, tx), wx1 = tx;
+      const __m256 wy0 = _mm256_sub_ps(one_f, ty), wy1 = ty;
+      const __m256i three = _mm256_set1_epi32(3);
+      __m256 tl[3], tr[3], bl[3], br[3];
+      channels(gather(data, origin, inside), tl[0], tl[1], tl[2]);
+      channels(gather(data, _mm256_add_epi32(origin, three), inside), tr[0], tr[1], tr[2]);
+      channels(gather(data, _mm256_add_epi32(origin, stride), inside), bl[0], bl[1], bl[2]);
+      channels(gather(data, _mm256_add_epi32(_mm256_add_epi32(origin, stride), three), inside),
+               br[0], br[1], br[2]);
+      for (int c = 0; c < 3; ++c) {
+        const __m256 top = _mm256_add_ps(_mm256_mul_ps(wx0, tl[c]), _mm256_mul_ps(wx1, tr[c]));
+        const __m256 bottom = _mm256_add_ps(_mm256_mul_ps(wx0, bl[c]), _mm256_mul_ps(wx1, br[c]));
+        rgb[c] = _mm256_add_ps(_mm256_mul_ps(wy0, top), _mm256_mul_ps(wy1, bottom));
+      }
+    }
+    // The lanes done here are no longer the per-pixel loop's.
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(seen + x), _mm256_andnot_si256(inside, s));
+    const __m256 keep = _mm256_castsi256_ps(inside);
+    float* out[3] = {sums.r + x, sums.g + x, sums.b + x};
+    for (int c = 0; c < 3; ++c)
+      _mm256_storeu_ps(out[c], _mm256_add_ps(_mm256_loadu_ps(out[c]),
+                                             _mm256_and_ps(keep, _mm256_mul_ps(w, rgb[c]))));
+    _mm256_storeu_ps(sums.total + x,
+                     _mm256_add_ps(_mm256_loadu_ps(sums.total + x), _mm256_and_ps(keep, w)));
+  }
+}
+
+// gather_own_delta for the first multiple of eight pixels; returns how many it did.
+__attribute__((target("avx2"))) int gather_own_delta_avx2(const float* source_delta,
+                                                          const std::int32_t* at, int n,
+                                                          float* own) {
+  const __m256 unknown = _mm256_set1_ps(kUnknownDelta);
+  int x = 0;
+  for (; x + 8 <= n; x += 8) {
+    const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(at + x));
+    const __m256i valid = _mm256_cmpgt_epi32(index, _mm256_set1_epi32(-1));
+    _mm256_storeu_ps(own + x, _mm256_mask_i32gather_ps(unknown, source_delta, index,
+                                                       _mm256_castsi256_ps(valid), 4));
+  }
+  return x;
+}
 #endif
+
+// The source's δ at the samples `at` (kUnknownDelta where −1).
+void gather_own_delta(const float* source_delta, const std::int32_t* at, int n, float* own) {
+  int x = 0;
+#if defined(STEREOCAST_FETCH_GATHERS)
+  if (cpu_level() >= CpuLevel::kX86_64_v3) x = gather_own_delta_avx2(source_delta, at, n, own);
+#endif
+  for (; x < n; ++x) own[x] = at[x] >= 0 ? source_delta[at[x]] : kUnknownDelta;
+}
+
+// Adds what the source shows at every pixel it sees to `sums`. `seen` is cleared where done.
+void accumulate(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
+                const float* v, float weight, int n, const RowSums& sums) {
+#if defined(STEREOCAST_FETCH_GATHERS)
+  if (cpu_level() >= CpuLevel::kX86_64_v3)
+    accumulate_gathered(texture, bicubic, seen, u, v, weight, n, sums);
+#endif
+  for (int x = 0; x < n; ++x) {
+    if (!seen[x]) continue;
+    const Taps t(u[x], v[x], bicubic);
+    float rgb[3];
+    if (bicubic)
+      sample_bicubic(texture, t.x0, t.y0, t.wx, t.wy, rgb);
+    else
+      sample_bilinear(texture, t.x0, t.y0, t.wx, t.wy, rgb);
+    sums.add(x, weight, rgb);
+  }
 }
 
 }  // namespace
 
 void fetch_backward(std::span<const FetchSource> sources, const View& desired, double visibility_px,
-                    WarpedImage& out) {
+                    FetchFilter filter, WarpedImage& out) {
   const int W = desired.width(), H = desired.height();
   thread_local std::vector<float> u_buffer, v_buffer, own_buffer, sums_buffer;
   thread_local std::vector<std::int32_t> at_buffer, seen_buffer;
   float* const u = thread_buffer(u_buffer, W);
   float* const v = thread_buffer(v_buffer, W);
-  float* const sums = thread_buffer(sums_buffer, 4 * W);  // r, g, b, total weight per pixel
   float* const own = thread_buffer(own_buffer, W);
   std::int32_t* const at = thread_buffer(at_buffer, W);
   std::int32_t* const seen = thread_buffer(seen_buffer, W);
-  thread_local std::vector<std::int32_t> origin_buffer;
-  thread_local std::vector<float> weight_buffer;
-  std::int32_t* const origins = thread_buffer(origin_buffer, 2 * W);
-  float* const weights = thread_buffer(weight_buffer, 8 * W);
-  Taps taps{origins, origins + W, {}};
-  for (int k = 0; k < 8; ++k) taps.w[k] = weights + std::size_t(k) * std::size_t(W);
+  float* const sum_planes = thread_buffer(sums_buffer, 4 * W);
+  const RowSums sums{sum_planes, sum_planes + W, sum_planes + 2 * W, sum_planes + 3 * W};
   std::vector<WarpPlan> to_source, from_source;
   for (const FetchSource& s : sources) {
     to_source.push_back(WarpPlan::create(desired, s.reference->view()));
     from_source.push_back(WarpPlan::create(s.reference->view(), desired));
   }
+  const bool bicubic = filter == FetchFilter::kBicubic;
   const float tolerance_squared = float(visibility_px * visibility_px);
   for (int y = 0; y < H; ++y) {
-    std::fill(sums, sums + 4 * W, 0.0f);
+    std::fill(sum_planes, sum_planes + 4 * W, 0.0f);
     for (std::size_t i = 0; i < sources.size(); ++i) {
       const Reference& ref = *sources[i].reference;
-      const Image& texture = ref.colour();
-      const int TW = texture.width(), TH = texture.height();
+      const int TW = ref.view().width(), TH = ref.view().height();
       locate_row(RowWarp(to_source[i], y), out.delta.row(y), out.holes.row(y), W, TW, TH, u, v, at);
-      const float* source_delta = ref.delta().data();
-      for (int x = 0; x < W; ++x) own[x] = at[x] >= 0 ? source_delta[at[x]] : kUnknownDelta;
+      gather_own_delta(ref.delta().data(), at, W, own);
       sees_row(BackWarp(from_source[i]), u, v, at, own, W, y, tolerance_squared, seen);
-      taps_row(u, v, W, taps);
-      const float weight = float(sources[i].weight);
-      const std::size_t stride = std::size_t(3) * std::size_t(TW);
-      for (int x = 0; x < W; ++x) {
-        if (!seen[x]) continue;
-        const int x0 = taps.x0[x], y0 = taps.y0[x];
-        const float wx[4] = {taps.w[0][x], taps.w[1][x], taps.w[2][x], taps.w[3][x]};
-        const float wy[4] = {taps.w[4][x], taps.w[5][x], taps.w[6][x], taps.w[7][x]};
-        float rgb[3];
-        if (x0 >= 1 && x0 + 2 < TW && y0 >= 1 && y0 + 2 < TH)
-          sample_interior(texture.data() + std::size_t(y0 - 1) * stride + 3 * std::size_t(x0 - 1),
-                          stride, wx, wy, rgb);
-        else
-          sample_clamped(texture, x0, y0, wx, wy, rgb);
-        float* s = sums + 4 * x;
-        s[0] += weight * rgb[0];
-        s[1] += weight * rgb[1];
-        s[2] += weight * rgb[2];
-        s[3] += weight;
-      }
+      accumulate(ref.colour(), bicubic, seen, u, v, float(sources[i].weight), W, sums);
     }
     std::uint8_t* colour = out.colour.row(y);
     for (int x = 0; x < W; ++x) {
-      const float* s = sums + 4 * x;
-      if (!(s[3] > 0)) continue;
-      const float inv = 1.0f / s[3];
+      if (!(sums.total[x] > 0)) continue;
+      const float inv = 1.0f / sums.total[x];
+      const float rgb[3] = {sums.r[x], sums.g[x], sums.b[x]};
       for (int c = 0; c < 3; ++c)
-        colour[3 * x + c] = std::uint8_t(int(clamp_to(s[c] * inv, 0.0f, 255.0f) + 0.5f));
+        colour[3 * x + c] = std::uint8_t(int(clamp_to(rgb[c] * inv, 0.0f, 255.0f) + 0.5f));
     }
   }
 }

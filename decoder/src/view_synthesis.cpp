@@ -125,14 +125,19 @@ void synthesize_view(std::span<const Reference* const> references, const View& d
                      return centre_distance(*a, desired) < centre_distance(*b, desired);
                    });
   composite_forward(by_distance, desired, options, out, scratch);
-  if (options.fetch == ColourFetch::kBackwardBicubic && by_distance.size() >= 2)
+  const bool backward = options.fetch != ColourFetch::kForwardWarp;
+  if (backward && by_distance.size() >= 2)
     detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired,
                                               options.refinement, out.delta, scratch);
-  if (options.fetch == ColourFetch::kBackwardBicubic) {
+  if (backward) {
     std::vector<detail::FetchSource> sources;
     for (const Reference* r : by_distance)
       sources.push_back({r, blend_weight(*r, desired, options.distance_exponent)});
-    detail::active_warp_kernels().fetch_backward(sources, desired, options.visibility_px, out);
+    const detail::FetchFilter filter = options.fetch == ColourFetch::kBackwardBicubic
+                                           ? detail::FetchFilter::kBicubic
+                                           : detail::FetchFilter::kBilinear;
+    detail::active_warp_kernels().fetch_backward(sources, desired, options.visibility_px, filter,
+                                                 out);
   }
   if (!options.exposure.empty()) restore_view_exposure(references, desired, options.exposure, out);
 }

@@ -43,7 +43,8 @@ struct Options : tools::InputOptions {
   std::string output_dir, cameras, display, track, delta_dir, holes_dir, quilt;
   std::string live_report;
   double view_cone = 40;
-  std::string layout = "separate", reconstruction = "facets", colour = "bicubic";
+  std::string layout = "separate", reconstruction = "facets";
+  std::string colour;  // empty: the configuration's own (bicubic, or forward with --real-time)
   int threads = 1;
   double fps = 30;
   double predict_ms = 0;
@@ -74,9 +75,10 @@ DecoderOptions decoder_options(const Options& o) {
   d.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
                                     : o.reconstruction == "splats" ? Reconstruction::kSplats
                                                                    : Reconstruction::kFacets;
-  d.synthesis.fetch =
-      o.colour == "forward" ? ColourFetch::kForwardWarp : ColourFetch::kBackwardBicubic;
   if (o.real_time) d.synthesis = real_time_synthesis();
+  if (o.colour == "forward") d.synthesis.fetch = ColourFetch::kForwardWarp;
+  if (o.colour == "bicubic") d.synthesis.fetch = ColourFetch::kBackwardBicubic;
+  if (o.colour == "bilinear") d.synthesis.fetch = ColourFetch::kBackwardBilinear;
   d.zone_easing = o.zone_easing == "on";
   return d;
 }
@@ -252,17 +254,16 @@ int main(int argc, char** argv) {
       app.add_option("--reconstruction", o.reconstruction, "Warp reconstruction")
           ->check(CLI::IsMember({"facets", "splats", "points"}))
           ->capture_default_str();
-  CLI::Option* colour =
-      app.add_option("--colour", o.colour,
-                     "bicubic: read colour back from the references (best quality); forward: the "
-                     "forward warp's own colours (about twice as fast)")
-          ->check(CLI::IsMember({"bicubic", "forward"}))
-          ->capture_default_str();
+  app.add_option("--colour", o.colour,
+                 "bicubic (the default): read colour back from the references; bilinear: "
+                 "the same with bilinear interpolation (within 0.06 dB, a quarter of the "
+                 "taps); forward: the forward warp's own colours. With --real-time (whose "
+                 "own is forward), bilinear reads back from every reference")
+      ->check(CLI::IsMember({"bicubic", "bilinear", "forward"}));
   app.add_flag("--real-time", o.real_time,
                "The real-time configuration: splats, forward colours, the other references only "
                "filling what the nearest cannot see (with point samples)")
-      ->excludes(reconstruction)
-      ->excludes(colour);
+      ->excludes(reconstruction);
   app.add_option("--fps", o.fps, "Rows per second of an MPEG pose trace")
       ->check(stereocast::tools::finite_in(1e-3, 1e6))
       ->capture_default_str();

@@ -29,8 +29,10 @@ DecoderOptions decoder_options(int threads, bool real_time, const std::string& r
     throw py::value_error("reconstruction must be 'facets', 'splats' or 'points'");
   if (colour == "forward")
     d.synthesis.fetch = ColourFetch::kForwardWarp;
+  else if (colour == "bilinear")
+    d.synthesis.fetch = ColourFetch::kBackwardBilinear;
   else if (colour != "bicubic")
-    throw py::value_error("colour must be 'bicubic' or 'forward'");
+    throw py::value_error("colour must be 'bicubic', 'bilinear' or 'forward'");
   if (real_time) d.synthesis = real_time_synthesis();
   return d;
 }

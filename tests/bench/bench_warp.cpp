@@ -86,6 +86,12 @@ SynthesisOptions synthesis(bool backward, Reconstruction method = Reconstruction
 // second reference only filling what the nearest could not see, with point samples.
 SynthesisOptions real_time() { return real_time_synthesis(); }
 
+// `options` with colours read back bilinearly.
+SynthesisOptions bilinear(SynthesisOptions options) {
+  options.fetch = ColourFetch::kBackwardBilinear;
+  return options;
+}
+
 // One eye from both references.
 void two_references(benchmark::State& state, const BenchScene& s, const SynthesisOptions& options) {
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
@@ -142,13 +148,16 @@ void register_all() {
     }
     // The default of stereocast-dec and the Decoder (facets, colours read back bicubically,
     // references blended), the same with forward colours, splats blended with either fetch,
-    // and the real-time configuration.
+    // the real-time configuration, and three of them with colours read back bilinearly.
     const std::pair<std::string, SynthesisOptions> configurations[] = {
         {"_default", SynthesisOptions{}},
         {"_facets_forward", synthesis(false)},
         {"_splats_backward", synthesis(true, Reconstruction::kSplats)},
         {"_splats_forward", synthesis(false, Reconstruction::kSplats)},
-        {"_real_time", real_time()}};
+        {"_real_time", real_time()},
+        {"_facets_bilinear", bilinear(synthesis(true))},
+        {"_splats_bilinear", bilinear(synthesis(true, Reconstruction::kSplats))},
+        {"_real_time_bilinear", bilinear(real_time())}};
     for (const auto& [suffix, options] : configurations) {
       const SynthesisOptions o = options;
       add("two_references" + suffix,

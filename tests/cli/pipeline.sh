@@ -78,8 +78,12 @@ check "a malformed track line" 2 "" "$dec" "$work/s.scast" \
   --display "$source/samples/displays/desktop_preview.json" --track "$work/bad.csv" -o "$work/bad"
 grep -q "bad.csv:2" "$work/err.txt" && pass "the error names the line" || fail "no line number"
 check "neither --cameras nor --display" 1 "" "$dec" "$work/s.scast" -o "$work/x"
-check "--real-time with --colour" 1 "" "$dec" "$work/s.scast" --display \
+check "an unknown --colour" 1 "" "$dec" "$work/s.scast" --display \
+  "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" --colour nearest \
+  -o "$work/x"
+check "--real-time with colours read back bilinearly" 0 "" "$dec" "$work/s.scast" --display \
   "$source/samples/displays/desktop_preview.json" --track "$work/track.csv" --real-time \
-  --colour bicubic -o "$work/x"
+  --colour bilinear -o "$work/rtb"
+exists "its frames are written" "$work/rtb/000000_left.png"
 
 finish

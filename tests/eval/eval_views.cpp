@@ -222,7 +222,14 @@ std::vector<std::pair<std::string, SynthesisOptions>> other_configurations() {
   facets_forward.fetch = ColourFetch::kForwardWarp;
   splats_fill = splats;
   splats_fill.blend_references = false;
-  return {{"splats, bicubic read-back, blended", splats},
+  SynthesisOptions facets_bilinear, splats_bilinear = splats,
+                                    real_time_bilinear = real_time_synthesis();
+  facets_bilinear.fetch = splats_bilinear.fetch = real_time_bilinear.fetch =
+      ColourFetch::kBackwardBilinear;
+  return {{"facets, bilinear read-back, blended", facets_bilinear},
+          {"splats, bilinear read-back, blended", splats_bilinear},
+          {"real-time configuration with bilinear read-back", real_time_bilinear},
+          {"splats, bicubic read-back, blended", splats},
           {"splats, forward colours, blended", splats_forward},
           {"facets, forward colours, blended", facets_forward},
           {"splats, bicubic read-back, second reference filling only", splats_fill}};

@@ -224,7 +224,8 @@ struct FetchDifference {
   std::size_t pixels = 0, by_one = 0, beyond_one = 0;
 };
 
-FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, const View& desired) {
+FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, const View& desired,
+                                 detail::FetchFilter filter) {
   SynthesisOptions forward;
   forward.fetch = ColourFetch::kForwardWarp;
   WarpedImage surfaces;
@@ -233,8 +234,8 @@ FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, co
   const std::array<detail::FetchSource, 2> sources{detail::FetchSource{refs[0], 2.0},
                                                    detail::FetchSource{refs[1], 1.0}};
   WarpedImage plain = surfaces, fast = surfaces;
-  plain_warp_kernels().fetch_backward(sources, desired, 2.0, plain);
-  fast_warp_kernels().fetch_backward(sources, desired, 2.0, fast);
+  plain_warp_kernels().fetch_backward(sources, desired, 2.0, filter, plain);
+  fast_warp_kernels().fetch_backward(sources, desired, 2.0, filter, fast);
   EXPECT_EQ(fast.holes, plain.holes);
   EXPECT_TRUE(same_floats(fast.delta, plain.delta));
   FetchDifference d;
@@ -256,16 +257,17 @@ TEST_P(FastKernels, FetchBackwardMatchesPlain) {
   for (const std::string& name : synth::scene_names()) {
     const testing::SyntheticPair pair = testing::synthetic_pair(name, 240, 180);
     const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
-    for (const Vec3& C : {Vec3{0.5, 0.02, 0.05}, Vec3{-0.4, 0.1, -0.3}, Vec3{1.6, -0.1, 0.4}}) {
-      const FetchDifference d = fetch_difference(refs, View::pinhole(240, 180, 260, C).value());
-      total.pixels += d.pixels;
-      total.by_one += d.by_one;
-      total.by_one += d.by_one;
-      total.beyond_one += d.beyond_one;
-    }
+    for (const Vec3& C : {Vec3{0.5, 0.02, 0.05}, Vec3{-0.4, 0.1, -0.3}, Vec3{1.6, -0.1, 0.4}})
+      for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear}) {
+        const FetchDifference d =
+            fetch_difference(refs, View::pinhole(240, 180, 260, C).value(), filter);
+        total.pixels += d.pixels;
+        total.by_one += d.by_one;
+        total.beyond_one += d.beyond_one;
+      }
   }
   ASSERT_GT(total.pixels, 0u);
-  // Measured: 162 of 388 800 pixels one level apart, none more.
+  // Measured (both filters): 148 of 777 600 pixels one level apart, none more.
   EXPECT_LE(double(total.by_one), 0.002 * double(total.pixels));
   EXPECT_LE(double(total.beyond_one), 0.0005 * double(total.pixels));
 }
@@ -284,13 +286,15 @@ TEST_P(FastKernels, FetchBackwardOnRandomReferences) {
           Reference::create(view, random_colour(rng, w, h), random_delta(rng, w, h)).value());
     }
     const View desired = random_desired(rng, refs[0].view());
-    const FetchDifference d = fetch_difference({&refs[0], &refs[1]}, desired);
-    total.pixels += d.pixels;
-    total.by_one += d.by_one;
-    total.beyond_one += d.beyond_one;
+    for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear}) {
+      const FetchDifference d = fetch_difference({&refs[0], &refs[1]}, desired, filter);
+      total.pixels += d.pixels;
+      total.by_one += d.by_one;
+      total.beyond_one += d.beyond_one;
+    }
   }
   ASSERT_GT(total.pixels, 0u);
-  // Measured: 2 of 14 207 pixels one level apart, none more.
+  // Measured (both filters): 2 of 28 414 pixels one level apart, none more.
   EXPECT_LE(double(total.by_one), 0.002 * double(total.pixels));
   EXPECT_LE(double(total.beyond_one), 0.001 * double(total.pixels));
 }
@@ -440,14 +444,17 @@ TEST(FastKernelLevels, EveryLevelGivesTheBaselinesImages) {
   detail::warp_with(fast_warp_kernels(), pair.left, desired, WarpOptions{}, surfaces);
   const std::array<detail::FetchSource, 2> sources{detail::FetchSource{&pair.left, 1.0},
                                                    detail::FetchSource{&pair.right, 0.5}};
-  WarpedImage baseline = surfaces;
-  detail::fast::force_cpu_level(CpuLevel::kBaseline);
-  fast_warp_kernels().fetch_backward(sources, desired, 2.0, baseline);
-  for (CpuLevel level : levels_of_this_cpu()) {
-    detail::fast::force_cpu_level(level);
-    WarpedImage out = surfaces;
-    fast_warp_kernels().fetch_backward(sources, desired, 2.0, out);
-    EXPECT_EQ(out.colour, baseline.colour) << "fetch, " << detail::fast::cpu_level_name(level);
+  for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear}) {
+    WarpedImage baseline = surfaces;
+    detail::fast::force_cpu_level(CpuLevel::kBaseline);
+    fast_warp_kernels().fetch_backward(sources, desired, 2.0, filter, baseline);
+    for (CpuLevel level : levels_of_this_cpu()) {
+      detail::fast::force_cpu_level(level);
+      WarpedImage out = surfaces;
+      fast_warp_kernels().fetch_backward(sources, desired, 2.0, filter, out);
+      EXPECT_EQ(out.colour, baseline.colour)
+          << "fetch " << int(filter) << ", " << detail::fast::cpu_level_name(level);
+    }
   }
   detail::fast::force_cpu_level(std::nullopt);
 }

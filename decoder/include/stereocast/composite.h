@@ -61,6 +61,9 @@ enum class ColourFetch {
   // back from every reference that sees that surface, at the surface's exact position there,
   // with a bicubic interpolator, and blended.
   kBackwardBicubic,
+  // The same with bilinear interpolation: a quarter of the taps, eight pixels at a time where
+  // the CPU has AVX2; on the held-out real cameras within 0.06 dB of bicubic.
+  kBackwardBilinear,
 };
 
 // The search of a desired view's δ' for the value at which the two nearest references agree
@@ -131,7 +134,7 @@ struct SynthesisScratch {
 // A whole view from several references: the one whose centre is nearest the desired centre
 // is warped first, the others add what it could not see and blend where they see the same
 // surface, each weighted by 1 / (distance of its centre to the desired centre); then the
-// residual holes are filled from the background side. With ColourFetch::kBackwardBicubic
+// residual holes are filled from the background side. With a backward ColourFetch
 // the δ' of the pixels the two nearest references both see is refined by their colour
 // agreement, and the colour of every covered pixel is read back from the references that see
 // its surface (SynthesisOptions). `out.holes` marks what no reference's forward warp covered;
