@@ -17,6 +17,7 @@ target_include_directories(stereocast_common PUBLIC
 target_link_libraries(stereocast_common PRIVATE stereocast_warnings OpenImageIO::OpenImageIO
                       nlohmann_json::nlohmann_json)
 
-# Header-only pieces the command-line tools share (CLI11 checks); not part of the library.
+# Header-only pieces the command-line tools share (CLI11 checks, --help and --version for the
+# hand-parsed ones); not part of the library.
 add_library(stereocast_tool_support INTERFACE)
 target_include_directories(stereocast_tool_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/tools)

@@ -9,7 +9,7 @@ target_link_libraries(stereocast_conformance_scene PUBLIC stereocast_bitstream
 if(STEREOCAST_BUILD_TOOLS)
   add_executable(stereocast-inspect stereocast_inspect.cpp)
   target_link_libraries(stereocast-inspect PRIVATE stereocast_bitstream stereocast_warnings
-                        nlohmann_json::nlohmann_json)
+                        stereocast_tool_support nlohmann_json::nlohmann_json)
   target_compile_definitions(stereocast-inspect PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 
   add_executable(stereocast-conformance-gen conformance_gen.cpp)
@@ -25,7 +25,8 @@ endif()
 if(STEREOCAST_BUILD_TOOLS)
   # Between .scast and the containers (spec/containers.md).
   add_executable(stereocast-mux stereocast_mux.cpp)
-  target_link_libraries(stereocast-mux PRIVATE stereocast_bitstream stereocast_warnings)
+  target_link_libraries(stereocast-mux PRIVATE stereocast_bitstream stereocast_warnings
+                        stereocast_tool_support)
   target_compile_definitions(stereocast-mux PRIVATE STEREOCAST_VERSION="${PROJECT_VERSION}")
 endif()
 

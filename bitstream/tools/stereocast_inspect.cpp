@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "help_or_version.h"
 #include "stereocast/base_view.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/container.h"
@@ -166,15 +167,12 @@ int main(int argc, char** argv) {
   std::string mode, file, base_view_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (a == "--version") {
-      std::cout << "stereocast-inspect " << STEREOCAST_VERSION << " (bitstream "
-                << kBitstreamVersionMajor << "." << kBitstreamVersionMinor << ")\n";
-      return 0;
-    }
+    if (const std::optional<int> answered = stereocast::tools::help_or_version(
+            a, kUsage,
+            std::string("stereocast-inspect ") + STEREOCAST_VERSION + " (bitstream " +
+                std::to_string(kBitstreamVersionMajor) + "." +
+                std::to_string(kBitstreamVersionMinor) + ")"))
+      return *answered;
     if ((a == "--json" || a == "--check" || a == "--log") && mode.empty()) {
       mode = a;
     } else if (a == "--extract-base-view" && mode.empty() && i + 1 < argc) {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "help_or_version.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/container.h"
 
@@ -38,14 +39,9 @@ int main(int argc, char** argv) {
   std::string in, out, forced;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (a == "--version") {
-      std::cout << "stereocast-mux " << STEREOCAST_VERSION << "\n";
-      return 0;
-    }
+    if (const std::optional<int> answered = stereocast::tools::help_or_version(
+            a, kUsage, std::string("stereocast-mux ") + STEREOCAST_VERSION))
+      return *answered;
     if (a == "--container" && i + 1 < argc) {
       forced = argv[++i];
     } else if (in.empty() && (a == "-" || a.rfind("--", 0) != 0)) {

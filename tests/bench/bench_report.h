@@ -1,7 +1,8 @@
-// A console reporter that also keeps each benchmark's median and, at the end, prints them as
-// one Markdown table with the ratios measured in this run: against the memory floor, against
-// the plain Z-buffer reference warp, and against the kernel's plain twin. Ratios are of wall
-// time; the CPU column shows how much of it the process really ran on a shared machine.
+// The benchmarks' reporters: each keeps every benchmark's median and prints them at the end
+// as one Markdown table. bench_warp's (RatioReporter) sets them beside the ratios measured in
+// the same run: against the memory floor, against the plain Z-buffer reference warp, and
+// against the kernel's plain twin. Ratios are of wall time; the CPU column shows how much of it
+// the process really ran on a shared machine.
 #pragma once
 
 #include <benchmark/benchmark.h>
@@ -13,12 +14,18 @@
 
 namespace stereocast::bench {
 
-class RatioReporter : public benchmark::ConsoleReporter {
+// A console reporter that keeps each benchmark's median (of its repetitions; a single
+// repetition reports no aggregates, and then its one run), for a table printed at the end.
+class MedianReporter : public benchmark::ConsoleReporter {
  public:
+  struct Median {
+    std::string name;
+    double wall_ms, cpu_ms;  // CPU: of the calling thread unless the benchmark measures the process
+  };
+
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      // The median of the repetitions; a single repetition reports no aggregates.
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
       if (!run.error_occurred && (median || single))
@@ -27,6 +34,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
   }
 
+  const std::vector<Median>& medians() const { return medians_; }
+
   // Wall-clock milliseconds (the benchmarks report in ms); negative when absent.
   double median_of(const std::string& name) const {
     for (const Median& m : medians_)
@@ -34,12 +43,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
     return -1;
   }
 
+ private:
+  std::vector<Median> medians_;
+};
+
+class RatioReporter : public MedianReporter {
+ public:
   void print_table() const {
     std::printf(
         "\n| benchmark | median wall ms | median CPU ms | x memory floor "
         "| speed-up vs Z-buffer reference | speed-up vs plain twin |\n"
         "|---|---:|---:|---:|---:|---:|\n");
-    for (const Median& m : medians_) {
+    for (const Median& m : medians()) {
       const std::string& name = m.name;
       const double ms = m.wall_ms;
       const std::string size = name.substr(0, name.find('/'));
@@ -59,11 +74,6 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::snprintf(text, sizeof text, "%.2f", numerator / denominator);
     return text;
   }
-  struct Median {
-    std::string name;
-    double wall_ms, cpu_ms;  // CPU: of the calling thread (the workers' time is not in it)
-  };
-  std::vector<Median> medians_;
 };
 
 }  // namespace stereocast::bench

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "../bench_report.h"
 #include "conformance_scene.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/decoder.h"
@@ -174,18 +175,8 @@ void encode_stereo(benchmark::State& state, const std::string& preset) {
 
 // ---- The table.
 
-class MedianTable : public benchmark::ConsoleReporter {
+class MedianTable : public bench::MedianReporter {
  public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
-      if (!run.error_occurred && (median || single))
-        rows_.push_back(
-            {run.run_name.function_name, run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()});
-    }
-  }
   void print() const {
     if (programme_made)
       std::printf("\nvideo programme: %s, %dx%d, %d units at %.0f fps\n",
@@ -193,7 +184,7 @@ class MedianTable : public benchmark::ConsoleReporter {
     std::printf("\n");
     std::printf(
         "| benchmark | median wall ms | median CPU ms | frames/s |\n|---|---:|---:|---:|\n");
-    for (const Row& r : rows_) {
+    for (const Median& r : medians()) {
       const double frames = r.name.find("decode_stereo_unit") != std::string::npos ? 1
                             : r.name.find("1920x1080/") == 0                       ? kUnits
                                                                                    : 0;
@@ -202,13 +193,6 @@ class MedianTable : public benchmark::ConsoleReporter {
                   rate.empty() ? "" : rate.substr(0, rate.find('.') + 2).c_str());
     }
   }
-
- private:
-  struct Row {
-    std::string name;
-    double wall_ms, cpu_ms;
-  };
-  std::vector<Row> rows_;
 };
 
 void register_all() {
