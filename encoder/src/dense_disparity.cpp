@@ -53,7 +53,7 @@ long fill_inconsistent(DisparityMap& disparity, const Image& guide, int radius, 
 // remaining ones are small and a small median window suffices (its cost grows with r²).
 long finish_pair(PairDisparities& pair, const Image& left, const Image& right, bool refined,
                  const DenseParameters& parameters) {
-  left_right_check(pair, parameters.consistency_tolerance);
+  left_right_check(pair, parameters.agreement.consistency_px);
   const int radius = refined ? 3 : WeightedMedianParameters{}.radius;
   return fill_inconsistent(pair.left, left, radius, parameters.threads) +
          fill_inconsistent(pair.right, right, radius, parameters.threads);
@@ -122,11 +122,13 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
   if (parameters.repair_mismatching && !coarse_first) {
     PhotoConsistencyRepairParameters repair = parameters.repair;
     repair.threads = parameters.threads;
+    repair.agreement = parameters.agreement;
     repair_photo_inconsistent(pair, left, right, range, repair);
   }
   if (parameters.repair_segments && !coarse_first) {
     SegmentPlaneRepairParameters segments = parameters.segments;
     segments.threads = parameters.threads;
+    segments.agreement = parameters.agreement;
     repair_segment_planes(pair, left, right, range, segments);
   }
   if (statistics) {

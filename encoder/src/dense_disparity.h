@@ -5,12 +5,14 @@
 #include "photo_consistency_repair.h"
 #include "segment_plane_repair.h"
 #include "sgm.h"
+#include "stereo_side.h"
 
 namespace stereocast::encoder_internal {
 
 struct DenseParameters {
   SgmParameters sgm;
-  float consistency_tolerance = 1.0f;  // px, left-right check
+  // When the views agree about a pixel: one set of thresholds for every stage.
+  AgreementThresholds agreement;
   // Pixels x candidates above which the pair is matched at half resolution first.
   double max_volume = 48e6;
   int refinement_band = 2;    // ±px searched around the upsampled coarse disparity

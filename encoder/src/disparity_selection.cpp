@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "parallel_rows.h"
+#include "stereo_side.h"
 
 namespace stereocast::encoder_internal {
 
@@ -48,15 +49,15 @@ void select_right_row(const AggregatedCost& cost, int y, float* out) {
   }
 }
 
-// Invalidates `self` where the other view does not confirm it; `sign` is −1 for the left
-// view (its match is at x − d) and +1 for the right view (at x + d).
+// Invalidates `self` where the other view does not confirm it; `sign`: kLeftSign or
+// kRightSign (stereo_side.h).
 long check_against(DisparityMap& self, const DisparityMap& other, float sign, float tolerance) {
   long invalidated = 0;
   for (int y = 0; y < self.height(); ++y) {
     for (int x = 0; x < self.width(); ++x) {
       float& d = self.at(x, y);
       if (std::isnan(d)) continue;
-      const long xo = std::lround(static_cast<float>(x) + sign * d);
+      const long xo = match_column(x, d, sign);
       // Beyond the other image's border nothing can confirm or refute d: aggregation's
       // propagation from the visible neighbours is the best estimate there, so it stays.
       if (xo < 0 || xo >= self.width()) continue;
@@ -82,8 +83,8 @@ PairDisparities select_disparities(const AggregatedCost& cost, int threads) {
 long left_right_check(PairDisparities& disparities, float tolerance) {
   // Both checks must see the unchecked maps: check copies.
   const DisparityMap left = disparities.left, right = disparities.right;
-  return check_against(disparities.left, right, -1.0f, tolerance) +
-         check_against(disparities.right, left, +1.0f, tolerance);
+  return check_against(disparities.left, right, kLeftSign, tolerance) +
+         check_against(disparities.right, left, kRightSign, tolerance);
 }
 
 }  // namespace stereocast::encoder_internal

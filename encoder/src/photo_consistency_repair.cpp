@@ -7,32 +7,24 @@
 
 #include "disparity_selection.h"
 #include "parallel_rows.h"
+#include "stereo_side.h"
 
 namespace stereocast::encoder_internal {
 namespace {
 
-// The view whose disparities are re-matched (`self`) and the other one; `sign` is −1 when
-// `self` is the left view (its match is at x − d), +1 for the right view.
-struct Side {
-  const Image& self;
-  const Image& other;
-  const DisparityMap& disparity;
-  float sign;
-};
-
 // Whether pixel (x, y)'s colour disagrees with the other view at its disparity; false where
 // the match falls outside the other image (nothing to compare with).
-bool mismatching(const Side& side, int x, int y, double threshold) {
+bool mismatching(const StereoSide& side, int x, int y, const AgreementThresholds& t) {
   const float d = side.disparity.at(x, y);
   if (std::isnan(d)) return false;
-  const long xo = std::lround(float(x) + side.sign * d);
-  if (xo < 0 || xo >= side.other.width()) return false;
-  return mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) > threshold;
+  const long xo = side.match(x, d);
+  return side.inside(xo) && side.colour_difference(x, y, xo) > t.colour_mismatch;
 }
 
 // The adaptive-support cost of integer disparity d at (x, y); infinite where the centre's
 // match is outside the other image.
-double support_cost(const Side& side, int x, int y, int d, const std::vector<float>& weight_of,
+double support_cost(const StereoSide& side, int x, int y, int d,
+                    const std::vector<float>& weight_of,
                     const PhotoConsistencyRepairParameters& p) {
   const int w = side.self.width(), h = side.self.height();
   const int xo = x + int(side.sign) * d;
@@ -56,7 +48,7 @@ double support_cost(const Side& side, int x, int y, int d, const std::vector<flo
 }
 
 // New disparities for the mismatching pixels of one view (NaN: keep the old one).
-DisparityMap rematch(const Side& side, DisparityRange range,
+DisparityMap rematch(const StereoSide& side, DisparityRange range,
                      const PhotoConsistencyRepairParameters& p) {
   const int w = side.self.width(), h = side.self.height();
   std::vector<float> weight_of(256);
@@ -66,7 +58,7 @@ DisparityMap rematch(const Side& side, DisparityRange range,
   parallel_rows(p.threads, h, [&](int y) {
     std::vector<double> cost(range.count());
     for (int x = 0; x < w; ++x) {
-      if (!mismatching(side, x, y, p.mismatch)) continue;
+      if (!mismatching(side, x, y, p.agreement)) continue;
       int best = -1;
       for (int k = 0; k < range.count(); ++k) {
         cost[k] = support_cost(side, x, y, range.min + k, weight_of, p);
@@ -91,8 +83,9 @@ DisparityMap rematch(const Side& side, DisparityRange range,
 long repair_photo_inconsistent(PairDisparities& pair, const Image& left, const Image& right,
                                DisparityRange range,
                                const PhotoConsistencyRepairParameters& parameters) {
-  const DisparityMap new_left = rematch({left, right, pair.left, -1.0f}, range, parameters);
-  const DisparityMap new_right = rematch({right, left, pair.right, +1.0f}, range, parameters);
+  const DisparityMap new_left = rematch(left_side(pair, left, right), range, parameters);
+  const DisparityMap new_right = rematch(right_side(pair, left, right), range, parameters);
+  const float tolerance = parameters.agreement.consistency_px;
   const int w = left.width(), h = left.height();
   // The disparity each view would have after the repair, for the other's confirmation.
   const auto after = [](const DisparityMap& fresh, const DisparityMap& old, int x, int y) {
@@ -103,17 +96,14 @@ long repair_photo_inconsistent(PairDisparities& pair, const Image& left, const I
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       if (const float d = new_left.at(x, y); !std::isnan(d)) {
-        const long xr = std::lround(float(x) - d);
+        const long xr = match_column(x, d, kLeftSign);
         if (xr >= 0 && xr < w &&
-            std::abs(after(new_right, pair.right, int(xr), y) - d) <=
-                parameters.consistency_tolerance)
+            std::abs(after(new_right, pair.right, int(xr), y) - d) <= tolerance)
           left_out.at(x, y) = d, ++changed;
       }
       if (const float d = new_right.at(x, y); !std::isnan(d)) {
-        const long xl = std::lround(float(x) + d);
-        if (xl >= 0 && xl < w &&
-            std::abs(after(new_left, pair.left, int(xl), y) - d) <=
-                parameters.consistency_tolerance)
+        const long xl = match_column(x, d, kRightSign);
+        if (xl >= 0 && xl < w && std::abs(after(new_left, pair.left, int(xl), y) - d) <= tolerance)
           right_out.at(x, y) = d, ++changed;
       }
     }

@@ -9,20 +9,20 @@
 // carry the cost, not the background around them.
 #pragma once
 
-#include "disparity_types.h"
+#include "stereo_side.h"
 
 namespace stereocast::encoder_internal {
 
 struct PhotoConsistencyRepairParameters {
-  // A pixel is re-matched when the mean absolute RGB difference to the other view at its
-  // disparity (nearest pixel) exceeds this many grey levels.
-  double mismatch = 24;
   int radius = 4;            // support window (2·radius + 1)²
   double colour_sigma = 10;  // support weight exp(−(mean |ΔRGB|) / colour_sigma) in each view
   double truncation = 40;    // per-pixel mean |ΔRGB| is truncated here
   // A new disparity is taken only when its cost is below this share of the current one's.
   double improvement = 0.5;
-  float consistency_tolerance = 1.0f;  // px: the views' new disparities must confirm each other
+  // A pixel is re-matched when its colour differs from its match's by more than
+  // agreement.colour_mismatch; the views' new disparities must confirm each other within
+  // agreement.consistency_px.
+  AgreementThresholds agreement;
   int threads = 1;
 };
 

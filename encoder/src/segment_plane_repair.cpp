@@ -148,35 +148,17 @@ DisparityPlane fit_plane(std::vector<Sample> samples, std::uint32_t seed) {
   return least_squares(kept);
 }
 
-// The view being repaired and the other one; `sign` is −1 for the left view (its match is at
-// x − d), +1 for the right view.
-struct Side {
-  const Image& self;
-  const Image& other;
-  DisparityMap& disparity;
-  const DisparityMap& other_disparity;
-  float sign;
-};
-
-bool reliable(const Side& side, int x, int y, const SegmentPlaneRepairParameters& p) {
-  const float d = side.disparity.at(x, y);
-  const long xo = std::lround(float(x) + side.sign * d);
-  if (xo < 0 || xo >= side.other.width()) return false;
-  return std::abs(side.other_disparity.at(int(xo), y) - d) <= p.consistency_tolerance &&
-         mean_abs_rgb_difference(&side.self.at(x, y), &side.other.at(int(xo), y)) <=
-             p.reliable_colour;
-}
-
 // The cost of disparity d at (x, y): colour disagreement with the other view (linearly
 // interpolated), truncated; a fixed occlusion cost where the match falls outside the other
 // image or the other view shows a nearer surface there.
-double pixel_cost(const Side& side, int x, int y, double d, const SegmentPlaneRepairParameters& p) {
+double pixel_cost(const StereoSide& side, int x, int y, double d,
+                  const SegmentPlaneRepairParameters& p) {
   const double xo = x + side.sign * d;
   const int w = side.other.width();
   if (xo < 0 || xo > w - 1) return p.occlusion_cost;
   const int x0 = std::min(int(xo), w - 2);
   const double t = xo - x0;
-  if (side.other_disparity.at(int(std::lround(xo)), y) > d + p.consistency_tolerance)
+  if (side.other_disparity.at(int(std::lround(xo)), y) > d + p.agreement.consistency_px)
     return p.occlusion_cost;
   const std::uint8_t* a = &side.other.at(x0, y);
   const std::uint8_t* b = a + 3;
@@ -188,7 +170,7 @@ double pixel_cost(const Side& side, int x, int y, double d, const SegmentPlaneRe
 
 // The plane (among `candidates`) that explains `members` best, when it is clearly better than
 // their current disparities; null otherwise.
-const DisparityPlane* best_plane(const Side& side, const std::vector<int>& members,
+const DisparityPlane* best_plane(const StereoSide& side, const std::vector<int>& members,
                                  const std::vector<const DisparityPlane*>& candidates,
                                  DisparityRange range, const SegmentPlaneRepairParameters& p) {
   const int w = side.self.width();
@@ -214,7 +196,7 @@ const DisparityPlane* best_plane(const Side& side, const std::vector<int>& membe
 // new disparities: those more than planar_tolerance off it, when at least planar_share of the
 // segment lies within it and the plane explains the pixels to move, in colour, at least as
 // well as their current disparities. Empty otherwise.
-std::vector<std::pair<int, float>> off_plane_pixels(const Side& side,
+std::vector<std::pair<int, float>> off_plane_pixels(const StereoSide& side,
                                                     const std::vector<int>& members,
                                                     std::uint32_t seed, DisparityRange range,
                                                     const SegmentPlaneRepairParameters& p) {
@@ -241,7 +223,7 @@ std::vector<std::pair<int, float>> off_plane_pixels(const Side& side,
 
 // One pass over one view's segments; segments are independent (they read the disparities
 // as they were before the pass), so they are spread over threads.
-long repair_side(Side side, const Segmentation& segments,
+long repair_side(StereoSide side, const Segmentation& segments,
                  const std::vector<std::vector<int>>& adjacent, DisparityRange range,
                  const SegmentPlaneRepairParameters& p) {
   const int w = side.self.width(), h = side.self.height();
@@ -249,7 +231,8 @@ long repair_side(Side side, const Segmentation& segments,
   for (int i = 0; i < w * h; ++i) pixels[segments.label[i]].push_back(i);
   std::vector<std::uint8_t> is_reliable(std::size_t(w) * h);
   parallel_rows(p.threads, h, [&](int y) {
-    for (int x = 0; x < w; ++x) is_reliable[std::size_t(y) * w + x] = reliable(side, x, y, p);
+    for (int x = 0; x < w; ++x)
+      is_reliable[std::size_t(y) * w + x] = side.reliable(x, y, p.agreement);
   });
   std::vector<DisparityPlane> planes(segments.count);
   std::vector<float> median(segments.count);
@@ -326,11 +309,11 @@ long repair_segment_planes(PairDisparities& pair, const Image& left, const Image
     for (int pass = 0; pass < parameters.passes; ++pass) {
       const int i = 2 * scale + pass % 2;
       if (pass % 2 == 0)
-        changed += repair_side({left, right, pair.left, pair.right, -1.0f}, segments[i],
-                               adjacent[i], range, parameters);
+        changed +=
+            repair_side(left_side(pair, left, right), segments[i], adjacent[i], range, parameters);
       else
-        changed += repair_side({right, left, pair.right, pair.left, +1.0f}, segments[i],
-                               adjacent[i], range, parameters);
+        changed +=
+            repair_side(right_side(pair, left, right), segments[i], adjacent[i], range, parameters);
     }
   }
   return changed;

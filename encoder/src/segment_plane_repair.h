@@ -18,7 +18,7 @@
 
 #include <vector>
 
-#include "disparity_types.h"
+#include "stereo_side.h"
 
 namespace stereocast::encoder_internal {
 
@@ -35,11 +35,10 @@ struct SegmentPlaneRepairParameters {
   // merged into the background on RGB, and kept apart where hue counts for more.
   std::vector<Segmentation> segmentations = {{300, 0}, {4000, 0}, {150, 3}};
   int segmentation_min_size = 20;
-  // A pixel is reliable when the other view's disparity at its match is within
-  // consistency_tolerance px of its own and their colours differ by at most
-  // reliable_colour grey levels (mean absolute RGB difference).
-  float consistency_tolerance = 1.0f;
-  double reliable_colour = 20;
+  // A pixel is reliable when the views confirm each other there and its colour agrees with
+  // its match's (StereoSide::reliable); the other view occludes a plane's pixel where it is
+  // nearer by more than agreement.consistency_px.
+  AgreementThresholds agreement;
   // Segments with at least this share of unreliable pixels are repaired.
   double unreliable_share = 0.3;
   // Per-pixel colour cost truncation and the cost of a pixel a plane puts out of sight.
