@@ -87,10 +87,43 @@ PairDisparities refine_from_coarse(const Image& left, const Image& right,
   return fine;
 }
 
+// Stage 3: every disparity of both views replaced by its joint bilateral mean on the colour
+// image, among the window's disparities within smoothing_within px of its own.
+void smooth(PairDisparities& pair, const Image& left, const Image& right,
+            const DenseParameters& parameters) {
+  WeightedMedianParameters weights;
+  weights.radius = parameters.smoothing_radius;
+  weights.colour_sigma = parameters.smoothing_colour_sigma;
+  weights.spatial_sigma = parameters.smoothing_spatial_sigma;
+  Mask all(left.width(), left.height());
+  all.fill(1);
+  bilateral_mean_refine(pair.left, all, left, weights, parameters.smoothing_within,
+                        parameters.threads);
+  bilateral_mean_refine(pair.right, all, right, weights, parameters.smoothing_within,
+                        parameters.threads);
+}
+
 }  // namespace
 
 PairDisparities dense_disparities(const Image& left, const Image& right, DisparityRange range,
                                   const DenseParameters& parameters, DenseStatistics* statistics) {
+  // The stages in order; each works on the pair the one before left (both views, since every
+  // test of a view's disparity looks at the other view's: stereo_side.h).
+  //  1. Matching: census SGM over the whole range where the cost volume fits max_volume,
+  //     else this function at half size first and a band search around its upsampled result.
+  //     Needs the images; leaves NaN where no disparity won.
+  //  2. Finishing: the left-right check (agreement.consistency_px) invalidates what the
+  //     views do not confirm; those pixels are filled from the background side, then given
+  //     the weighted median of their trusted neighbours. Needs 1 for both views; leaves every
+  //     pixel a disparity.
+  //  3. Smoothing: a joint bilateral mean on the colour image, within smoothing_within px.
+  //  4. Photometric repair: the pixels whose colour disagrees with their match
+  //     (agreement.colour_mismatch) are matched again with adaptive support weights, kept
+  //     where the other view confirms them. Needs 3's sub-pixel disparities of both views.
+  //  5. Segment planes: per colour segment, its unreliable pixels (StereoSide::reliable on 4's
+  //     result) or those off its plane take the plane that explains them best.
+  // 4 and 5 run only at the level matched over the whole range (1's first branch): there
+  // max_volume bounds their search; a finer level inherits them through its band search.
   const double volume = double(left.width()) * left.height() * range.count();
   const bool coarse_first =
       volume > parameters.max_volume && left.width() >= 64 && left.height() >= 64;
@@ -105,20 +138,7 @@ PairDisparities dense_disparities(const Image& left, const Image& right, Dispari
     pair = match_full_resolution(left, right, range, parameters);
   }
   const long inconsistent = finish_pair(pair, left, right, coarse_first, parameters);
-  if (parameters.smoothing_radius > 0) {
-    WeightedMedianParameters weights;
-    weights.radius = parameters.smoothing_radius;
-    weights.colour_sigma = parameters.smoothing_colour_sigma;
-    weights.spatial_sigma = parameters.smoothing_spatial_sigma;
-    Mask all(left.width(), left.height());
-    all.fill(1);
-    bilateral_mean_refine(pair.left, all, left, weights, parameters.smoothing_within,
-                          parameters.threads);
-    bilateral_mean_refine(pair.right, all, right, weights, parameters.smoothing_within,
-                          parameters.threads);
-  }
-  // Only at the level matched over the whole range: there max_volume bounds the search's
-  // cost; a finer level inherits the repair through its band refinement.
+  if (parameters.smoothing_radius > 0) smooth(pair, left, right, parameters);
   if (parameters.repair_mismatching && !coarse_first) {
     PhotoConsistencyRepairParameters repair = parameters.repair;
     repair.threads = parameters.threads;

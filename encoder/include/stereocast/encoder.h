@@ -11,10 +11,14 @@
 //      with homographies from the matches (cv::stereoRectifyUncalibrated). Resampled pairs
 //      are matched in the rectified images and their δ brought back to the original pixels
 //      (the diagnostics' notes say what was done);
-//   3. densification: census matching cost over the disparity range the support points
-//      span, semi-global aggregation (8 paths), left-right consistency, occlusions filled
-//      from the background side, sub-pixel refinement, edge-aware smoothing; large inputs are
-//      matched at a coarser level first and refined at full resolution in a narrow band;
+//   3. densification (encoder/src/dense_disparity.cpp, where the stages are called in
+//      order): census matching cost over the disparity range the support points span,
+//      semi-global aggregation (8 paths) and sub-pixel selection, or for large inputs the
+//      same at half size first and a band search at full resolution; the left-right check,
+//      its inconsistent pixels filled from the background side and by an edge-aware weighted
+//      median; a joint bilateral mean; the pixels whose colour disagrees with their match
+//      matched again with adaptive support weights; per colour segment, its unreliable
+//      pixels or those off its plane given the plane that explains them best;
 //   4. δ for each view with its camera: δ = D·|U| / b (spec/conventions.md).
 // δ given for a view (from a δ, depth or disparity file) is used as it is, never
 // re-estimated; its unknown samples are filled from the background side.
