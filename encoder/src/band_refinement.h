@@ -13,8 +13,8 @@ DisparityMap upsample_twice(const DisparityMap& coarse, int width, int height);
 
 // For each pixel of `self`, the disparity round(prior) + k, |k| <= band, minimising the
 // census distance to the other view summed over a (2·window + 1)² box (every pixel of the
-// box compared at the same offset k from its own prior), refined by a parabola. `sign` is
-// −1 when `self` is the left view (its match is at x − d), +1 for the right view.
+// box compared at the same offset k from its own prior), refined by a parabola. `sign`:
+// kLeftSign when `self` is the left view, kRightSign for the right one (stereo_side.h).
 DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
                             const DisparityMap& prior, float sign, int band, int window,
                             int threads);

@@ -79,10 +79,10 @@ PairDisparities refine_from_coarse(const Image& left, const Image& right,
   const CensusImage right_census = census_transform(to_grey(right), parameters.threads);
   PairDisparities fine;
   fine.left =
-      refine_in_band(left_census, right_census, upsample_twice(coarse.left, w, h), -1.0f,
+      refine_in_band(left_census, right_census, upsample_twice(coarse.left, w, h), kLeftSign,
                      parameters.refinement_band, parameters.refinement_window, parameters.threads);
   fine.right =
-      refine_in_band(right_census, left_census, upsample_twice(coarse.right, w, h), +1.0f,
+      refine_in_band(right_census, left_census, upsample_twice(coarse.right, w, h), kRightSign,
                      parameters.refinement_band, parameters.refinement_window, parameters.threads);
   return fine;
 }
