@@ -86,7 +86,7 @@ Status write_file(const std::string& path, const std::vector<unsigned char>& byt
 // that cannot encode to memory are written directly and their size checked after.
 template <typename T>
 Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDesc type,
-                   const std::vector<std::string>& channel_names) {
+                   const std::vector<std::string>& channel_names, int png_level = 6) {
   auto out = oiio::ImageOutput::create(path);
   if (!out) {
     return Status(ErrorCode::kIoError,
@@ -95,6 +95,7 @@ Status write_plane(const std::string& path, const Plane<T>& plane, oiio::TypeDes
   oiio::ImageSpec spec(plane.width(), plane.height(), plane.channels(), type);
   if (!channel_names.empty()) spec.channelnames = channel_names;
   spec.attribute("oiio:UnassociatedAlpha", 1);  // a 4th channel is stored as given
+  spec.attribute("png:compressionLevel", png_level);
   std::vector<unsigned char> encoded;
   oiio::Filesystem::IOVecOutput memory(encoded);
   const bool in_memory = out->supports("ioproxy") != 0;
@@ -142,8 +143,8 @@ Result<Image> read_image(const std::string& path) {
   return rgb;
 }
 
-Status write_image(const std::string& path, const Image& image) {
-  return write_plane(path, image, oiio::TypeDesc::UINT8, {});
+Status write_image(const std::string& path, const Image& image, const ImageWriteOptions& options) {
+  return write_plane(path, image, oiio::TypeDesc::UINT8, {}, options.fast ? 3 : 6);
 }
 
 Result<DeltaMap> read_delta(const std::string& path) {

@@ -121,17 +121,21 @@ class FileWriter {
   std::vector<std::thread> threads_;  // last: started once the rest is built
 };
 
+// Frames are written one after another, beside the synthesis: fast PNG compression.
+constexpr ImageWriteOptions kFrameWriting{.fast = true};
+
 // Writes the colour (unless the layout combines the eyes) and the optional δ' and hole files
 // under `stem`.
 Status write_outputs(const RenderSettings& s, const std::string& stem, const WarpedImage& image,
                      bool with_colour = true) {
   if (with_colour)
-    STEREOCAST_RETURN_IF_ERROR(write_image(in_dir(s.output_dir, stem + ".png"), image.colour));
+    STEREOCAST_RETURN_IF_ERROR(
+        write_image(in_dir(s.output_dir, stem + ".png"), image.colour, kFrameWriting));
   if (!s.delta_dir.empty())
     STEREOCAST_RETURN_IF_ERROR(write_delta(in_dir(s.delta_dir, stem + ".exr"), image.delta));
   if (!s.holes_dir.empty())
     STEREOCAST_RETURN_IF_ERROR(
-        write_image(in_dir(s.holes_dir, stem + ".png"), hole_picture(image.holes)));
+        write_image(in_dir(s.holes_dir, stem + ".png"), hole_picture(image.holes), kFrameWriting));
   return Status::Ok();
 }
 
@@ -263,7 +267,8 @@ RenderSummary render_stereo_samples(Decoder& decoder, long count, TimeOf time_of
         STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_right", eyes.right, separate));
         if (separate) return Status::Ok();
         return write_image(in_dir(settings.output_dir, name + ".png"),
-                           compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout));
+                           compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout),
+                           kFrameWriting);
       });
       frame = StereoFrame{};
       report_progress(job + 1, count, settings.verbose);

@@ -15,7 +15,12 @@ cat > "$work/halfway.json" <<'JSON'
   "K": [[200, 0, 99.5], [0, 200, 74.5], [0, 0, 1]], "R": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}]}
 JSON
 "$build/decoder/stereocast-dec" "$work/s.scast" --cameras "$work/halfway.json" -o "$work/dec" > /dev/null
-if cmp "$work/example.png" "$work/dec/halfway.png"; then
+# The pixels, not the files: the two may compress their PNGs differently.
+pixels() {
+  ffmpeg -loglevel error -i "$1" -f rawvideo -pix_fmt rgb24 -y "$1.rgb" && test -s "$1.rgb" &&
+    md5sum < "$1.rgb"
+}
+if [ "$(pixels "$work/example.png")" = "$(pixels "$work/dec/halfway.png")" ]; then
   echo "1 passed, 0 failed"
 else
   echo "library example and stereocast-dec differ"; echo "0 passed, 1 failed"; exit 1

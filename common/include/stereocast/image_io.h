@@ -26,8 +26,15 @@ Result<ImageFileInfo> probe_image(const std::string& path);
 // Reads any image as 8-bit RGB: grey is replicated, wider types rescaled, alpha dropped
 // without being multiplied into the colour (a transparent pixel keeps its colour).
 Result<Image> read_image(const std::string& path);
+// How an image is written. `fast`: a PNG at zlib level 3 rather than the default 6, for the
+// frames a decoder writes one after another (3840x1080 stereo frames: writing took a third
+// less time, the files a tenth more space); other formats ignore it.
+struct ImageWriteOptions {
+  bool fast = false;
+};
 // Writes an 8-bit image (1, 3 or 4 channels); the format follows the file extension.
-Status write_image(const std::string& path, const Image& image);
+Status write_image(const std::string& path, const Image& image,
+                   const ImageWriteOptions& options = {});
 
 // Reads a generalized-disparity map: the first channel of a float image (any name, any
 // number of channels; a channel named "delta" is preferred when there are several).
