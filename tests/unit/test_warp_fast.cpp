@@ -215,17 +215,17 @@ TEST_P(FastKernels, SyntheticScenesMatchPlain) {
   expect_within(differences.facets, 0.0001, 0.005, 1e-4, "synthetic scenes, facets");
 }
 
-// The backward fetch's differences from its plain twin over the synthetic scenes' pairs: the
-// surfaces come from the forward warps (facets, composited, holes filled), and each fetch
-// reads back into its own copy. Returns how many pixels differ by more than one level in
-// some channel (where a source's visibility test or nearest sample flips under float
-// rounding) and how many by exactly one (the blend rounding the other way).
+// The backward fetch's differences from its plain twin: the surfaces come from the forward
+// warps (facets, composited, holes filled), and each fetch reads back into its own copy. Adds
+// how many pixels differ by more than one level in some channel (where a source's visibility
+// test or nearest sample flips under float rounding) and how many by exactly one (the blend
+// rounding the other way).
 struct FetchDifference {
   std::size_t pixels = 0, by_one = 0, beyond_one = 0;
 };
 
-FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, const View& desired,
-                                 detail::FetchFilter filter) {
+void add_fetch_difference(const std::array<const Reference*, 2>& refs, const View& desired,
+                          detail::FetchFilter filter, FetchDifference& d) {
   SynthesisOptions forward;
   forward.fetch = ColourFetch::kForwardWarp;
   WarpedImage surfaces;
@@ -238,8 +238,7 @@ FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, co
   fast_warp_kernels().fetch_backward(sources, desired, 2.0, filter, fast);
   EXPECT_EQ(fast.holes, plain.holes);
   EXPECT_TRUE(same_floats(fast.delta, plain.delta));
-  FetchDifference d;
-  d.pixels = plain.holes.size();
+  d.pixels += plain.holes.size();
   for (int y = 0; y < desired.height(); ++y)
     for (int x = 0; x < desired.width(); ++x) {
       int largest = 0;
@@ -249,7 +248,13 @@ FetchDifference fetch_difference(const std::array<const Reference*, 2>& refs, co
       d.by_one += largest == 1;
       d.beyond_one += largest > 1;
     }
-  return d;
+}
+
+// Both filters' differences added to `d`.
+void add_fetch_differences(const std::array<const Reference*, 2>& refs, const View& desired,
+                           FetchDifference& d) {
+  for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear})
+    add_fetch_difference(refs, desired, filter, d);
 }
 
 TEST_P(FastKernels, FetchBackwardMatchesPlain) {
@@ -258,13 +263,7 @@ TEST_P(FastKernels, FetchBackwardMatchesPlain) {
     const testing::SyntheticPair pair = testing::synthetic_pair(name, 240, 180);
     const std::array<const Reference*, 2> refs{&pair.left, &pair.right};
     for (const Vec3& C : {Vec3{0.5, 0.02, 0.05}, Vec3{-0.4, 0.1, -0.3}, Vec3{1.6, -0.1, 0.4}})
-      for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear}) {
-        const FetchDifference d =
-            fetch_difference(refs, View::pinhole(240, 180, 260, C).value(), filter);
-        total.pixels += d.pixels;
-        total.by_one += d.by_one;
-        total.beyond_one += d.beyond_one;
-      }
+      add_fetch_differences(refs, View::pinhole(240, 180, 260, C).value(), total);
   }
   ASSERT_GT(total.pixels, 0u);
   // Measured (both filters): 148 of 777 600 pixels one level apart, none more.
@@ -286,12 +285,7 @@ TEST_P(FastKernels, FetchBackwardOnRandomReferences) {
           Reference::create(view, random_colour(rng, w, h), random_delta(rng, w, h)).value());
     }
     const View desired = random_desired(rng, refs[0].view());
-    for (auto filter : {detail::FetchFilter::kBicubic, detail::FetchFilter::kBilinear}) {
-      const FetchDifference d = fetch_difference({&refs[0], &refs[1]}, desired, filter);
-      total.pixels += d.pixels;
-      total.by_one += d.by_one;
-      total.beyond_one += d.beyond_one;
-    }
+    add_fetch_differences({&refs[0], &refs[1]}, desired, total);
   }
   ASSERT_GT(total.pixels, 0u);
   // Measured (both filters): 2 of 28 414 pixels one level apart, none more.
