@@ -2,15 +2,14 @@
 //
 // Each desired row is done in passes per source. Two row kernels compiled per CPU level
 // (warp_rows_fast.h), written without branches so that the compiler vectorises them, locate
-// every pixel's surface in the source and decide whether the source sees it, around a plain
-// loop that reads the source's δ at the nearest samples. The last pass reads the texture
-// bicubically where the source sees the surface and adds it, weighted, to the row's sums; interior
-// taps go through one SSE2 path (baseline x86-64, so every level gives the same sums), border taps
-// through the clamped scalar definition.
+// every pixel's surface in the source and decide whether the source sees it, around a loop
+// that reads the source's δ at the nearest samples. The last pass reads the texture
+// (bicubically or bilinearly) where the source sees the surface and adds it, weighted, to the
+// row's sums: where the CPU has AVX2, the pixels whose taps all lie inside the texture eight at
+// a time by gathers, the others (and every pixel on other CPUs) one at a time with the taps
+// clamped to the border, in the same arithmetic, so that every level gives the same image.
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "fetch_backward.h"
