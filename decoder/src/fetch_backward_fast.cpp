@@ -189,9 +189,6 @@ __attribute__((target("avx2"))) inline __m256i gather(const std::uint8_t* textur
                                      offset, mask, 1);
 }
 
-// Adds the interior pixels the source sees, eight at a time, to `sums`, in the arithmetic of
-// sample_bicubic / sample_bilinear (multiplies and adds, no fused multiply-add, as the
-// per-pixel code is compiled), so that every level gives the same sums.
 // Keys' weights of eight positions, in keys_weights' arithmetic.
 __attribute__((target("avx2"))) inline void keys_weights(__m256 t, __m256 (&w)[4]) {
   const auto mul = _mm256_mul_ps;
