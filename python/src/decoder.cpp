@@ -13,8 +13,10 @@
 namespace stereocast::python {
 namespace {
 
+// `colour` unset: the configuration's own (bicubic read-back; forward colours with real_time),
+// as stereocast-dec's --colour.
 DecoderOptions decoder_options(int threads, bool real_time, const std::string& reconstruction,
-                               const std::string& colour, bool compensate_exposure) {
+                               const std::optional<std::string>& colour, bool compensate_exposure) {
   if (threads < 1 || threads > 256) throw py::value_error("threads must be 1..256");
   DecoderOptions d;
   d.threads = threads;
@@ -27,13 +29,16 @@ DecoderOptions decoder_options(int threads, bool real_time, const std::string& r
     d.synthesis.warp.reconstruction = Reconstruction::kPoints;
   else
     throw py::value_error("reconstruction must be 'facets', 'splats' or 'points'");
-  if (colour == "forward")
-    d.synthesis.fetch = ColourFetch::kForwardWarp;
-  else if (colour == "bilinear")
-    d.synthesis.fetch = ColourFetch::kBackwardBilinear;
-  else if (colour != "bicubic")
-    throw py::value_error("colour must be 'bicubic', 'bilinear' or 'forward'");
   if (real_time) d.synthesis = real_time_synthesis();
+  if (!colour) return d;
+  if (*colour == "forward")
+    d.synthesis.fetch = ColourFetch::kForwardWarp;
+  else if (*colour == "bilinear")
+    d.synthesis.fetch = ColourFetch::kBackwardBilinear;
+  else if (*colour == "bicubic")
+    d.synthesis.fetch = ColourFetch::kBackwardBicubic;
+  else
+    throw py::value_error("colour must be 'bicubic', 'bilinear' or 'forward'");
   return d;
 }
 
@@ -134,14 +139,16 @@ void bind_decoder(py::module_& m) {
                         "The receiver: push stream bytes (or read a file), take units with "
                         "next_unit(), render the views of cameras and the eyes of a head.")
       .def(py::init([](int threads, bool real_time, const std::string& reconstruction,
-                       const std::string& colour, bool compensate_exposure) {
+                       const std::optional<std::string>& colour, bool compensate_exposure) {
              return PyDecoder(
                  decoder_options(threads, real_time, reconstruction, colour, compensate_exposure));
            }),
            py::kw_only(), py::arg("threads") = 1, py::arg("real_time") = false,
-           py::arg("reconstruction") = "facets", py::arg("colour") = "bicubic",
+           py::arg("reconstruction") = "facets", py::arg("colour") = py::none(),
            py::arg("compensate_exposure") = true,
-           "The defaults are stereocast-dec's: facets, bicubic colours, exposure compensated.")
+           "The defaults are stereocast-dec's: facets, bicubic colours, exposure compensated; "
+           "colour (bicubic, bilinear, forward) also applies with real_time, whose own is "
+           "forward.")
       .def("push", &PyDecoder::push, py::arg("data"), "Appends stream bytes")
       .def("close", &PyDecoder::close, "Ends pushed input")
       .def("read_file", &PyDecoder::read_file, py::arg("path"),

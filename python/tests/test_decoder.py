@@ -57,6 +57,19 @@ class DecoderMatchesTool(unittest.TestCase):
         # An identity rotation given explicitly changes nothing.
         np.testing.assert_array_equal(decoder.render_eyes(HEAD, np.eye(3))[0], left)
 
+    def test_real_time_with_bilinear_read_back_equals_stereocast_dec(self):
+        cams = self.s.write("halfway_rt.json", HALFWAY.encode())
+        self.assertEqual(tool("decoder/stereocast-dec", self.stream, "--cameras", cams,
+                              "--real-time", "--colour", "bilinear", "-o", self.s.path("rtb")), 0)
+        expected = stereocast.read_image(self.s.path("rtb/halfway.png"))
+        view = stereocast.View.pinhole(160, 120, 160, [0.5, 0, 0])
+        got = self.decoder(real_time=True, colour="bilinear").render(view)
+        np.testing.assert_array_equal(got, expected)
+        # The colour option is not ignored beside real_time.
+        self.assertFalse(np.array_equal(self.decoder(real_time=True).render(view), got))
+        with self.assertRaises(ValueError):
+            stereocast.Decoder(colour="nearest")
+
     def test_file_input_pieces_and_threads_agree(self):
         view = stereocast.View.pinhole(160, 120, 160, [0.25, 0.1, 0])
         expected = self.decoder().render(view)
