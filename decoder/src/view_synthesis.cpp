@@ -104,6 +104,13 @@ void restore_view_exposure(std::span<const Reference* const> references, const V
 
 }  // namespace
 
+std::optional<ColourFetch> parse_colour_fetch(std::string_view name) {
+  if (name == "bicubic") return ColourFetch::kBackwardBicubic;
+  if (name == "bilinear") return ColourFetch::kBackwardBilinear;
+  if (name == "forward") return ColourFetch::kForwardWarp;
+  return std::nullopt;
+}
+
 SynthesisOptions real_time_synthesis() {
   SynthesisOptions options;
   options.warp.reconstruction = Reconstruction::kSplats;

@@ -24,6 +24,13 @@ Result<Reference> Reference::create(View view, Image colour, DeltaMap delta) {
   return Reference(std::move(view), std::move(colour), std::move(delta));
 }
 
+std::optional<Reconstruction> parse_reconstruction(std::string_view name) {
+  if (name == "points") return Reconstruction::kPoints;
+  if (name == "splats") return Reconstruction::kSplats;
+  if (name == "facets") return Reconstruction::kFacets;
+  return std::nullopt;
+}
+
 WarpPlan WarpPlan::create(const View& reference, const View& desired) {
   WarpPlan plan;
   if (desired.C() == reference.C() && desired.P() == reference.P()) {

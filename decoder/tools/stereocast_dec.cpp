@@ -72,13 +72,10 @@ DecoderOptions decoder_options(const Options& o) {
   d.compensate_exposure = !o.no_exposure;
   // A live programme is joined wherever it is: the next random-access unit is the first shown.
   if (is_url(o.input)) d.start = StartMode::kMidStream;
-  d.synthesis.warp.reconstruction = o.reconstruction == "points"   ? Reconstruction::kPoints
-                                    : o.reconstruction == "splats" ? Reconstruction::kSplats
-                                                                   : Reconstruction::kFacets;
+  // Both names were checked when parsed (CLI::IsMember).
+  d.synthesis.warp.reconstruction = parse_reconstruction(o.reconstruction).value();
   if (o.real_time) d.synthesis = real_time_synthesis();
-  if (o.colour == "forward") d.synthesis.fetch = ColourFetch::kForwardWarp;
-  if (o.colour == "bicubic") d.synthesis.fetch = ColourFetch::kBackwardBicubic;
-  if (o.colour == "bilinear") d.synthesis.fetch = ColourFetch::kBackwardBilinear;
+  if (!o.colour.empty()) d.synthesis.fetch = parse_colour_fetch(o.colour).value();
   d.zone_easing = o.zone_easing == "on";
   return d;
 }

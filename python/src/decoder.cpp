@@ -21,24 +21,14 @@ DecoderOptions decoder_options(int threads, bool real_time, const std::string& r
   DecoderOptions d;
   d.threads = threads;
   d.compensate_exposure = compensate_exposure;
-  if (reconstruction == "facets")
-    d.synthesis.warp.reconstruction = Reconstruction::kFacets;
-  else if (reconstruction == "splats")
-    d.synthesis.warp.reconstruction = Reconstruction::kSplats;
-  else if (reconstruction == "points")
-    d.synthesis.warp.reconstruction = Reconstruction::kPoints;
-  else
-    throw py::value_error("reconstruction must be 'facets', 'splats' or 'points'");
+  const std::optional<Reconstruction> method = parse_reconstruction(reconstruction);
+  if (!method) throw py::value_error("reconstruction must be 'facets', 'splats' or 'points'");
+  d.synthesis.warp.reconstruction = *method;
   if (real_time) d.synthesis = real_time_synthesis();
   if (!colour) return d;
-  if (*colour == "forward")
-    d.synthesis.fetch = ColourFetch::kForwardWarp;
-  else if (*colour == "bilinear")
-    d.synthesis.fetch = ColourFetch::kBackwardBilinear;
-  else if (*colour == "bicubic")
-    d.synthesis.fetch = ColourFetch::kBackwardBicubic;
-  else
-    throw py::value_error("colour must be 'bicubic', 'bilinear' or 'forward'");
+  const std::optional<ColourFetch> fetch = parse_colour_fetch(*colour);
+  if (!fetch) throw py::value_error("colour must be 'bicubic', 'bilinear' or 'forward'");
+  d.synthesis.fetch = *fetch;
   return d;
 }
 

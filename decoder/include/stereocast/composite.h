@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "stereocast/exposure.h"
@@ -65,6 +66,9 @@ enum class ColourFetch {
   // the CPU has AVX2; on the held-out real cameras within 0.06 dB of bicubic.
   kBackwardBilinear,
 };
+
+// "bicubic", "bilinear" or "forward" (the tools' and bindings' names); anything else: nothing.
+std::optional<ColourFetch> parse_colour_fetch(std::string_view name);
 
 // The search of a desired view's δ' for the value at which the two nearest references agree
 // in colour (see decoder/src/delta_refinement.h for the reasoning).

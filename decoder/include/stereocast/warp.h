@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "stereocast/camera.h"
@@ -84,6 +86,9 @@ enum class Reconstruction {
   kSplats,  // each sample paints a box sized from the warp's local Jacobian
   kFacets,  // each 2x2 neighbourhood is two triangles, rasterised; broken at discontinuities
 };
+
+// "points", "splats" or "facets" (the tools' and bindings' names); anything else: nothing.
+std::optional<Reconstruction> parse_reconstruction(std::string_view name);
 
 struct WarpOptions {
   Reconstruction reconstruction = Reconstruction::kFacets;
