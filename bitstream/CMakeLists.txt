@@ -17,6 +17,7 @@ add_library(stereocast_bitstream
   src/container_record.cpp
   src/container_writer.cpp
   src/delta_coding.cpp
+  src/occlusion_coding.cpp
   src/elementary_units.cpp
   src/file_io.cpp
   src/hevc_decode.cpp

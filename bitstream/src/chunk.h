@@ -22,6 +22,7 @@ inline constexpr ChunkType kTexture{'T', 'X', 'T', 'R'};
 inline constexpr ChunkType kDelta{'D', 'L', 'T', 'A'};
 inline constexpr ChunkType kCorrespondences{'c', 'o', 'r', 'r'};
 inline constexpr ChunkType kViewingZone{'z', 'o', 'n', 'e'};
+inline constexpr ChunkType kOcclusionLayer{'o', 'c', 'c', 'l'};
 }  // namespace chunk_type
 
 // length (4) + type (4) before the payload, CRC (4) after it.

@@ -9,14 +9,6 @@
 namespace stereocast::bitstream_internal {
 namespace {
 
-// Zig-zag keeps small negative residuals small, so the high-byte plane is mostly zero.
-std::uint16_t zigzag(std::uint16_t r) {
-  const auto s = static_cast<std::int16_t>(r);
-  return static_cast<std::uint16_t>((static_cast<unsigned>(s) << 1) ^ (s < 0 ? 0xFFFFu : 0u));
-}
-std::uint16_t unzigzag(std::uint16_t z) {
-  return static_cast<std::uint16_t>((z >> 1) ^ (0u - (z & 1u)));
-}
 std::size_t mask_bytes(std::size_t n) { return (n + 7) / 8; }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "stereocast/access_unit.h"
 #include "stereocast/image.h"
 #include "syntax.h"
 
@@ -17,6 +18,10 @@ std::vector<std::uint8_t> zstd_compress(std::span<const std::uint8_t> raw, int l
 // Checks, without decoding, that `frame` is one zstd frame declaring `expected` bytes: run
 // before the plane is allocated, so a small chunk cannot make the reader allocate much.
 ParseStatus check_zstd_frame(std::span<const std::uint8_t> frame, std::uint64_t expected);
+// The same for content of variable size: the frame must declare at most `most` bytes, which
+// it returns in `declared`.
+ParseStatus check_zstd_frame_within(std::span<const std::uint8_t> frame, std::uint64_t most,
+                                    std::uint64_t& declared);
 // Decodes a frame that must declare exactly `expected` bytes and fill `span` completely.
 ParseStatus zstd_decompress_exact(std::span<const std::uint8_t> frame, std::span<std::uint8_t> out);
 
@@ -46,6 +51,22 @@ inline std::uint64_t texture_raw_bytes(std::uint64_t n) { return 3 * n; }
 inline std::uint64_t delta_raw_bytes(std::uint64_t n) { return (n + 7) / 8 + 2 * n; }
 ParseStatus decode_delta(std::span<const std::uint8_t> data, const DeltaPlaneHeader& header,
                          DeltaMap& delta, std::uint64_t& unknown_samples);
+// Occlusion layers (spec §8.2): a presence mask, then colour and δ-code residuals of the
+// present samples only, each against the previous present sample in raster order.
+std::vector<std::uint8_t> encode_occlusion_layer(const OcclusionLayer& layer,
+                                                 const OcclusionLayerHeader& header, int level);
+// The whole occl payload, quantised as a DLTA of the same requested step (§7.3).
+std::vector<std::uint8_t> occlusion_layer_payload(const OcclusionLayer& layer,
+                                                  double requested_step, int level);
+// The largest content of a layer of n samples (every sample present).
+inline std::uint64_t occlusion_raw_max_bytes(std::uint64_t n) { return (n + 7) / 8 + 5 * n; }
+// `main` is the view's decoded δ plane, which fixes the layer's size. With `main_step` > 0
+// (a profile-0 plane, whose error is bounded) every sample must lie behind the main δ within
+// the tolerance of spec §8.2; with 0 only where main δ is known. Counts the samples.
+ParseStatus decode_occlusion_layer(std::span<const std::uint8_t> data,
+                                   const OcclusionLayerHeader& header, const DeltaMap& main,
+                                   double main_step, OcclusionLayer& layer, std::uint64_t& samples);
+
 // δ of a code (spec §7.2): float32(offset + step·code), evaluated in binary64 without fusion.
 float delta_of_code(const DeltaPlaneHeader& header, std::uint16_t code);
 

@@ -68,7 +68,20 @@ std::string unit_log_lines(const AccessUnit& unit, const UnitInfo& info) {
            " view " + std::to_string(v) + " " + rv.name + " " + std::to_string(rv.view.width()) +
            "x" + std::to_string(rv.view.height()) + " texture " +
            texture_coding_name(info.views.at(v).texture_coding) + " " + crcs + "\n";
+    if (rv.occlusion) {
+      char crc[16];
+      std::snprintf(crc, sizeof crc, "%08x", crc32_bytes(occlusion_layer_bytes(*rv.occlusion)));
+      out += "occl " + std::to_string(v) + " " +
+             std::to_string(info.views.at(v).occlusion_samples) + " " + crc + "\n";
+    }
   }
+  return out;
+}
+
+std::vector<std::uint8_t> occlusion_layer_bytes(const OcclusionLayer& layer) {
+  std::vector<std::uint8_t> out = texture_plane_bytes(layer.colour);
+  const std::vector<std::uint8_t> delta = delta_plane_bytes(layer.delta);
+  out.insert(out.end(), delta.begin(), delta.end());
   return out;
 }
 

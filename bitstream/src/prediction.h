@@ -10,6 +10,16 @@
 
 namespace stereocast::bitstream_internal {
 
+// Zig-zag keeps small negative 16-bit residuals small (0, −1, 1, −2, … → 0, 1, 2, 3, …), so
+// the high byte of a residual is mostly zero (spec §7.1).
+inline std::uint16_t zigzag(std::uint16_t r) {
+  const auto s = static_cast<std::int16_t>(r);
+  return static_cast<std::uint16_t>((static_cast<unsigned>(s) << 1) ^ (s < 0 ? 0xFFFFu : 0u));
+}
+inline std::uint16_t unzigzag(std::uint16_t z) {
+  return static_cast<std::uint16_t>((z >> 1) ^ (0u - (z & 1u)));
+}
+
 // LOCO-I / JPEG-LS median edge detector: a = left, b = above, c = above-left.
 // Definition: min(a, b) if c >= max(a, b); max(a, b) if c <= min(a, b); else a + b − c.
 // Written as the equivalent clamp of a + b − c (exact integer arithmetic) to [min, max],

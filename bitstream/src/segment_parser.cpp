@@ -129,7 +129,7 @@ SegmentOutcome check_unit_header(const UnitHeader& uh, bool has_stream_header, s
 }  // namespace
 
 SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, StreamState& stream,
-                             const ReadLimits& limits) {
+                             const ReadLimits& limits, std::uint64_t at) {
   DecodedUnit decoded;
   decoded.info.chunks.push_back({0, "SYNC", static_cast<std::uint32_t>(kSyncPayload.size())});
   std::size_t pos = kSyncChunkSize;
@@ -172,7 +172,7 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, S
   if (bytes.size() - pos < uh.body_bytes)
     return need_more_or_truncated(closed, unit_offset, "an access unit");
   const std::size_t end = pos + static_cast<std::size_t>(uh.body_bytes);
-  UnitBody body(uh, *stream.header, limits, stream.video.get());
+  UnitBody body(uh, *stream.header, limits, stream.video.get(), at);
   while (pos < end) {  // phase A: every chunk of the body in order; none may cross its end
     RawChunk c;
     ParseError err;

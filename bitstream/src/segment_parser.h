@@ -40,9 +40,10 @@ struct SegmentOutcome {
 };
 
 // `bytes` begins with a SYNC chunk (checked by the caller) and holds whatever follows it.
-// `closed`: no more bytes will follow. A valid SHDR in the segment becomes the stream's header
-// in force; the caller records the timestamp of a decoded unit.
+// `closed`: no more bytes will follow; `at` is the segment's offset in the stream, which the
+// notes of UnitInfo name (errors stay relative to the segment). A valid SHDR in the segment becomes
+// the stream's header in force; the caller records the timestamp of a decoded unit.
 SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, StreamState& stream,
-                             const ReadLimits& limits);
+                             const ReadLimits& limits, std::uint64_t at = 0);
 
 }  // namespace stereocast::bitstream_internal

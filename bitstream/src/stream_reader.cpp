@@ -141,7 +141,7 @@ bool StreamReader::Impl::step_boundary(std::optional<DecodedUnit>& out) {
     return true;
   }
   const std::span<const std::uint8_t> bytes(here(), available());
-  SegmentOutcome o = parse_segment(bytes, closed, stream, limits);
+  SegmentOutcome o = parse_segment(bytes, closed, stream, limits, base + pos);
   switch (o.kind) {
     case SegmentOutcome::kNeedMore:
       return false;

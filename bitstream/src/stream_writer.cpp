@@ -36,6 +36,30 @@ Status check_options(const StreamOptions& o) {
   return {};
 }
 
+// A layer is what the view hides, so each sample lies behind the view's own surface (spec §8.2).
+Status check_occlusion_layer(const ReferenceView& rv, const std::string& who) {
+  const OcclusionLayer& layer = *rv.occlusion;
+  const int w = rv.view.width(), h = rv.view.height();
+  if (layer.colour.width() != w || layer.colour.height() != h || layer.colour.channels() != 3 ||
+      layer.delta.width() != w || layer.delta.height() != h || layer.delta.channels() != 1)
+    return {ErrorCode::kSizeMismatch, who + ": occlusion layer is not the view's size"};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float d = layer.delta.at(x, y), main = rv.delta.at(x, y);
+      if (std::isnan(d)) continue;
+      const std::string at = " at (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+      if (!(std::isfinite(d) && d >= 0))
+        return {ErrorCode::kInvalidArgument,
+                who + ": occlusion layer δ" + at + " neither NaN nor finite >= 0"};
+      if (!(d <= main))
+        return {ErrorCode::kInvalidArgument,
+                who + ": occlusion layer sample" + at +
+                    (std::isnan(main) ? " where the view's δ is unknown"
+                                      : " in front of the view's surface")};
+    }
+  return {};
+}
+
 Status check_view(const AccessUnit& unit, std::size_t v) {
   const ReferenceView& rv = unit.views[v];
   const std::string who = "view " + std::to_string(v) + " (" + rv.name + ")";
@@ -58,6 +82,7 @@ Status check_view(const AccessUnit& unit, std::size_t v) {
           std::isfinite(c.other_y)))
       return {ErrorCode::kInvalidArgument,
               who + ": correspondence to a missing view or not finite"};
+  if (rv.occlusion) return check_occlusion_layer(rv, who);
   return {};
 }
 
@@ -138,6 +163,9 @@ struct StreamWriter::Impl {
                 write_delta_plane(dh, encode_delta(rv.delta, dh, options.zstd_level)));
     if (!rv.correspondences.empty())
       write_chunk(body, chunk_type::kCorrespondences, write_correspondences(rv.correspondences));
+    if (rv.occlusion)
+      write_chunk(body, chunk_type::kOcclusionLayer,
+                  occlusion_layer_payload(*rv.occlusion, options.delta_step, options.zstd_level));
   }
 };
 

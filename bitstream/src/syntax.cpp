@@ -297,6 +297,34 @@ std::vector<std::uint8_t> write_correspondences(const std::vector<SparseCorrespo
   return out;
 }
 
+ParseStatus read_occlusion_layer(std::span<const std::uint8_t> payload, OcclusionLayerHeader& out,
+                                 std::span<const std::uint8_t>& data) {
+  if (payload.size() <= kOcclusionLayerHeaderSize)
+    return bad_length("occl", payload.size(), "at least 25");
+  ByteReader r(payload);
+  out.width = r.u32();
+  out.height = r.u32();
+  out.offset = r.f64();
+  out.step = r.f64();
+  data = r.rest();
+  if (!(std::isfinite(out.offset) && out.offset >= 0 && std::isfinite(out.step) && out.step > 0 &&
+        std::isfinite(out.offset + 65535.0 * out.step)))
+    return invalid("occl δ offset/step not finite, offset < 0 or step <= 0");
+  return std::nullopt;
+}
+
+std::vector<std::uint8_t> write_occlusion_layer(const OcclusionLayerHeader& h,
+                                                std::span<const std::uint8_t> data) {
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  w.u32(h.width);
+  w.u32(h.height);
+  w.f64(h.offset);
+  w.f64(h.step);
+  w.bytes(data);
+  return out;
+}
+
 ParseStatus read_viewing_zone(std::span<const std::uint8_t> payload, ViewingZone& out) {
   if (payload.size() != kViewingZoneSize) return bad_length("zone", payload.size(), "48");
   ByteReader r(payload);

@@ -91,6 +91,18 @@ inline constexpr std::size_t kViewingZoneSize = 48;
 ParseStatus read_viewing_zone(std::span<const std::uint8_t> payload, ViewingZone& out);
 std::vector<std::uint8_t> write_viewing_zone(const ViewingZone& zone);
 
+// §8.2 occlusion layer (occl, ancillary): the layer's size (which must be its view's: the
+// caller's check), its δ mapping, then one zstd frame.
+struct OcclusionLayerHeader {
+  std::uint32_t width = 0, height = 0;
+  double offset = 0, step = 1;  // δ = offset + step·code, as a DLTA's (§7.2)
+};
+inline constexpr std::size_t kOcclusionLayerHeaderSize = 24;
+ParseStatus read_occlusion_layer(std::span<const std::uint8_t> payload, OcclusionLayerHeader& out,
+                                 std::span<const std::uint8_t>& data);
+std::vector<std::uint8_t> write_occlusion_layer(const OcclusionLayerHeader& header,
+                                                std::span<const std::uint8_t> data);
+
 // §8 correspondences (corr, ancillary): 18 bytes per entry. other_view is checked by the
 // caller against the unit's view count.
 ParseStatus read_correspondences(std::span<const std::uint8_t> payload,

@@ -84,22 +84,33 @@ struct UnitBody::ViewChunks {
   std::span<const std::uint8_t> delta_data;
   std::vector<SparseCorrespondence> correspondences;
   bool has_correspondences = false;
+  bool has_occlusion = false;  // an occl came after the DLTA (the view's, valid or not)
+  std::size_t occlusion_offset = 0;
+  OcclusionLayerHeader occlusion;
+  std::span<const std::uint8_t> occlusion_data;  // empty: no usable layer
 };
 
 UnitBody::UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
-                   VideoState* video)
+                   VideoState* video, std::uint64_t segment_at)
     : unit_(unit),
       header_(header),
       limits_(limits),
       video_(video),
+      segment_at_(segment_at),
       expect_(unit.has_placement ? Expect::kPlacement : Expect::kView) {}
 UnitBody::~UnitBody() = default;
+
+std::string UnitBody::ignored(const char* type, std::size_t offset, const std::string& why) const {
+  return std::string(type) + " at byte " + std::to_string(segment_at_ + offset) +
+         " ignored: " + why;
+}
 
 std::optional<StreamError> UnitBody::accept(const RawChunk& c, UnitInfo& info) {
   using namespace chunk_type;
   if (!is_critical(c.type)) {
     if (c.type == kCorrespondences) accept_correspondences(c, info);
     if (c.type == kViewingZone) accept_viewing_zone(c, info);
+    if (c.type == kOcclusionLayer) accept_occlusion_layer(c, info);
     return std::nullopt;  // other ancillary chunks: skipped (spec §3.2)
   }
   if (!is_known(c.type))
@@ -232,7 +243,7 @@ std::optional<StreamError> UnitBody::accept_delta(const RawChunk& c) {
 // unit's validity, so a malformed or misplaced one is ignored, never an error (spec §8).
 void UnitBody::accept_correspondences(const RawChunk& c, UnitInfo& info) {
   const auto ignore = [&](const std::string& why) {
-    info.notes.push_back("corr at byte " + std::to_string(c.offset) + " ignored: " + why);
+    info.notes.push_back(ignored("corr", c.offset, why));
   };
   if (expect_ != Expect::kAfterDelta || views_.back().has_correspondences)
     return ignore("not directly after a view's DLTA");
@@ -247,13 +258,38 @@ void UnitBody::accept_correspondences(const RawChunk& c, UnitInfo& info) {
   v.correspondences = std::move(list);
 }
 
+// `occl` likewise (spec §8.2): what can be judged without decoding is judged here, the rest
+// (the samples against the view's δ) once the planes are decoded.
+void UnitBody::accept_occlusion_layer(const RawChunk& c, UnitInfo& info) {
+  const auto ignore = [&](const std::string& why) {
+    info.notes.push_back(ignored("occl", c.offset, why));
+  };
+  if (expect_ != Expect::kAfterDelta || views_.back().has_occlusion)
+    return ignore("not directly after a view's DLTA");
+  ViewChunks& v = views_.back();
+  v.has_occlusion = true;
+  OcclusionLayerHeader h;
+  std::span<const std::uint8_t> data;
+  if (auto e = read_occlusion_layer(c.payload, h, data)) return ignore(e->message);
+  if (h.width != v.header.width || h.height != v.header.height)
+    return ignore("layer of " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                  " for view " + std::to_string(v.header.view_index) + " of " +
+                  std::to_string(v.header.width) + "x" + std::to_string(v.header.height));
+  std::uint64_t declared = 0;
+  if (auto e = check_zstd_frame_within(data, occlusion_raw_max_bytes(samples(v.header)), declared))
+    return ignore(e->message);
+  v.occlusion = h;
+  v.occlusion_data = data;
+  v.occlusion_offset = c.offset;
+}
+
 // `zone` is ancillary too: a malformed one, or a second, is ignored with a note (spec §8.1).
 void UnitBody::accept_viewing_zone(const RawChunk& c, UnitInfo& info) {
   ViewingZone z;
   if (zone_) {
-    info.notes.push_back("zone at byte " + std::to_string(c.offset) + " ignored: a second zone");
+    info.notes.push_back(ignored("zone", c.offset, "a second zone"));
   } else if (auto e = read_viewing_zone(c.payload, z)) {
-    info.notes.push_back("zone at byte " + std::to_string(c.offset) + " ignored: " + e->message);
+    info.notes.push_back(ignored("zone", c.offset, e->message));
   } else {
     zone_ = z;
     zone_offset_ = c.offset;
@@ -319,7 +355,7 @@ std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
   for (const ViewChunks& v : views_) {
     const View& view = *v.view;
     views.push_back({v.header.name, view, Image(view.width(), view.height(), 3),
-                     DeltaMap(view.width(), view.height()), v.correspondences});
+                     DeltaMap(view.width(), view.height()), v.correspondences, std::nullopt});
   }
   if (video_)
     if (auto e = decode_video_planes(views, infos)) return e;
@@ -344,6 +380,20 @@ std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
     info.delta_bytes = v.delta_data.size() + 20 + (info.delta_video ? 4 + v.delta.mask.size() : 0);
     info.delta_offset = v.delta.offset;
     info.delta_step = v.delta.step;
+    if (!v.occlusion_data.empty()) {
+      // Profile 0's δ is within its step of the writer's; video δ has no bound (spec §8.2).
+      OcclusionLayer layer;
+      const ParseStatus e =
+          decode_occlusion_layer(v.occlusion_data, v.occlusion, rv.delta,
+                                 video_ ? 0.0 : v.delta.step, layer, info.occlusion_samples);
+      if (e) {
+        out.info.notes.push_back(ignored("occl", v.occlusion_offset, e->message));
+        info.occlusion_samples = 0;
+      } else {
+        rv.occlusion = std::move(layer);
+        info.occlusion_bytes = v.occlusion_data.size() + kOcclusionLayerHeaderSize;
+      }
+    }
     out.unit.views.push_back(std::move(rv));
     out.info.views.push_back(std::move(info));
   }
@@ -356,8 +406,8 @@ std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
     if (contains)
       out.unit.zone = zone_;
     else
-      out.info.notes.push_back("zone at byte " + std::to_string(zone_offset_) +
-                               " ignored: it does not contain every reference centre");
+      out.info.notes.push_back(
+          ignored("zone", zone_offset_, "it does not contain every reference centre"));
   }
   if (video_ && unit_.random_access) {
     video_->period.clear();

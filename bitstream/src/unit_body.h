@@ -26,13 +26,14 @@ Take take_chunk(std::span<const std::uint8_t> bytes, std::size_t pos, std::size_
 bool is_known(const ChunkType& t);
 ChunkInfo info_of(const RawChunk& c);
 
-// The body of one unit: [PLAC] (VIEW TXTR DLTA [corr])×view_count, ancillary chunks anywhere.
-// Errors are StreamErrors with offsets relative to the segment.
+// The body of one unit: [PLAC] (VIEW TXTR DLTA [corr] [occl])×view_count, ancillary chunks
+// anywhere. Errors are StreamErrors with offsets relative to the segment.
 class UnitBody {
  public:
-  // `video` is the stream's video state in the video profile (spec §13), else null.
+  // `video` is the stream's video state in the video profile (spec §13), else null;
+  // `segment_at` the segment's offset in the stream (for the notes).
   UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
-           VideoState* video);
+           VideoState* video, std::uint64_t segment_at);
   ~UnitBody();
 
   // Phase A: one CRC-checked chunk of the body, in stream order. Ancillary chunks never fail
@@ -57,11 +58,15 @@ class UnitBody {
   const VideoPeriodView* period_view(std::size_t index) const;
   void accept_correspondences(const RawChunk& c, UnitInfo& info);
   void accept_viewing_zone(const RawChunk& c, UnitInfo& info);
+  void accept_occlusion_layer(const RawChunk& c, UnitInfo& info);
 
   const UnitHeader& unit_;
   const StreamHeader& header_;
   const ReadLimits& limits_;
   VideoState* video_;
+  std::uint64_t segment_at_;
+  // "<type> at byte <stream offset> ignored: <why>", for UnitInfo::notes.
+  std::string ignored(const char* type, std::size_t offset, const std::string& why) const;
   Expect expect_;
   std::optional<Placement> placement_;
   std::optional<ViewingZone> zone_;  // as read: the reference centres are checked at the end

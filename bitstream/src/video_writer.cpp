@@ -15,6 +15,7 @@
 
 #include "chunk.h"
 #include "hevc.h"
+#include "plane_coding.h"
 #include "syntax.h"
 #include "video_planes.h"
 
@@ -62,6 +63,7 @@ struct PendingUnit {
     DeltaPlaneHeader mapping;
     std::vector<std::uint8_t> mask;
     std::vector<SparseCorrespondence> correspondences;
+    std::vector<std::uint8_t> occlusion;                      // the occl payload; empty: none
     std::optional<std::vector<std::uint8_t>> texture, delta;  // the HEVC access units
   };
   std::vector<View> views;
@@ -81,6 +83,7 @@ std::uint64_t side_bytes(const PendingUnit& u) {
     n += kChunkOverhead + 107 + v.header.name.size();               // VIEW
     n += kChunkOverhead + 4 + kChunkOverhead + 24 + v.mask.size();  // TXTR, DLTA heads
     if (!v.correspondences.empty()) n += kChunkOverhead + 4 + 18 * v.correspondences.size();
+    if (!v.occlusion.empty()) n += kChunkOverhead + v.occlusion.size();
   }
   if (u.zone) n += kChunkOverhead + kViewingZoneSize;
   return n;
@@ -178,6 +181,7 @@ struct VideoCoder::Impl {
       write_chunk(body, chunk_type::kDelta, write_delta_plane(v.mapping, *v.delta, v.mask));
       if (!v.correspondences.empty())
         write_chunk(body, chunk_type::kCorrespondences, write_correspondences(v.correspondences));
+      if (!v.occlusion.empty()) write_chunk(body, chunk_type::kOcclusionLayer, v.occlusion);
     }
     if (u.zone) write_chunk(body, chunk_type::kViewingZone, write_viewing_zone(*u.zone));
     UnitHeader h = u.header;
@@ -230,6 +234,9 @@ struct VideoCoder::Impl {
         pv.mapping = mappings[v];
         pv.mask = encode_unknown_mask(u.views[v].delta, options.zstd_level);
         pv.correspondences = u.views[v].correspondences;
+        if (u.views[v].occlusion)
+          pv.occlusion = occlusion_layer_payload(*u.views[v].occlusion, options.delta_step,
+                                                 options.zstd_level);
         p.views.push_back(std::move(pv));
       }
       pending.push_back(std::move(p));

@@ -69,6 +69,10 @@ struct Suite {
                   {"texture_exact", exact},
                   {"delta_md5", md5_hex(delta_plane_bytes(rv.delta))}};
         if (info.delta_video) p["delta_picture_md5"] = md5_hex(info.delta_picture);
+        if (rv.occlusion) {
+          p["occlusion_md5"] = md5_hex(occlusion_layer_bytes(*rv.occlusion));
+          p["occlusion_samples"] = info.occlusion_samples;
+        }
         if (!exact) {
           const std::string ref =
               name + ".u" + std::to_string(u) + "v" + std::to_string(v) + ".rgb";
@@ -124,6 +128,32 @@ struct Suite {
                         {"log", name + ".log"}});
   }
 };
+
+// Occlusion layers (spec §8.2): two units of two views with layers, and a unit whose three
+// layers a decoder must ignore.
+void make_occlusion_layers(Suite& s, const StreamOptions& o) {
+  std::vector<AccessUnit> layered = units_of(2, 64, 48, 2);
+  for (AccessUnit& u : layered)
+    for (ReferenceView& rv : u.views)
+      rv.occlusion = conformance::make_occlusion_layer(rv, int(u.index), 6);
+  s.valid("v14_occlusion_layer",
+          "two units of two 64x48 views, each with an occlusion layer 6 pixels into its box",
+          write(layered, o));
+
+  EditableStream bad = EditableStream::split(write({layered.front()}, o));
+  const int first = bad.find("occl"), second = bad.find("occl", 1);
+  conformance::EditableChunk copy = bad.chunks[static_cast<std::size_t>(second)];
+  conformance::put_u32(bad.chunks[static_cast<std::size_t>(first)].payload, 0, 65);  // width
+  // offset (f64 at byte 8) = 4.0: every sample in front of the box (δ 2/3).
+  conformance::put_u64(bad.chunks[static_cast<std::size_t>(second)].payload, 8,
+                       0x4010000000000000u);
+  bad.chunks.insert(bad.chunks.begin() + second + 1, copy);
+  bad.fix_unit_sizes();
+  s.valid("v15_occlusion_ignored",
+          "occlusion layers a decoder ignores: view 0's of the wrong width, view 1's in front "
+          "of its surface, then a second one for view 1",
+          bad.join());
+}
 
 void make_valid(Suite& s) {
   StreamOptions o;
@@ -193,6 +223,7 @@ void make_valid(Suite& s) {
           "an unknown ancillary chunk before the SHDR and a corr naming "
           "a missing view: ancillary chunks never damage a unit (the corr is ignored)",
           ign.join());
+  make_occlusion_layers(s, o);
 }
 
 // The identifiers i01-i12 do not cover, resynchronisation, splicing and duplicated units.
@@ -253,8 +284,8 @@ void make_invalid_more(Suite& s, const std::vector<std::uint8_t>& one,
             "samples, together twice it: refused at view 1 before any plane is allocated",
             conformance::uniform_stream(8192, 8192, 2));
 
-  std::vector<AccessUnit> dup = units_of(3, 32, 24, 1);
-  dup.insert(dup.begin() + 2, dup[1]);
+  const std::vector<AccessUnit> units3 = units_of(3, 32, 24, 1);
+  const std::vector<AccessUnit> dup = {units3[0], units3[1], units3[1], units3[2]};
   s.invalid("i22_duplicated_unit",
             "unit 1 sent twice: the copy's timestamp is not after the "
             "last unit's, it alone is lost",

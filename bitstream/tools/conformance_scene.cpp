@@ -23,7 +23,8 @@ ReferenceView make_view(int width, int height, int view_index, int frame) {
                    *view,
                    Image(width, height, 3),
                    DeltaMap(width, height),
-                   {}};
+                   {},
+                   std::nullopt};
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const bool box =
@@ -43,6 +44,22 @@ ReferenceView make_view(int width, int height, int view_index, int frame) {
       rv.delta.at(x, y) = delta;
     }
   return rv;
+}
+
+OcclusionLayer make_occlusion_layer(const ReferenceView& rv, int frame, int band) {
+  const int width = rv.view.width(), height = rv.view.height();
+  OcclusionLayer layer{Image(width, height, 3), DeltaMap(width, height, 1, kUnknownDelta)};
+  const int left = width / 3 + frame + 1, right = width / 2 + frame - 1;  // the box's columns
+  for (int y = height / 4 + 1; y < (3 * height) / 4; ++y)
+    for (int x = left; x <= right; ++x) {
+      if (x - left >= band && right - x >= band) continue;
+      const std::uint32_t noise = hash(std::uint32_t(x) * 31u + std::uint32_t(y) * 7u);
+      layer.colour.at(x, y, 0) = std::uint8_t(40 + ((x / 4 + y / 4) & 1) * 120 + (noise & 15));
+      layer.colour.at(x, y, 1) = std::uint8_t(200 - 2 * y);
+      layer.colour.at(x, y, 2) = std::uint8_t(60 + 3 * x);
+      layer.delta.at(x, y) = 1.0f / (8.0f - 6.0f * float(y) / float(height));
+    }
+  return layer;
 }
 
 AccessUnit make_unit(int width, int height, int views, std::uint64_t index,

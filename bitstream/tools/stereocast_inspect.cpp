@@ -109,6 +109,9 @@ json to_json(const std::string& file, const Inspection& in) {
                                {"step", ci.delta_step},
                                {"unknown_samples", ci.unknown_samples}}},
                              {"correspondences", rv.correspondences.size()}});
+      if (rv.occlusion)
+        ju["views"].back()["occlusion"] = {{"bytes", ci.occlusion_bytes},
+                                           {"samples", ci.occlusion_samples}};
     }
     j["units"].push_back(ju);
   }
@@ -153,6 +156,10 @@ void print_text(const std::string& file, const Inspection& in) {
           static_cast<unsigned long long>(ci.texture_bytes),
           static_cast<unsigned long long>(ci.delta_bytes), ci.delta_step, ci.delta_offset,
           static_cast<unsigned long long>(ci.unknown_samples), rv.correspondences.size());
+      if (rv.occlusion)
+        std::printf("      occlusion layer %llu samples, %llu bytes\n",
+                    static_cast<unsigned long long>(ci.occlusion_samples),
+                    static_cast<unsigned long long>(ci.occlusion_bytes));
       std::fflush(stdout);
     }
   }

@@ -123,7 +123,8 @@ Result<RectifiedPair> rectified_pair(const View& first, const View& second) {
 }
 
 ReferenceView reference_of(const ViewInput& input, DeltaMap delta) {
-  return ReferenceView{input.camera.name, input.camera.view, input.texture, std::move(delta), {}};
+  return ReferenceView{input.camera.name, input.camera.view, input.texture, std::move(delta), {},
+                       std::nullopt};
 }
 
 // `status` with its code replaced: a failure kind the caller's exit code depends on.

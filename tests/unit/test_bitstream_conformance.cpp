@@ -56,7 +56,7 @@ TEST(BitstreamConformance, ManifestCoversTheSuite) {
   const auto m = manifest();
   int valid = 0, invalid = 0;
   for (const auto& e : m) (e["valid"].get<bool>() ? valid : invalid)++;
-  EXPECT_GE(valid, 11);
+  EXPECT_GE(valid, 15);
   EXPECT_GE(invalid, 26);
 }
 
@@ -91,6 +91,12 @@ TEST(BitstreamConformance, ValidStreamsDecodeToTheListedPlanes) {
       EXPECT_EQ(md5_hex(delta_plane_bytes(rv.delta)), p["delta_md5"]) << file;
       if (p.contains("delta_picture_md5")) {
         EXPECT_EQ(md5_hex(info.delta_picture), p["delta_picture_md5"]) << file;
+      }
+      // A layer exactly where the manifest lists one (spec §8.2: an ignored one gives none).
+      EXPECT_EQ(rv.occlusion.has_value(), p.contains("occlusion_md5")) << file;
+      if (rv.occlusion && p.contains("occlusion_md5")) {
+        EXPECT_EQ(md5_hex(occlusion_layer_bytes(*rv.occlusion)), p["occlusion_md5"]) << file;
+        EXPECT_EQ(info.occlusion_samples, p["occlusion_samples"].get<std::uint64_t>()) << file;
       }
       if (p["texture_exact"].get<bool>())
         EXPECT_EQ(md5_hex(texture_conformance_bytes(rv, info)), p["texture_md5"]) << file;

@@ -194,8 +194,8 @@ TEST(BitstreamTimestamps, AUnitThatGoesBackCostsOnlyItself) {
 }
 
 TEST(BitstreamTimestamps, ADuplicatedUnitIsReportedOnce) {
-  auto units = units_of(3, 32, 24);
-  units.insert(units.begin() + 2, units[1]);
+  const auto three = units_of(3, 32, 24);
+  const std::vector<AccessUnit> units = {three[0], three[1], three[1], three[2]};
   const Read r = read_all(write_units(units));
   EXPECT_EQ(indices(r), (std::vector<std::uint64_t>{0, 1, 2}));
   ASSERT_EQ(r.errors.size(), 1u);

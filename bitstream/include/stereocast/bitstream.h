@@ -207,6 +207,9 @@ struct ViewCodingInfo {
   double delta_offset = 0, delta_step = 0;
   std::uint64_t unknown_samples = 0;
   bool delta_video = false;  // δ coded as video (spec §13.6)
+  // The view's occlusion layer (spec §8.2), when it has a valid one: occl payload bytes and
+  // present samples.
+  std::uint64_t occlusion_bytes = 0, occlusion_samples = 0;
   // Video profile, when the reader keeps them (StreamReader::keep_pictures): the decoded
   // pictures as the HEVC decoder output them, in the byte layout of spec §9.1.
   std::vector<std::uint8_t> texture_picture, delta_picture;

@@ -24,12 +24,17 @@ std::vector<std::uint8_t> delta_plane_bytes(const DeltaMap& delta);
 std::vector<std::uint8_t> texture_conformance_bytes(const ReferenceView& view,
                                                     const ViewCodingInfo& info);
 
+// An occlusion layer (spec §9.1): its colour as texture_plane_bytes (0 where it has no
+// sample), then its δ as delta_plane_bytes.
+std::vector<std::uint8_t> occlusion_layer_bytes(const OcclusionLayer& layer);
+
 // CRC-32/ISO-HDLC (the zlib and PNG CRC).
 std::uint32_t crc32_bytes(std::span<const std::uint8_t> bytes);
 // MD5 (RFC 1321) as 32 lower-case hex digits.
 std::string md5_hex(std::span<const std::uint8_t> bytes);
 
-// The --log lines of one decoded unit, one per view, each ending in '\n' (spec §9.2):
+// The --log lines of one decoded unit, one per view (and one more after it for a view with an
+// occlusion layer), each ending in '\n' (spec §9.2):
 //   unit <index> ts <timestamp> view <v> <name> <w>x<h> texture <coding> <crc> delta <crc>
 // (the texture CRC over texture_conformance_bytes).
 std::string unit_log_lines(const AccessUnit& unit, const UnitInfo& info);

@@ -29,6 +29,15 @@ struct SparseCorrespondence {
   float other_x = 0, other_y = 0;
 };
 
+// What a view's main planes hide (spec/bitstream.md §8.2): the colour and δ of the surface
+// behind its depth edges, out to the width a head inside the viewing zone can uncover. A
+// sample exists where its δ is known; every sample lies behind the main δ at its pixel. A
+// receiver shows it only where no main layer covers a pixel of the eye's image.
+struct OcclusionLayer {
+  Image colour;    // 8-bit RGB, the view's size (what is under absent samples is not coded)
+  DeltaMap delta;  // the view's size, in the view's δ units; NaN = no sample
+};
+
 // One reference view: its camera, texture and generalized disparity. δ is relative to
 // exactly this view's P (NaN = unknown).
 struct ReferenceView {
@@ -37,6 +46,7 @@ struct ReferenceView {
   Image texture;   // 8-bit RGB, the view's size
   DeltaMap delta;  // the view's size
   std::vector<SparseCorrespondence> correspondences;
+  std::optional<OcclusionLayer> occlusion{};
 };
 
 // The region of virtual eye positions the broadcaster vouches for (spec/bitstream.md §8.1):
