@@ -18,7 +18,9 @@ add_library(stereocast_encoder
   src/features.cpp
   src/sgm.cpp
   src/sgm_reference.cpp
-  src/undistortion.cpp)
+  src/undistortion.cpp
+  src/occlusion_layer.cpp
+  src/exemplar_inpaint.cpp)
 add_library(stereocast::encoder ALIAS stereocast_encoder)
 target_include_directories(stereocast_encoder
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

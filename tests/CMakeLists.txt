@@ -23,13 +23,15 @@ stereocast_test(test_decoder unit/test_occlusion_order.cpp unit/test_warp.cpp
                 unit/test_composite.cpp unit/test_display_file.cpp
                 unit/test_stereo_layout.cpp unit/test_view_synthesis.cpp
                 unit/test_decoder_api.cpp unit/test_quilt.cpp unit/test_hmd_track.cpp
-                unit/test_viewing_zone.cpp unit/test_hole_fill.cpp)
+                unit/test_viewing_zone.cpp unit/test_hole_fill.cpp
+                unit/test_occlusion_layer_stream.cpp)
 target_link_libraries(test_decoder PRIVATE stereocast_decoder stereocast_synth)
 target_compile_definitions(test_decoder PRIVATE STEREOCAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Evaluations: programs that measure, run by .ci/run (not unit tests).
 add_executable(stereocast-eval-head-motion eval/head_motion_range.cpp)
-target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder stereocast_synth
+target_link_libraries(stereocast-eval-head-motion PRIVATE stereocast_decoder stereocast_encoder
+                      stereocast_synth
                       stereocast_warnings)
 
 stereocast_test(test_bitstream unit/test_bitstream.cpp unit/test_bitstream_corruption.cpp
@@ -109,3 +111,7 @@ target_include_directories(test_container_record PRIVATE ${PROJECT_SOURCE_DIR}/b
 stereocast_test(test_bitstream_video unit/test_bitstream_video.cpp)
 target_link_libraries(test_bitstream_video PRIVATE stereocast_bitstream stereocast_synth)
 target_include_directories(test_bitstream_video PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)
+
+# The encoder's occlusion layer on synthetic scenes (the background rendered alone is the truth).
+stereocast_test(test_occlusion_layer unit/test_occlusion_layer.cpp)
+target_link_libraries(test_occlusion_layer PRIVATE stereocast_encoder stereocast_synth)

@@ -119,14 +119,23 @@ Reference apply_exposure(const Reference& reference, const ExposureCorrection& c
     for (int u = 0; u < 256; ++u)
       table[c][u] = std::uint8_t(
           std::clamp(std::lround(correction.gain[c] * u + correction.offset[c]), 0L, 255L));
-  Image texture = reference.colour();
-  std::uint8_t* p = texture.data();
-  for (std::size_t i = 0; i + 2 < texture.size(); i += 3) {
-    p[i] = table[0][p[i]];
-    p[i + 1] = table[1][p[i + 1]];
-    p[i + 2] = table[2][p[i + 2]];
-  }
-  return Reference::create(reference.view(), std::move(texture), reference.delta()).value();
+  const auto corrected_copy = [&](const Image& colour) {
+    Image texture = colour;
+    std::uint8_t* p = texture.data();
+    for (std::size_t i = 0; i + 2 < texture.size(); i += 3) {
+      p[i] = table[0][p[i]];
+      p[i + 1] = table[1][p[i + 1]];
+      p[i + 2] = table[2][p[i + 2]];
+    }
+    return texture;
+  };
+  Reference out =
+      Reference::create(reference.view(), corrected_copy(reference.colour()), reference.delta())
+          .value();
+  // The layer shows the same camera's exposure, so it gets the same correction.
+  if (const Reference* layer = reference.occlusion_layer())
+    (void)out.set_occlusion_layer(corrected_copy(layer->colour()), layer->delta());
+  return out;
 }
 
 ExposureCorrection exposure_at_view(std::span<const ExposureCorrection> applied,

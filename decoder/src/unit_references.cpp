@@ -13,6 +13,11 @@ Result<UnitReferences> prepare_references(AccessUnit unit, bool compensate_expos
   for (ReferenceView& v : unit.views) {
     Result<Reference> ref =
         Reference::create(std::move(v.view), std::move(v.texture), std::move(v.delta));
+    if (ref.ok() && v.occlusion) {
+      const Status s =
+          ref->set_occlusion_layer(std::move(v.occlusion->colour), std::move(v.occlusion->delta));
+      if (!s.ok()) ref = s;
+    }
     if (!ref.ok())
       return Status(ref.status().code(), "view '" + v.name + "': " + ref.status().message());
     out.names.push_back(v.name);

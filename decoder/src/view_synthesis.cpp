@@ -50,8 +50,19 @@ void drop_contradicted(const WarpedImage& accumulated, const detail::BackProject
   }
 }
 
-// The forward part: the nearest reference warped, the others composited by δ', residual holes
-// filled from the background side (their δ' too).
+// The occlusion layers (spec/bitstream.md §8.2), nearest reference's first, into what the
+// main planes left uncovered: a layer lies behind its view's surface, so wherever a main
+// plane covers a pixel it wins, and a hole is a disocclusion the layer was made to fill.
+void warp_occlusion_layers(const std::vector<const Reference*>& by_distance, const View& desired,
+                           const WarpOptions& options, WarpedImage& out) {
+  for (const Reference* r : by_distance)
+    if (const Reference* layer = r->occlusion_layer())
+      warp_into_holes(*layer, desired, options, out);
+}
+
+// The forward part: the nearest reference warped, the others composited by δ', the occlusion
+// layers warped into what is left, residual holes filled from the background side (their δ'
+// too).
 void composite_forward(const std::vector<const Reference*>& by_distance, const View& desired,
                        const SynthesisOptions& synthesis, WarpedImage& out,
                        SynthesisScratch& scratch) {
@@ -62,6 +73,7 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
     filling.reconstruction = synthesis.filling_reconstruction.value_or(options.reconstruction);
     for (std::size_t i = 1; i < by_distance.size(); ++i)
       warp_into_holes(*by_distance[i], desired, filling, out);
+    warp_occlusion_layers(by_distance, desired, filling, out);
     fill_holes_from_background(out);
     return;
   }
@@ -84,6 +96,7 @@ void composite_forward(const std::vector<const Reference*>& by_distance, const V
     else
       composite(out, scratch.weight, scratch.warped, weight, kSameSurface);
   }
+  warp_occlusion_layers(by_distance, desired, options, out);
   fill_holes_from_background(out);
 }
 

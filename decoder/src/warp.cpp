@@ -24,6 +24,14 @@ Result<Reference> Reference::create(View view, Image colour, DeltaMap delta) {
   return Reference(std::move(view), std::move(colour), std::move(delta));
 }
 
+Status Reference::set_occlusion_layer(Image colour, DeltaMap delta) {
+  Result<Reference> layer = create(view_, std::move(colour), std::move(delta));
+  if (!layer.ok())
+    return Status(layer.status().code(), "occlusion layer: " + layer.status().message());
+  occlusion_ = std::make_shared<const Reference>(std::move(*layer));
+  return {};
+}
+
 std::optional<Reconstruction> parse_reconstruction(std::string_view name) {
   if (name == "points") return Reconstruction::kPoints;
   if (name == "splats") return Reconstruction::kSplats;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -29,12 +30,19 @@ class Reference {
   const Image& colour() const { return colour_; }
   const DeltaMap& delta() const { return delta_; }
 
+  // The view's occlusion layer (spec/bitstream.md §8.2): what its planes hide behind their
+  // depth edges, as a second reference of the same view (NaN δ where it has no sample). A
+  // synthesis warps it into the holes the main planes leave. Errors as create().
+  Status set_occlusion_layer(Image colour, DeltaMap delta);
+  const Reference* occlusion_layer() const { return occlusion_.get(); }
+
  private:
   Reference(View v, Image c, DeltaMap d)
       : view_(std::move(v)), colour_(std::move(c)), delta_(std::move(d)) {}
   View view_;
   Image colour_;
   DeltaMap delta_;
+  std::shared_ptr<const Reference> occlusion_;  // shared: copies of a reference share it
 };
 
 // The per-pair constants of the warp from `reference` to `desired`.
