@@ -242,11 +242,11 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
       canvas.limit.data()[i] = 0.5f * (background + main);
     }
   }
-  inpaint_exemplar(canvas, {o.patch_radius, o.search_radius_px});
+  if (o.inpaint) inpaint_exemplar(canvas, {o.patch_radius, o.search_radius_px});
 
   OcclusionLayer layer{Image(w, h, 3), DeltaMap(w, h, 1, kUnknownDelta)};
   for (std::size_t i = 0; i < n; ++i) {
-    if (extent.steps[i] == INT_MAX) continue;
+    if (extent.steps[i] == INT_MAX || (!o.inpaint && canvas.target.data()[i])) continue;
     layer.delta.data()[i] = canvas.known.data()[i];
     std::copy_n(canvas.colour.data() + 3 * i, 3, layer.colour.data() + 3 * i);
   }

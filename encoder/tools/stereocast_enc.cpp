@@ -27,6 +27,7 @@
 #include "finite_option.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
+#include "stereocast/occlusion_layer.h"
 #include "stereocast/sequence_encoder.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
 #include "enc_output.h"
@@ -62,6 +63,8 @@ struct ToolOptions {
   std::vector<double> zone;  // x0 y0 z0 x1 y1 z1: the declared viewing zone (spec §8.1)
   std::string preset = "best";
   bool correspondences = false;  // the video profile: keep the sparse matches in the stream
+  // Each view's occlusion layer (spec/bitstream.md §8.2): "" none, "inpainted" or "seen".
+  std::string occlusion_layer;
 };
 
 int report(int code, const Status& status) {
@@ -149,7 +152,9 @@ struct RunTotals {
   double coding = 0;
   std::size_t bytes = 0;
   int units = 0;
-  double kept = 0;  // Σ over frames of the share of δ kept from the previous frame
+  double kept = 0;       // Σ over frames of the share of δ kept from the previous frame
+  double occlusion = 0;  // seconds spent on occlusion layers
+  std::uint64_t occlusion_samples = 0, samples = 0;
 };
 
 void add_times(StageTimes& total, const StageTimes& t) {
@@ -343,6 +348,21 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       for (ReferenceView& v : unit.views) v.correspondences.clear();
     if (o.zone.size() == 6)
       unit.zone = ViewingZone{{o.zone[0], o.zone[1], o.zone[2]}, {o.zone[3], o.zone[4], o.zone[5]}};
+    if (!o.occlusion_layer.empty()) {
+      const auto layer_start = std::chrono::steady_clock::now();
+      OcclusionLayerOptions layer_options;
+      layer_options.inpaint = o.occlusion_layer == "inpainted";
+      if (const Status layered = add_occlusion_layers(unit, layer_options); !layered.ok())
+        return report(kInconsistent, layered);
+      totals.occlusion +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - layer_start).count();
+      for (const ReferenceView& v : unit.views) {
+        totals.samples += v.delta.size();
+        if (!v.occlusion) continue;
+        for (std::size_t i = 0; i < v.occlusion->delta.size(); ++i)
+          totals.occlusion_samples += !std::isnan(v.occlusion->delta.data()[i]);
+      }
+    }
     const auto coding_start = std::chrono::steady_clock::now();
     const Status added = writer.add(unit);
     totals.coding +=
@@ -381,6 +401,14 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
                totals.units, view_count, size_text.c_str(), totals.bytes, seconds,
                totals.times.features, totals.times.matching, totals.times.densification,
                totals.times.conversion, totals.coding);
+  if (!o.occlusion_layer.empty())
+    std::fprintf(
+        summary,
+        "stereocast-enc: occlusion layers: %llu samples, %.1f%% of the views' pixels, "
+        "%.2f s\n",
+        static_cast<unsigned long long>(totals.occlusion_samples),
+        totals.samples ? 100.0 * double(totals.occlusion_samples) / double(totals.samples) : 0.0,
+        totals.occlusion);
   if (totals.units > 1 && totals.kept > 0)
     std::fprintf(
         summary,
@@ -462,6 +490,12 @@ int main(int argc, char** argv) {
   app.add_flag("--correspondences", o.correspondences,
                "video profile: keep the sparse correspondences in the stream (the intra profile "
                "always does)");
+  app.add_option("--occlusion-layer", o.occlusion_layer,
+                 "add to every view the background its depth edges hide, as far as a head in "
+                 "the viewing zone (--zone, or the cameras' box widened by their baseline) can "
+                 "uncover it (spec/bitstream.md §8.2): 'inpainted' (what the other camera saw, "
+                 "inpainted where neither did) or 'seen' (what the other camera saw only)")
+      ->check(CLI::IsMember({"inpainted", "seen"}));
   app.add_option("--zone", o.zone,
                  "declare the viewing zone: X0,Y0,Z0,X1,Y1,Z1, a box of eye positions in the rig's "
                  "frame that holds every camera centre (receivers may ease heads back into it)")

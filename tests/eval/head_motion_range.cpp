@@ -32,6 +32,7 @@
 #include "stereocast/display.h"
 #include "stereocast/image_io.h"
 #include "stereocast/image_metrics.h"
+#include "stereocast/occlusion_layer.h"
 #include "stereocast/synth.h"
 
 namespace stereocast {
@@ -127,9 +128,30 @@ Display desktop_display() { return centred_display(0.531, 0.299, 480, 270, 0.6).
 struct Setup {
   synth::Scene scene;
   std::vector<Reference> references;  // left, right
+  std::vector<Reference> layered;     // the same with their occlusion layers
+  std::vector<Reference> seen;        // ... with layers of what the other reference saw only
   Display display;
   Placement placement;
+  double layer_share = 0;  // of the references' pixels that have a layer sample
 };
+
+// The zone the layers are made for: the head within ±5 IPD sideways, ±2 IPD up and down,
+// ±3 IPD toward and away from the nominal position (the targets of the range below), as
+// the scene-frame box of that tracker-frame box's corners.
+ViewingZone eval_zone(const Display& display, const Placement& placement) {
+  const double ipd = display.viewer().ipd_m;
+  const Vec3 half{5 * ipd + ipd / 2, 2 * ipd, 3 * ipd};  // + half an IPD: the eyes, not the head
+  ViewingZone z{Vec3{1e300, 1e300, 1e300}, Vec3{-1e300, -1e300, -1e300}};
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 t =
+        display.nominal_eye() + Vec3{corner & 1 ? half.x : -half.x, corner & 2 ? half.y : -half.y,
+                                     corner & 4 ? half.z : -half.z};
+    const Vec3 x = placement.to_scene(t);
+    z.min = {std::min(z.min.x, x.x), std::min(z.min.y, x.y), std::min(z.min.z, x.z)};
+    z.max = {std::max(z.max.x, x.x), std::max(z.max.y, x.y), std::max(z.max.z, x.z)};
+  }
+  return z;
+}
 
 Setup make_setup(const std::string& scene_name) {
   synth::Scene scene = synth::make_scene(scene_name).value();
@@ -143,19 +165,52 @@ Setup make_setup(const std::string& scene_name) {
   const Vec3 centres[] = {rig.left.C(), rig.right.C()};
   const Placement placement =
       default_placement(display, rig.left, refs[0].delta(), centres).value();
-  return {std::move(scene), std::move(refs), display, placement};
+  // The layers as the encoder makes them, from the two references alone.
+  AccessUnit unit;
+  for (const Reference& r : refs)
+    unit.views.push_back({"cam", r.view(), r.colour(), r.delta(), {}});
+  unit.zone = eval_zone(display, placement);
+  double samples = 0, pixels = 0;
+  const auto with_layers = [&](bool inpaint) {
+    AccessUnit u = unit;
+    OcclusionLayerOptions options;
+    options.inpaint = inpaint;
+    if (const Status made = add_occlusion_layers(u, options); !made.ok())
+      std::fprintf(stderr, "occlusion layers: %s\n", made.message().c_str());
+    std::vector<Reference> out = refs;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (inpaint) pixels += double(u.views[i].delta.size());
+      if (!u.views[i].occlusion) continue;
+      const OcclusionLayer& layer = *u.views[i].occlusion;
+      for (std::size_t k = 0; inpaint && k < layer.delta.size(); ++k)
+        samples += !std::isnan(layer.delta.data()[k]);
+      (void)out[i].set_occlusion_layer(layer.colour, layer.delta);
+    }
+    return out;
+  };
+  std::vector<Reference> layered = with_layers(true), seen = with_layers(false);
+  return {std::move(scene), std::move(refs), std::move(layered), std::move(seen),
+          display,          placement,       samples / pixels};
 }
 
 // The worse of the two eyes' PSNR for a head at `head`; nothing if an eye is behind the screen.
 // "Interior" leaves out silhouettes, creases and grazing surfaces (synth::resolved_pixels),
 // whose point-sampled edges cost a full-contrast error for any sub-pixel shift.
 // When `fill` is given, each eye's holes are filled again with each rule and pooled into it.
-std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, int reference_count,
+// The configurations the range is measured for.
+enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen };
+constexpr int kConfigCount = 4;
+
+std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, Config config,
                                          FillQuality* fill = nullptr) {
   Pose pose;
   pose.p = head;
   const EyePair eyes = eyes_for_pose(s.display, pose);
-  const Reference* refs[] = {&s.references[0], &s.references[1]};
+  const std::vector<Reference>& from = config == Config::kTwoLayered ? s.layered
+                                       : config == Config::kTwoSeen  ? s.seen
+                                                                     : s.references;
+  const Reference* refs[] = {&from[0], &from[1]};
+  const std::size_t reference_count = config == Config::kOne ? 1 : 2;
   StereoQuality worst;
   WarpedImage out;
   SynthesisScratch scratch;
@@ -163,7 +218,7 @@ std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, int r
     const Result<View> tracker_view = s.display.eye_view(eye);
     if (!tracker_view.ok()) return std::nullopt;
     const View desired = s.placement.view_to_scene(*tracker_view);
-    synthesize_view({refs, std::size_t(reference_count)}, desired, WarpOptions{}, out, scratch);
+    synthesize_view({refs, reference_count}, desired, WarpOptions{}, out, scratch);
     const synth::Rendering truth = synth::render(s.scene, desired);
     worst.whole = std::min(worst.whole, psnr(out.colour, truth.colour));
     worst.interior =
@@ -305,7 +360,8 @@ int main(int argc, char** argv) {
   std::ofstream csv;
   if (!csv_path.empty()) {
     csv.open(csv_path);
-    csv << "scene,direction,references,displacement_ipd,psnr_db,interior_psnr_db\n";
+    csv << "scene,direction,references,occlusion_layers,displacement_ipd,psnr_db,interior_psnr_"
+           "db\n";
   }
   for (const std::string& scene : scenes) {
     if (!synth::make_scene(scene).ok()) {
@@ -322,29 +378,35 @@ int main(int argc, char** argv) {
         "IPD %.0f mm) up to which both eyes keep PSNR >= %.0f dB\n\n",
         scene.c_str(), kStepIpd, ipd * 1000, kPsnrFloor);
     std::printf(
-        "| direction | 1 reference, whole image | 2 references, whole image | "
-        "1 reference, interior | 2 references, interior |\n|---|---|---|---|---|\n");
+        "| direction | 1 reference | 2 references | 2 references, occlusion layers | 2 "
+        "references, layers of what was seen | 1 reference, interior | 2 references, interior | "
+        "2 references, layers, interior | 2 references, layers seen, interior |\n"
+        "|---|---|---|---|---|---|---|---|---|\n");
     FillQuality all_fill{}, nominal_fill{};
     std::vector<FillQuality> direction_fill;
     for (const Direction& d : directions) {
       FillQuality& fill = direction_fill.emplace_back();
-      double range[2][2] = {{0, 0}, {0, 0}};  // [references - 1][whole, interior]
-      for (int refs = 1; refs <= 2; ++refs) {
+      double range[kConfigCount][2] = {};  // [configuration][whole, interior]
+      for (int c = 0; c < kConfigCount; ++c) {
+        const Config config = Config(c);
         bool within[2] = {true, true};
         for (double k = 0; k <= kMaxIpd + 1e-9; k += kStepIpd) {
-          const bool compare_fill = refs == 2 && k <= kFillIpd + 1e-9;
+          const bool compare_fill = config == Config::kTwo && k <= kFillIpd + 1e-9;
           FillQuality step{};
           const std::optional<StereoQuality> q =
-              stereo_psnr(s, s.display.nominal_eye() + d.axis * (k * ipd), refs,
+              stereo_psnr(s, s.display.nominal_eye() + d.axis * (k * ipd), config,
                           compare_fill ? &step : nullptr);
           if (!q) break;  // an eye reached the screen
           if (csv.is_open())
-            csv << scene << ',' << d.name << ',' << refs << ',' << k << ',' << q->whole << ','
-                << q->interior << '\n';
+            csv << scene << ',' << d.name << ',' << (config == Config::kOne ? 1 : 2) << ','
+                << (config == Config::kTwoLayered ? "inpainted"
+                    : config == Config::kTwoSeen  ? "seen"
+                                                  : "none")
+                << ',' << k << ',' << q->whole << ',' << q->interior << '\n';
           const double measures[2] = {q->whole, q->interior};
           for (int m = 0; m < 2; ++m) {
             within[m] = within[m] && measures[m] >= kPsnrFloor;
-            if (within[m]) range[refs - 1][m] = k;
+            if (within[m]) range[c][m] = k;
           }
           for (int r = 0; r < kRuleCount; ++r)
             for (int m = 0; m < 2; ++m) {
@@ -361,9 +423,14 @@ int main(int argc, char** argv) {
           if (!within[0] && !within[1] && !compare_fill) break;
         }
       }
-      std::printf("| %s | %.2f | %.2f | %.2f | %.2f |\n", d.name, range[0][0], range[1][0],
-                  range[0][1], range[1][1]);
+      std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", d.name,
+                  range[0][0], range[1][0], range[2][0], range[3][0], range[0][1], range[1][1],
+                  range[2][1], range[3][1]);
     }
+    std::printf(
+        "\nOcclusion layers (encoder, zone ±5 IPD sideways, ±2 up and down, ±3 toward "
+        "and away): %.1f%% of the references' pixels\n",
+        100 * s.layer_share);
     std::printf(
         "\nResidual hole filling on '%s', two references, both eyes, head 0..%.0f IPD along each "
         "axis (steps of %.2f): PSNR (pooled) and mean SSIM (luma, 11x11 Gaussian) over the "

@@ -294,6 +294,33 @@ TEST(OcclusionLayer, InpaintingContinuesStripesWhereARowSmearWouldNot) {
 }
 
 // The zone sets the width; max_width_px caps it.
+// Without inpainting the layer keeps exactly the samples another view saw, unchanged.
+TEST(OcclusionLayer, WithoutInpaintingOnlyWhatTheOtherViewSawRemains) {
+  AccessUnit full = pair_unit(synth::make_scene("boxes").value(), 160, 120);
+  AccessUnit seen = full;
+  ASSERT_TRUE(add_occlusion_layers(full).ok());
+  OcclusionLayerOptions options;
+  options.inpaint = false;
+  ASSERT_TRUE(add_occlusion_layers(seen, options).ok());
+  for (std::size_t v = 0; v < 2; ++v) {
+    ASSERT_TRUE(full.views[v].occlusion && seen.views[v].occlusion);
+    const OcclusionLayer& a = *full.views[v].occlusion;
+    const OcclusionLayer& b = *seen.views[v].occlusion;
+    int only_inpainted = 0;
+    for (std::size_t i = 0; i < a.delta.size(); ++i) {
+      if (std::isnan(b.delta.data()[i])) {
+        only_inpainted += !std::isnan(a.delta.data()[i]);
+        continue;
+      }
+      ASSERT_EQ(a.delta.data()[i], b.delta.data()[i]) << i;
+      for (std::size_t c = 0; c < 3; ++c)
+        ASSERT_EQ(a.colour.data()[3 * i + c], b.colour.data()[3 * i + c]) << i;
+    }
+    EXPECT_GT(only_inpainted, 0) << v;
+    EXPECT_GT(layer_samples(seen.views[v]), 0) << v;
+  }
+}
+
 TEST(OcclusionLayer, WidthFollowsTheZoneAndTheCap) {
   const synth::Scene scene = scene_of({wall(smooth_texture()), box()});
   const View view = View::pinhole(450, 375, 450, {0, 0, 0}).value();

@@ -56,6 +56,11 @@ struct OcclusionLayerOptions {
   double edge_parallax_px = 1.0;
   // A warped sample is behind the main surface when δ' < (1 − this) · δ_main.
   double behind_relative_delta = 0.02;
+  // Whether what no reference saw is inpainted; off, the layer holds only what another
+  // reference saw. Inpainted texture is plausible, not true: on the synthetic scenes it
+  // scores below the receiver's own fill in PSNR over thin disocclusions
+  // (stereocast-eval-head-motion), so a producer may prefer to send only what was seen.
+  bool inpaint = true;
   // Exemplar inpainting: patches of (2·patch_radius + 1)² pixels, sources whose centres lie
   // within search_radius_px of the target's centre (in x and in y).
   int patch_radius = 3;
