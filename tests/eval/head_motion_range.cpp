@@ -103,6 +103,8 @@ struct Pooled {
 
 // [rule (kRules)][0: disoccluded (out.holes), 1: the rest]
 using FillQuality = std::array<std::array<Pooled, 2>, kRuleCount>;
+// [0: layers inpainted, 1: layers of what was seen][0: disoccluded without layers, 1: the rest]
+using LayerQuality = std::array<std::array<Pooled, 2>, 2>;
 
 void pool(const Image& got, const Image& truth, const Mask& holes, std::array<Pooled, 2>& into) {
   const Plane<float> ssim = ssim_map(got, truth);
@@ -201,8 +203,11 @@ Setup make_setup(const std::string& scene_name) {
 enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen };
 constexpr int kConfigCount = 4;
 
+// With `layers` (for kTwo), each eye is synthesised again with each kind of layer and pooled
+// over the pixels that were holes without them.
 std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, Config config,
-                                         FillQuality* fill = nullptr) {
+                                         FillQuality* fill = nullptr,
+                                         LayerQuality* layers = nullptr) {
   Pose pose;
   pose.p = head;
   const EyePair eyes = eyes_for_pose(s.display, pose);
@@ -228,6 +233,13 @@ std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, Confi
       WarpedImage refilled = out;
       fill_holes_from_background(refilled, kRules[r]);
       pool(refilled.colour, truth.colour, out.holes, (*fill)[r]);
+    }
+    for (int l = 0; layers && l < 2; ++l) {
+      const std::vector<Reference>& with = l == 0 ? s.layered : s.seen;
+      const Reference* layered[] = {&with[0], &with[1]};
+      WarpedImage other;
+      synthesize_view(layered, desired, WarpOptions{}, other, scratch);
+      pool(other.colour, truth.colour, out.holes, (*layers)[l]);
     }
   }
   return worst;
@@ -384,8 +396,10 @@ int main(int argc, char** argv) {
         "|---|---|---|---|---|---|---|---|---|\n");
     FillQuality all_fill{}, nominal_fill{};
     std::vector<FillQuality> direction_fill;
+    std::vector<LayerQuality> direction_layers;
     for (const Direction& d : directions) {
       FillQuality& fill = direction_fill.emplace_back();
+      LayerQuality& layers = direction_layers.emplace_back();
       double range[kConfigCount][2] = {};  // [configuration][whole, interior]
       for (int c = 0; c < kConfigCount; ++c) {
         const Config config = Config(c);
@@ -395,7 +409,7 @@ int main(int argc, char** argv) {
           FillQuality step{};
           const std::optional<StereoQuality> q =
               stereo_psnr(s, s.display.nominal_eye() + d.axis * (k * ipd), config,
-                          compare_fill ? &step : nullptr);
+                          compare_fill ? &step : nullptr, compare_fill ? &layers : nullptr);
           if (!q) break;  // an eye reached the screen
           if (csv.is_open())
             csv << scene << ',' << d.name << ',' << (config == Config::kOne ? 1 : 2) << ','
@@ -452,6 +466,18 @@ int main(int argc, char** argv) {
       }
     print_fill_row("all", all_fill);
     print_fill_row("nominal", nominal_fill);
+    std::printf(
+        "\nOcclusion layers on '%s', the same views: over the pixels that are holes without "
+        "layers, no layer (nearest background fill) / layers inpainted / layers of what was "
+        "seen\n\n| direction | PSNR (dB) | SSIM |\n|---|---|---|\n",
+        scene.c_str());
+    for (std::size_t i = 0; i < direction_layers.size(); ++i) {
+      const Pooled& none = direction_fill[i][0][0];
+      const auto& l = direction_layers[i];
+      std::printf("| %s | %.2f / %.2f / %.2f | %.4f / %.4f / %.4f |\n", directions[i].name,
+                  none.psnr(), l[0][0].psnr(), l[1][0].psnr(), none.mean_ssim(),
+                  l[0][0].mean_ssim(), l[1][0].mean_ssim());
+    }
     std::printf("\nWhole image at the nominal position: %.3f / %.3f / %.3f dB\n\n",
                 whole_psnr(nominal_fill, 0), whole_psnr(nominal_fill, 1),
                 whole_psnr(nominal_fill, 2));

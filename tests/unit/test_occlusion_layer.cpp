@@ -150,6 +150,18 @@ LayerAgreement compare(const OcclusionLayer& layer, const HiddenTruth& truth) {
 
 // A board facing the cameras (no sides of its own to hide) in front of a textured wall: the
 // layer of the left view behind the board's right edge is the wall, as the right view saw it.
+// Nearly every checked pixel is in the layer, with the true δ (all but `delta_off_share` of
+// them) and the true colour within a few grey levels.
+void expect_agreement(const char* what, const LayerAgreement& a, double delta_off_share) {
+  std::printf("%s: %d checked, %d covered, %d δ off, grey error mean %.2f p95 %.1f\n", what,
+              a.checked, a.covered, a.delta_off, a.mean_grey_error, a.p95_grey_error);
+  ASSERT_GT(a.checked, 5000) << what;
+  EXPECT_GE(a.covered, 0.99 * a.checked) << what;
+  EXPECT_LE(a.delta_off, delta_off_share * a.covered) << what;
+  EXPECT_LE(a.mean_grey_error, 3.0) << what;
+  EXPECT_LE(a.p95_grey_error, 8.0) << what;
+}
+
 TEST(OcclusionLayer, BackgroundSeenByTheOtherViewMatchesTheTruth) {
   const synth::Surface board{synth::make_rectangle({0, 0, 4.0}, Mat3::identity(), 0.6, 0.8),
                              box().texture};
@@ -167,16 +179,9 @@ TEST(OcclusionLayer, BackgroundSeenByTheOtherViewMatchesTheTruth) {
         truth.delta.at(x, y) = kUnknownDelta;
   keep_seen(truth, left, unit.views[1]);
 
-  const LayerAgreement a = compare(*unit.views[0].occlusion, truth);
-  std::printf("board: %d checked, %d covered, %d δ off, grey error mean %.2f p95 %.1f\n", a.checked,
-              a.covered, a.delta_off, a.mean_grey_error, a.p95_grey_error);
   // The right view sees 64 px behind the board's right edge; the no-zone reach (eyes out to
   // a baseline past each reference) asks for more, so all of them are in the layer.
-  ASSERT_GT(a.checked, 5000);
-  EXPECT_GE(a.covered, 0.99 * a.checked);
-  EXPECT_EQ(a.delta_off, 0);
-  EXPECT_LE(a.mean_grey_error, 3.0);
-  EXPECT_LE(a.p95_grey_error, 8.0);
+  expect_agreement("board", compare(*unit.views[0].occlusion, truth), 0.0);
 }
 
 // Behind a box's front face the nearest hidden surface is, near its right edge, the box's own
@@ -215,14 +220,7 @@ TEST(OcclusionLayer, HoldsTheNearestHiddenSurfaceTheOtherViewSaw) {
     }
   ASSERT_GT(side, 1000);
   keep_seen(truth, left, unit.views[1]);
-  const LayerAgreement a = compare(*unit.views[0].occlusion, truth);
-  std::printf("box: %d checked, %d covered, %d δ off, grey error mean %.2f p95 %.1f\n", a.checked,
-              a.covered, a.delta_off, a.mean_grey_error, a.p95_grey_error);
-  ASSERT_GT(a.checked, 5000);
-  EXPECT_GE(a.covered, 0.99 * a.checked);
-  EXPECT_LE(a.delta_off, 0.01 * a.covered);
-  EXPECT_LE(a.mean_grey_error, 3.0);
-  EXPECT_LE(a.p95_grey_error, 8.0);
+  expect_agreement("box", compare(*unit.views[0].occlusion, truth), 0.01);
 }
 
 TEST(OcclusionLayer, EverySampleLiesBehindTheMainSurface) {
