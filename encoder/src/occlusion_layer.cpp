@@ -211,8 +211,11 @@ void splat_other_view(const ReferenceView& self, const ReferenceView& other,
   }
 }
 
+// `memory`, when given, is the farthest surface each pixel of the view showed in earlier
+// frames (OcclusionLayerSequence): NaN δ where there is none.
 std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t index,
-                                          const EyeMoves& moves, const OcclusionLayerOptions& o) {
+                                          const EyeMoves& moves, const OcclusionLayerOptions& o,
+                                          const OcclusionLayer* memory) {
   const ReferenceView& self = unit.views[index];
   const int w = self.view.width(), h = self.view.height();
   const std::size_t n = std::size_t(w) * h;
@@ -228,6 +231,19 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
       splat_other_view(self, unit.views[j], extent, o.behind_relative_delta, found, canvas.colour);
 
   const float behind = static_cast<float>(1 - o.behind_relative_delta);
+  // What this pixel showed before, when nothing now sees behind it: the background it was,
+  // if it lies no nearer than the background the edge reveals (else it is an object that has
+  // since moved nearer: its own past, not what it hides).
+  const float not_nearer = static_cast<float>(1 + o.behind_relative_delta);
+  for (std::size_t i = 0; memory && i < n; ++i) {
+    const float before = memory->delta.data()[i];
+    if (extent.steps[i] == INT_MAX || !std::isnan(found[i]) ||
+        !(before < behind * self.delta.data()[i]) ||
+        !(before <= not_nearer * extent.background[i]))
+      continue;
+    found[i] = before;
+    std::copy_n(memory->colour.data() + 3 * i, 3, canvas.colour.data() + 3 * i);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const float main = self.delta.data()[i];
     if (extent.steps[i] == INT_MAX) {
@@ -253,27 +269,124 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
   return layer;
 }
 
-}  // namespace
 
-Status add_occlusion_layers(AccessUnit& unit, const OcclusionLayerOptions& options) {
+Status check_unit(const AccessUnit& unit, const OcclusionLayerOptions& options) {
   STEREOCAST_RETURN_IF_ERROR(check_options(options));
   for (std::size_t i = 0; i < unit.views.size(); ++i)
     STEREOCAST_RETURN_IF_ERROR(check_view(unit.views[i], i));
   if (unit.zone && !(is_finite(unit.zone->min) && is_finite(unit.zone->max)))
     return Status(ErrorCode::kInvalidArgument, "the viewing zone is not finite");
-  if (unit.views.empty()) return Status::Ok();
+  return Status::Ok();
+}
 
+double grey_of(const std::uint8_t* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; }
+
+// Whether a camera stood still between two pictures. A camera that moves in the world (or a
+// cut) changes most pixels by about what the texture changes from one pixel to the next
+// (a shift of half a pixel, half that), a still one by its noise, and moving objects cover
+// only part of the picture: still when the median change in time is under half the median
+// change between horizontal neighbours. (A camera at rest in a rig that moves, as on a drone,
+// has the same P every frame: only the pictures can tell.)
+bool still_camera(const Image& before, const Image& now) {
+  std::vector<double> temporal, spatial;
+  for (int y = 0; y < now.height(); ++y)
+    for (int x = 0; x + 1 < now.width(); ++x) {
+      const double g = grey_of(&now.at(x, y));
+      temporal.push_back(std::abs(g - grey_of(&before.at(x, y))));
+      spatial.push_back(std::abs(grey_of(&now.at(x + 1, y)) - g));
+    }
+  if (temporal.empty()) return true;
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  return median(temporal) <= 0.5 * median(spatial);
+}
+
+// `memories` is empty or holds one per view.
+void add_layers(AccessUnit& unit, const OcclusionLayerOptions& options,
+                const std::vector<OcclusionLayer>& memories) {
+  if (unit.views.empty()) return;
   const std::array<Vec3, 8> corners = eye_corners(unit, options);
   std::vector<std::optional<OcclusionLayer>> layers(unit.views.size());
   for (std::size_t i = 0; i < unit.views.size(); ++i) {
     const View& v = unit.views[i].view;
     EyeMoves moves;
     for (const Vec3& c : corners) moves.push_back(v.P_inverse() * (v.C() - c));
-    layers[i] = build_layer(unit, i, moves, options);
+    layers[i] = build_layer(unit, i, moves, options, memories.empty() ? nullptr : &memories[i]);
   }
   for (std::size_t i = 0; i < unit.views.size(); ++i)
     unit.views[i].occlusion = std::move(layers[i]);
+}
+
+}  // namespace
+
+Status add_occlusion_layers(AccessUnit& unit, const OcclusionLayerOptions& options) {
+  STEREOCAST_RETURN_IF_ERROR(check_unit(unit, options));
+  add_layers(unit, options, {});
   return Status::Ok();
+}
+
+OcclusionLayerSequence::OcclusionLayerSequence(OcclusionLayerOptions options) : options_(options) {}
+
+Status OcclusionLayerSequence::add(AccessUnit& unit) {
+  STEREOCAST_RETURN_IF_ERROR(check_unit(unit, options_));
+  const float near = static_cast<float>(1 + options_.behind_relative_delta);
+  // Memory is per camera: another camera, size or view count starts afresh.
+  bool same = memories_.size() == unit.views.size();
+  for (std::size_t i = 0; same && i < unit.views.size(); ++i)
+    same = cameras_[i].C() == unit.views[i].view.C() && cameras_[i].P() == unit.views[i].view.P() &&
+           cameras_[i].width() == unit.views[i].view.width() &&
+           cameras_[i].height() == unit.views[i].view.height();
+  for (std::size_t i = 0; same && i < unit.views.size(); ++i)
+    same = still_camera(previous_[i], unit.views[i].texture);
+  if (!same) {
+    memories_.clear();
+    cameras_.clear();
+    previous_.clear();
+  }
+  add_layers(unit, options_, memories_);
+  std::size_t remembered = 0, samples = 0;
+  if (!memories_.empty())
+    for (std::size_t i = 0; i < unit.views.size(); ++i) {
+      if (!unit.views[i].occlusion) continue;
+      const DeltaMap& layer = unit.views[i].occlusion->delta;
+      for (std::size_t k = 0; k < layer.size(); ++k) {
+        if (std::isnan(layer.data()[k])) continue;
+        ++samples;
+        remembered += layer.data()[k] == memories_[i].delta.data()[k];
+      }
+    }
+  remembered_fraction_ = samples ? double(remembered) / double(samples) : 0;
+
+  // The farthest surface each pixel has shown: a surface as far as the one remembered (within
+  // the tolerance) refreshes it, a farther one replaces it, a nearer one leaves it (it now
+  // hides what was seen).
+  if (memories_.empty())
+    for (const ReferenceView& v : unit.views) {
+      memories_.push_back({Image(v.view.width(), v.view.height(), 3),
+                           DeltaMap(v.view.width(), v.view.height(), 1, kUnknownDelta)});
+      cameras_.push_back(v.view);
+    }
+  previous_.clear();
+  for (std::size_t i = 0; i < unit.views.size(); ++i) {
+    const ReferenceView& v = unit.views[i];
+    OcclusionLayer& m = memories_[i];
+    for (std::size_t k = 0; k < v.delta.size(); ++k) {
+      const float d = v.delta.data()[k];
+      if (!is_known_delta(d) || d > near * m.delta.data()[k]) continue;  // NaN memory: taken
+      m.delta.data()[k] = d;
+      std::copy_n(v.texture.data() + 3 * k, 3, m.colour.data() + 3 * k);
+    }
+    previous_.push_back(v.texture);
+  }
+  return Status::Ok();
+}
+
+void OcclusionLayerSequence::reset() {
+  memories_.clear();
+  cameras_.clear();
+  previous_.clear();
 }
 
 }  // namespace stereocast

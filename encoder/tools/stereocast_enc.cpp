@@ -152,8 +152,9 @@ struct RunTotals {
   double coding = 0;
   std::size_t bytes = 0;
   int units = 0;
-  double kept = 0;       // Σ over frames of the share of δ kept from the previous frame
-  double occlusion = 0;  // seconds spent on occlusion layers
+  double kept = 0;        // Σ over frames of the share of δ kept from the previous frame
+  double occlusion = 0;   // seconds spent on occlusion layers
+  double remembered = 0;  // Σ over units of the share of layer samples from earlier frames
   std::uint64_t occlusion_samples = 0, samples = 0;
 };
 
@@ -302,6 +303,10 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   RunTotals totals;
   // δ stays where the pictures did not change since the previous frame (sequence_encoder.h).
   SequenceEncoder sequence_encoder(options);
+  // Layers remember, per still camera, the background earlier frames showed.
+  OcclusionLayerOptions layer_options;
+  layer_options.inpaint = o.occlusion_layer == "inpainted";
+  OcclusionLayerSequence layer_sequence(layer_options);
   std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
   std::string size_text;
   Progress progress(reader.total());
@@ -350,10 +355,9 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
       unit.zone = ViewingZone{{o.zone[0], o.zone[1], o.zone[2]}, {o.zone[3], o.zone[4], o.zone[5]}};
     if (!o.occlusion_layer.empty()) {
       const auto layer_start = std::chrono::steady_clock::now();
-      OcclusionLayerOptions layer_options;
-      layer_options.inpaint = o.occlusion_layer == "inpainted";
-      if (const Status layered = add_occlusion_layers(unit, layer_options); !layered.ok())
+      if (const Status layered = layer_sequence.add(unit); !layered.ok())
         return report(kInconsistent, layered);
+      totals.remembered += layer_sequence.remembered_fraction();
       totals.occlusion +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - layer_start).count();
       for (const ReferenceView& v : unit.views) {
@@ -404,11 +408,11 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   if (!o.occlusion_layer.empty())
     std::fprintf(
         summary,
-        "stereocast-enc: occlusion layers: %llu samples, %.1f%% of the views' pixels, "
-        "%.2f s\n",
+        "stereocast-enc: occlusion layers: %llu samples, %.1f%% of the views' pixels, %.1f%% "
+        "of them remembered from earlier frames, %.2f s\n",
         static_cast<unsigned long long>(totals.occlusion_samples),
         totals.samples ? 100.0 * double(totals.occlusion_samples) / double(totals.samples) : 0.0,
-        totals.occlusion);
+        totals.units ? 100.0 * totals.remembered / totals.units : 0.0, totals.occlusion);
   if (totals.units > 1 && totals.kept > 0)
     std::fprintf(
         summary,

@@ -132,10 +132,22 @@ struct Setup {
   std::vector<Reference> references;  // left, right
   std::vector<Reference> layered;     // the same with their occlusion layers
   std::vector<Reference> seen;        // ... with layers of what the other reference saw only
+  std::vector<Reference> oracle;      // ... with the true hidden surface on the layers' pixels
   Display display;
   Placement placement;
   double layer_share = 0;  // of the references' pixels that have a layer sample
 };
+
+// The layer an encoder could at best send on the pixels of `layer`: the true nearest surface
+// behind what `view` sees there (synth::render_behind). An upper bound for the evaluation
+// only: no encoder has it.
+OcclusionLayer true_layer(const synth::Scene& scene, const View& view,
+                          const OcclusionLayer& layer) {
+  synth::Rendering behind = synth::render_behind(scene, view);
+  for (std::size_t i = 0; i < behind.delta.size(); ++i)
+    if (std::isnan(layer.delta.data()[i])) behind.delta.data()[i] = kUnknownDelta;
+  return {std::move(behind.colour), std::move(behind.delta)};
+}
 
 // The zone the layers are made for: the head within ±5 IPD sideways, ±2 IPD up and down,
 // ±3 IPD toward and away from the nominal position (the targets of the range below), as
@@ -173,13 +185,14 @@ Setup make_setup(const std::string& scene_name) {
     unit.views.push_back({"cam", r.view(), r.colour(), r.delta(), {}});
   unit.zone = eval_zone(display, placement);
   double samples = 0, pixels = 0;
+  std::vector<Reference> oracle;
   const auto with_layers = [&](bool inpaint) {
     AccessUnit u = unit;
     OcclusionLayerOptions options;
     options.inpaint = inpaint;
     if (const Status made = add_occlusion_layers(u, options); !made.ok())
       std::fprintf(stderr, "occlusion layers: %s\n", made.message().c_str());
-    std::vector<Reference> out = refs;
+    std::vector<Reference> out = refs, best = refs;
     for (std::size_t i = 0; i < out.size(); ++i) {
       if (inpaint) pixels += double(u.views[i].delta.size());
       if (!u.views[i].occlusion) continue;
@@ -187,21 +200,25 @@ Setup make_setup(const std::string& scene_name) {
       for (std::size_t k = 0; inpaint && k < layer.delta.size(); ++k)
         samples += !std::isnan(layer.delta.data()[k]);
       (void)out[i].set_occlusion_layer(layer.colour, layer.delta);
+      OcclusionLayer truth = true_layer(scene, refs[i].view(), layer);
+      (void)best[i].set_occlusion_layer(std::move(truth.colour), std::move(truth.delta));
     }
+    if (inpaint) oracle = std::move(best);
     return out;
   };
   std::vector<Reference> layered = with_layers(true), seen = with_layers(false);
-  return {std::move(scene), std::move(refs), std::move(layered), std::move(seen),
-          display,          placement,       samples / pixels};
+  return {std::move(scene),  std::move(refs), std::move(layered), std::move(seen),
+          std::move(oracle), display,         placement,          samples / pixels};
 }
 
 // The worse of the two eyes' PSNR for a head at `head`; nothing if an eye is behind the screen.
 // "Interior" leaves out silhouettes, creases and grazing surfaces (synth::resolved_pixels),
 // whose point-sampled edges cost a full-contrast error for any sub-pixel shift.
-// When `fill` is given, each eye's holes are filled again with each rule and pooled into it.
 // The configurations the range is measured for.
-enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen };
-constexpr int kConfigCount = 4;
+enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen, kTwoTrue };
+constexpr int kConfigCount = 5;
+
+// When `fill` is given, each eye's holes are filled again with each rule and pooled into it.
 
 // With `layers` (for kTwo), each eye is synthesised again with each kind of layer and pooled
 // over the pixels that were holes without them.
@@ -213,6 +230,7 @@ std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, Confi
   const EyePair eyes = eyes_for_pose(s.display, pose);
   const std::vector<Reference>& from = config == Config::kTwoLayered ? s.layered
                                        : config == Config::kTwoSeen  ? s.seen
+                                       : config == Config::kTwoTrue  ? s.oracle
                                                                      : s.references;
   const Reference* refs[] = {&from[0], &from[1]};
   const std::size_t reference_count = config == Config::kOne ? 1 : 2;
@@ -391,9 +409,10 @@ int main(int argc, char** argv) {
         scene.c_str(), kStepIpd, ipd * 1000, kPsnrFloor);
     std::printf(
         "| direction | 1 reference | 2 references | 2 references, occlusion layers | 2 "
-        "references, layers of what was seen | 1 reference, interior | 2 references, interior | "
-        "2 references, layers, interior | 2 references, layers seen, interior |\n"
-        "|---|---|---|---|---|---|---|---|---|\n");
+        "references, layers of what was seen | 2 references, true layers (bound) | 1 "
+        "reference, interior | 2 references, interior | 2 references, layers, interior | 2 "
+        "references, layers seen, interior | 2 references, true layers, interior |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
     FillQuality all_fill{}, nominal_fill{};
     std::vector<FillQuality> direction_fill;
     std::vector<LayerQuality> direction_layers;
@@ -415,6 +434,7 @@ int main(int argc, char** argv) {
             csv << scene << ',' << d.name << ',' << (config == Config::kOne ? 1 : 2) << ','
                 << (config == Config::kTwoLayered ? "inpainted"
                     : config == Config::kTwoSeen  ? "seen"
+                    : config == Config::kTwoTrue  ? "true"
                                                   : "none")
                 << ',' << k << ',' << q->whole << ',' << q->interior << '\n';
           const double measures[2] = {q->whole, q->interior};
@@ -437,9 +457,10 @@ int main(int argc, char** argv) {
           if (!within[0] && !within[1] && !compare_fill) break;
         }
       }
-      std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", d.name,
-                  range[0][0], range[1][0], range[2][0], range[3][0], range[0][1], range[1][1],
-                  range[2][1], range[3][1]);
+      std::printf("| %s |", d.name);
+      for (int m = 0; m < 2; ++m)
+        for (int c = 0; c < kConfigCount; ++c) std::printf(" %.2f |", range[c][m]);
+      std::printf("\n");
     }
     std::printf(
         "\nOcclusion layers (encoder, zone ±5 IPD sideways, ±2 up and down, ±3 toward "

@@ -10,6 +10,7 @@
 
 #include "stereocast/occlusion_layer.h"
 #include "stereocast/synth.h"
+#include "stereocast/synth_sequence.h"
 
 namespace stereocast {
 namespace {
@@ -316,6 +317,65 @@ TEST(OcclusionLayer, WithoutInpaintingOnlyWhatTheOtherViewSawRemains) {
     }
     EXPECT_GT(only_inpainted, 0) << v;
     EXPECT_GT(layer_samples(seen.views[v]), 0) << v;
+  }
+}
+
+// A still rig watching the boxes move for 24 frames: what a box hides in the last frame it
+// did not hide in every earlier one, and the layer holds that true background (inpainting
+// gets its δ right there too, but not its colour); a moving rig remembers nothing.
+TEST(OcclusionLayer, ASequenceRemembersTheBackgroundItSawBefore) {
+  const int w = 240, h = 160;
+  for (const bool rig_moves : {false, true}) {
+    synth::SequenceOptions options;
+    options.rig_motion = rig_moves;
+    options.width = w;
+    const synth::Sequence sequence = synth::make_sequence("boxes", options).value();
+    OcclusionLayerSequence layers;
+    AccessUnit unit;
+    constexpr std::int64_t kFrames = 24;
+    for (std::int64_t frame = 0; frame < kFrames; ++frame) {
+      const synth::Scene scene = synth::scene_at(sequence, frame);
+      const std::vector<RigCamera> rig = synth::rig_at(sequence, frame, w, h).value();
+      unit = {};
+      for (const RigCamera& camera : rig)
+        unit.views.push_back(reference(scene, camera.view, camera.name.c_str()));
+      ASSERT_TRUE(layers.add(unit).ok());
+    }
+    if (rig_moves) {
+      EXPECT_EQ(layers.remembered_fraction(), 0.0);
+      continue;
+    }
+    EXPECT_GT(layers.remembered_fraction(), 0.05);
+    // Remembered samples are what the last frame's surfaces hide, at its δ and in its colours.
+    const OcclusionLayer& layer = *unit.views[0].occlusion;
+    const synth::Rendering truth =
+        synth::render_behind(synth::scene_at(sequence, kFrames - 1), unit.views[0].view);
+    AccessUnit alone = unit;  // the layer without memory
+    ASSERT_TRUE(add_occlusion_layers(alone).ok());
+    // On the samples the memory changed, against what the same layer without memory holds.
+    int remembered = 0, right = 0, right_alone = 0;
+    double grey_error = 0, grey_error_alone = 0;
+    const OcclusionLayer& without = *alone.views[0].occlusion;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const float d = layer.delta.at(x, y), d0 = without.delta.at(x, y);
+        const float t = truth.delta.at(x, y);
+        if (std::isnan(d) || d == d0 || std::isnan(t)) continue;
+        ++remembered;
+        right += std::abs(d - t) <= 0.01f * t;
+        right_alone += std::abs(d0 - t) <= 0.01f * t;
+        grey_error += std::abs(grey(layer.colour, x, y) - grey(truth.colour, x, y));
+        grey_error_alone += std::abs(grey(without.colour, x, y) - grey(truth.colour, x, y));
+      }
+    std::printf(
+        "sequence: %d samples from memory: %d at the hidden surface's δ (%d without memory), grey "
+        "error %.2f (%.2f)\n",
+        remembered, right, right_alone, grey_error / std::max(remembered, 1),
+        grey_error_alone / std::max(remembered, 1));
+    ASSERT_GT(remembered, 200);
+    EXPECT_GE(right, 0.9 * remembered);
+    EXPECT_LE(grey_error / remembered, 3.0);
+    EXPECT_LT(grey_error, 0.25 * grey_error_alone);
   }
 }
 

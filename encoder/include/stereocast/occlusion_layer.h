@@ -20,7 +20,8 @@
 // relative to the edge's background. Rows and columns are swept separately: the union of
 // an x-reach and a y-reach is exactly the uncovered L-shape beside a rectangular occluder.
 //
-// What a sample holds, from the encoder's own inputs only. First the other references: each
+// What a sample holds, from the encoder's own inputs only. First the other references (and in
+// a sequence what the pixel showed in earlier frames, OcclusionLayerSequence): each
 // is warped into this view (point splats) and a pixel keeps the nearest of the samples that
 // land behind its main δ by more than `behind_relative_delta`. What no reference saw is
 // inpainted: δ continues the background plane across the edge (δ is affine in pixel
@@ -33,6 +34,8 @@
 // Every sample lies behind its pixel's main δ by at least behind_relative_delta (relative);
 // pixels whose main δ is unknown get none. Pixels without a sample: δ NaN, colour 0.
 #pragma once
+
+#include <vector>
 
 #include "stereocast/access_unit.h"
 #include "stereocast/status.h"
@@ -77,5 +80,31 @@ struct OcclusionLayerOptions {
 // 1-channel, the zone is not finite, or an option is out of range (negative widths or reach,
 // patch_radius outside 1..8, search_radius_px < 1, relative thresholds outside [0, 1)).
 Status add_occlusion_layers(AccessUnit& unit, const OcclusionLayerOptions& options = {});
+
+// The layers of a sequence, unit after unit: temporal background accumulation. A still
+// camera sees, over time, background that a moving object hid in any one frame. Each view
+// remembers the farthest surface each of its pixels has shown (colour and δ), and a layer
+// pixel that no other reference sees now takes what the pixel showed before, when that lies
+// behind its surface now; only what was never seen is inpainted. The memory is per camera and
+// starts afresh when a view's camera, size or the view count changes, or when its picture
+// changed since the previous unit as a moving camera's does (the median change in time is
+// half the median change between neighbouring pixels or more: the camera moved in the world,
+// or the scene cut, and what it remembers belongs to another place). Errors as
+// add_occlusion_layers; a failed unit leaves the memory as it was.
+class OcclusionLayerSequence {
+ public:
+  explicit OcclusionLayerSequence(OcclusionLayerOptions options = {});
+  Status add(AccessUnit& unit);
+  void reset();
+  // Of the last unit's layer samples, the share taken from earlier units.
+  double remembered_fraction() const { return remembered_fraction_; }
+
+ private:
+  OcclusionLayerOptions options_;
+  std::vector<OcclusionLayer> memories_;  // per view: the farthest surface each pixel showed
+  std::vector<View> cameras_;
+  std::vector<Image> previous_;  // the last unit's textures, to tell a still camera
+  double remembered_fraction_ = 0;
+};
 
 }  // namespace stereocast

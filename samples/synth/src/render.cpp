@@ -170,6 +170,32 @@ Rendering render(const Scene& scene, const View& view) {
   return out;
 }
 
+Rendering render_behind(const Scene& scene, const View& view) {
+  const int w = view.width(), h = view.height();
+  Rendering out{Image(w, h, 3), DeltaMap(w, h, 1, kUnknownDelta), Plane<int>(w, h, 1, -1)};
+  for_each_row(h, [&](int y) {
+    for (int x = 0; x < w; ++x) {
+      const Vec3 d = view.ray(x, y);
+      std::optional<Hit> hit = intersect(scene, view.C(), d);
+      if (!hit) continue;
+      const int visible = hit->surface;
+      double t = hit->t;
+      // Past the visible surface's own far side (a box's back, a sphere's far half).
+      while (hit && hit->surface == visible) {
+        hit = intersect(scene, hit->point + d * 1e-6, d);
+        if (hit) t += hit->t + 1e-6;
+      }
+      if (!hit) continue;
+      const Colour c = shade(scene, *hit);
+      std::uint8_t* rgb = &out.colour.at(x, y);
+      rgb[0] = to_byte(c.r), rgb[1] = to_byte(c.g), rgb[2] = to_byte(c.b);
+      out.delta.at(x, y) = static_cast<float>(1.0 / t);
+      out.surface.at(x, y) = hit->surface;
+    }
+  });
+  return out;
+}
+
 Mask visible_from(const Scene& scene, const View& desired, const View& reference) {
   Mask mask(desired.width(), desired.height(), 1, 0);
   for_each_row(desired.height(), [&](int y) {

@@ -196,6 +196,12 @@ struct Rendering {
 // to 8 threads (std::thread::hardware_concurrency).
 Rendering render(const Scene& scene, const View& view);
 
+// What render() would show if the surface each pixel sees were not there: the next surface
+// along the pixel's ray other than the visible one (past its own far side), as an occlusion
+// layer would hold it. δ NaN (and colour 0, surface -1) where the ray meets nothing more.
+// The truth that evaluations judge occlusion layers against; never an encoder's input.
+Rendering render_behind(const Scene& scene, const View& view);
+
 // For each pixel of `desired` (the mask has its size): 1 when what that pixel sees is also
 // seen by `reference`, else 0. A surface point X is seen by `reference` when it lies in
 // front of it, projects inside its image, [-0.5, w - 0.5) x [-0.5, h - 0.5), and the ray
