@@ -238,8 +238,7 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
   for (std::size_t i = 0; memory && i < n; ++i) {
     const float before = memory->delta.data()[i];
     if (extent.steps[i] == INT_MAX || !std::isnan(found[i]) ||
-        !(before < behind * self.delta.data()[i]) ||
-        !(before <= not_nearer * extent.background[i]))
+        !(before < behind * self.delta.data()[i]) || !(before <= not_nearer * extent.background[i]))
       continue;
     found[i] = before;
     std::copy_n(memory->colour.data() + 3 * i, 3, canvas.colour.data() + 3 * i);
@@ -268,7 +267,6 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
   }
   return layer;
 }
-
 
 Status check_unit(const AccessUnit& unit, const OcclusionLayerOptions& options) {
   STEREOCAST_RETURN_IF_ERROR(check_options(options));
