@@ -231,6 +231,7 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
       splat_other_view(self, unit.views[j], extent, o.behind_relative_delta, found, canvas.colour);
 
   const float behind = static_cast<float>(1 - o.behind_relative_delta);
+  const float one_surface = static_cast<float>(1 + o.edge_relative_delta);
   // What this pixel showed before, when nothing now sees behind it: the background it was,
   // if it lies no nearer than the background the edge reveals (else it is an object that has
   // since moved nearer: its own past, not what it hides).
@@ -253,8 +254,10 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
       const float background = std::min(extent.background[i], behind * main);
       canvas.target.data()[i] = 1;
       canvas.target_delta.data()[i] = background;
-      // Nearer than halfway to the foreground is the foreground: never a source.
-      canvas.limit.data()[i] = 0.5f * (background + main);
+      // Sources lie on the background surface being continued: no nearer than the facet
+      // break rule's one-surface tolerance (and never past halfway to the foreground).
+      canvas.limit.data()[i] =
+          std::min(0.5f * (background + main), one_surface * background);
     }
   }
   if (o.inpaint) inpaint_exemplar(canvas, {o.patch_radius, o.search_radius_px});

@@ -28,8 +28,12 @@
 // coordinates on a plane, so a line fit along the sweep extrapolates it exactly for planes),
 // colour by exemplar inpainting (Criminisi, Pérez & Toyama 2004: fill order by confidence ×
 // isophote strength at the front, the best sum-of-squared-differences patch over the known
-// pixels, copied in), with sources restricted to background: patches whose every pixel is
-// farther than the midpoint between the target's background and its foreground.
+// pixels, copied in), with sources restricted to the background surface being continued:
+// patches whose every pixel is no nearer than the target's background by more than
+// edge_relative_delta (the one-surface tolerance of the break rule) nor past the midpoint to
+// its foreground. (Allowing any surface behind the foreground, a nearer object beside the
+// background was copied into it: on the boxes scene that cost 0.03 SSIM over the
+// disocclusions; stereocast-eval-head-motion.)
 //
 // Every sample lies behind its pixel's main δ by at least behind_relative_delta (relative);
 // pixels whose main δ is unknown get none. Pixels without a sample: δ NaN, colour 0.
