@@ -256,8 +256,7 @@ std::optional<OcclusionLayer> build_layer(const AccessUnit& unit, std::size_t in
       canvas.target_delta.data()[i] = background;
       // Sources lie on the background surface being continued: no nearer than the facet
       // break rule's one-surface tolerance (and never past halfway to the foreground).
-      canvas.limit.data()[i] =
-          std::min(0.5f * (background + main), one_surface * background);
+      canvas.limit.data()[i] = std::min(0.5f * (background + main), one_surface * background);
     }
   }
   if (o.inpaint) inpaint_exemplar(canvas, {o.patch_radius, o.search_radius_px});
