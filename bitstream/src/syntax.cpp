@@ -300,13 +300,17 @@ std::vector<std::uint8_t> write_correspondences(const std::vector<SparseCorrespo
 ParseStatus read_occlusion_layer(std::span<const std::uint8_t> payload, OcclusionLayerHeader& out,
                                  std::span<const std::uint8_t>& data) {
   if (payload.size() <= kOcclusionLayerHeaderSize)
-    return bad_length("occl", payload.size(), "at least 25");
+    return bad_length("occl", payload.size(), "at least 29");
   ByteReader r(payload);
+  out.coding = r.u8();
+  const std::uint8_t reserved[3] = {r.u8(), r.u8(), r.u8()};
   out.width = r.u32();
   out.height = r.u32();
   out.offset = r.f64();
   out.step = r.f64();
   data = r.rest();
+  if (out.coding != 0) return invalid("occl coding " + std::to_string(out.coding) + " (0)");
+  if (reserved[0] || reserved[1] || reserved[2]) return invalid("occl reserved bytes not 0");
   if (!(std::isfinite(out.offset) && out.offset >= 0 && std::isfinite(out.step) && out.step > 0 &&
         std::isfinite(out.offset + 65535.0 * out.step)))
     return invalid("occl δ offset/step not finite, offset < 0 or step <= 0");
@@ -317,6 +321,9 @@ std::vector<std::uint8_t> write_occlusion_layer(const OcclusionLayerHeader& h,
                                                 std::span<const std::uint8_t> data) {
   std::vector<std::uint8_t> out;
   ByteWriter w(out);
+  w.u8(h.coding);
+  w.u8(0);
+  w.u16(0);
   w.u32(h.width);
   w.u32(h.height);
   w.f64(h.offset);

@@ -94,10 +94,11 @@ std::vector<std::uint8_t> write_viewing_zone(const ViewingZone& zone);
 // §8.2 occlusion layer (occl, ancillary): the layer's size (which must be its view's: the
 // caller's check), its δ mapping, then one zstd frame.
 struct OcclusionLayerHeader {
+  std::uint8_t coding = 0;  // 0: zstd (the only one defined)
   std::uint32_t width = 0, height = 0;
   double offset = 0, step = 1;  // δ = offset + step·code, as a DLTA's (§7.2)
 };
-inline constexpr std::size_t kOcclusionLayerHeaderSize = 24;
+inline constexpr std::size_t kOcclusionLayerHeaderSize = 28;
 ParseStatus read_occlusion_layer(std::span<const std::uint8_t> payload, OcclusionLayerHeader& out,
                                  std::span<const std::uint8_t>& data);
 std::vector<std::uint8_t> write_occlusion_layer(const OcclusionLayerHeader& header,

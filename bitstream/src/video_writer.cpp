@@ -126,7 +126,7 @@ struct VideoCoder::Impl {
         return {ErrorCode::kInvalidArgument,
                 "a bit rate of " + std::to_string(std::llround(video.bitrate)) +
                     " bit/s leaves nothing for the pictures: the stream's side data alone " +
-                    "(headers, masks, correspondences) takes " +
+                    "(headers, masks, correspondences, occlusion layers) takes " +
                     std::to_string(std::llround(*side_rate)) + " bit/s"};
     }
     const double views = double(l.sizes.size());

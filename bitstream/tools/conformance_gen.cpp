@@ -143,9 +143,9 @@ void make_occlusion_layers(Suite& s, const StreamOptions& o) {
   EditableStream bad = EditableStream::split(write({layered.front()}, o));
   const int first = bad.find("occl"), second = bad.find("occl", 1);
   conformance::EditableChunk copy = bad.chunks[static_cast<std::size_t>(second)];
-  conformance::put_u32(bad.chunks[static_cast<std::size_t>(first)].payload, 0, 65);  // width
-  // offset (f64 at byte 8) = 4.0: every sample in front of the box (δ 2/3).
-  conformance::put_u64(bad.chunks[static_cast<std::size_t>(second)].payload, 8,
+  conformance::put_u32(bad.chunks[static_cast<std::size_t>(first)].payload, 4, 65);  // width
+  // offset (f64 at byte 12) = 4.0: every sample in front of the box (δ 2/3).
+  conformance::put_u64(bad.chunks[static_cast<std::size_t>(second)].payload, 12,
                        0x4010000000000000u);
   bad.chunks.insert(bad.chunks.begin() + second + 1, copy);
   bad.fix_unit_sizes();

@@ -303,6 +303,13 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   RunTotals totals;
   // δ stays where the pictures did not change since the previous frame (sequence_encoder.h).
   SequenceEncoder sequence_encoder(options);
+#ifdef STEREOCAST_HAVE_BITSTREAM
+  if (stream_options.video && !o.occlusion_layer.empty())
+    std::fprintf(stderr,
+                 "stereocast-enc: note: occlusion layers are coded losslessly in every unit "
+                 "(spec/bitstream.md §8.2); in the video profile they can outweigh the pictures "
+                 "many times (docs/occlusion_layers.md)\n");
+#endif
   // Layers remember, per still camera, the background earlier frames showed.
   OcclusionLayerOptions layer_options;
   layer_options.inpaint = o.occlusion_layer == "inpainted";

@@ -121,18 +121,18 @@ TEST(OcclusionLayerStream, TheWriterRefusesALayerInFrontOrOfAnotherSize) {
   EXPECT_EQ(w2.add(small).code(), ErrorCode::kSizeMismatch);
 }
 
-TEST(OcclusionLayerStream, ADamagedLayerIsIgnoredAndTheUnitStillDecodes) {
-  const LayeredScene s = layered_scene(48, 32);
-  StreamWriter writer{StreamOptions{}};
-  ASSERT_TRUE(writer.add(s.unit).ok());
-  std::vector<std::uint8_t> bytes = writer.finish();
+// `bytes` with byte `at_payload` of the first occl's payload XORed with `flip` and the chunk's
+// CRC fixed (CRC-32 of type and payload, spec §3.1), as a hostile writer would; `offset` gets
+// the chunk's.
+std::vector<std::uint8_t> with_occl_byte_flipped(std::vector<std::uint8_t> bytes,
+                                                 std::size_t at_payload, std::uint8_t flip,
+                                                 std::uint64_t& offset) {
   const DecodedStream clean = read_stream(bytes).value();
   std::uint64_t at = 0, length = 0;
   for (const ChunkInfo& c : clean.unit_info[0].chunks)
     if (c.type == "occl" && at == 0) at = c.offset, length = c.length;
-  ASSERT_GT(at, 0u);
-  // Flip a byte of the zstd frame and fix the chunk's CRC, as a hostile writer would.
-  bytes[at + 8 + 30] ^= 0x5A;
+  EXPECT_GT(at, 0u);
+  bytes[at + 8 + at_payload] ^= flip;
   std::uint32_t crc = 0xFFFFFFFFu;
   for (std::uint64_t k = at + 4; k < at + 8 + length; ++k) {
     crc ^= bytes[k];
@@ -141,16 +141,31 @@ TEST(OcclusionLayerStream, ADamagedLayerIsIgnoredAndTheUnitStillDecodes) {
   crc ^= 0xFFFFFFFFu;
   for (int k = 0; k < 4; ++k)
     bytes[at + 8 + length + std::uint64_t(k)] = static_cast<std::uint8_t>(crc >> (24 - 8 * k));
-  const DecodedStream damaged = read_stream(bytes).value();
-  EXPECT_TRUE(damaged.errors.empty());
-  ASSERT_EQ(damaged.units.size(), 1u);
-  EXPECT_FALSE(damaged.units[0].views[0].occlusion.has_value());
-  EXPECT_TRUE(damaged.units[0].views[1].occlusion.has_value());
-  EXPECT_EQ(damaged.units[0].views[0].texture, clean.units[0].views[0].texture);
-  ASSERT_EQ(damaged.unit_info[0].notes.size(), 1u);
-  EXPECT_NE(damaged.unit_info[0].notes[0].find("occl at byte " + std::to_string(at)),
-            std::string::npos)
-      << damaged.unit_info[0].notes[0];
+  offset = at;
+  return bytes;
+}
+
+TEST(OcclusionLayerStream, ADamagedLayerIsIgnoredAndTheUnitStillDecodes) {
+  const LayeredScene s = layered_scene(48, 32);
+  StreamWriter writer{StreamOptions{}};
+  ASSERT_TRUE(writer.add(s.unit).ok());
+  const std::vector<std::uint8_t> bytes = writer.finish();
+  const DecodedStream clean = read_stream(bytes).value();
+  // A byte of the zstd frame; the coding field (an unknown coding); a reserved byte.
+  for (const auto& [where, why] :
+       {std::pair<std::size_t, const char*>{30, "zstd"}, {0, "occl coding 1"}, {2, "reserved"}}) {
+    std::uint64_t at = 0;
+    const DecodedStream damaged = read_stream(with_occl_byte_flipped(bytes, where, 1, at)).value();
+    EXPECT_TRUE(damaged.errors.empty());
+    ASSERT_EQ(damaged.units.size(), 1u);
+    EXPECT_FALSE(damaged.units[0].views[0].occlusion.has_value()) << why;
+    EXPECT_TRUE(damaged.units[0].views[1].occlusion.has_value()) << why;
+    EXPECT_EQ(damaged.units[0].views[0].texture, clean.units[0].views[0].texture);
+    ASSERT_EQ(damaged.unit_info[0].notes.size(), 1u) << why;
+    const std::string& note = damaged.unit_info[0].notes[0];
+    EXPECT_NE(note.find("occl at byte " + std::to_string(at)), std::string::npos) << note;
+    EXPECT_NE(note.find(why), std::string::npos) << note;
+  }
 }
 
 // A head to the right of the pair and nearer the scene sees background that both references
