@@ -138,10 +138,12 @@ struct SynthesisScratch {
 // A whole view from several references: the one whose centre is nearest the desired centre
 // is warped first, the others add what it could not see and blend where they see the same
 // surface, each weighted by 1 / (distance of its centre to the desired centre); then the
-// residual holes are filled from the background side. With a backward ColourFetch
-// the δ' of the pixels the two nearest references both see is refined by their colour
+// references' occlusion layers (Reference::occlusion_layer), nearest first, fill what no main
+// plane covered, and the residual holes are filled from the background side. With a backward
+// ColourFetch the δ' of the pixels the two nearest references both see is refined by their colour
 // agreement, and the colour of every covered pixel is read back from the references that see
-// its surface (SynthesisOptions). `out.holes` marks what no reference's forward warp covered;
+// its surface (SynthesisOptions). `out.holes` marks what no reference's forward warp (main
+// plane or layer) covered;
 // `out.delta` is the δ' the colours were fetched with. The exposure, when given, is returned
 // to the one interpolated at the desired view.
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
