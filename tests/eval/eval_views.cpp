@@ -31,6 +31,7 @@
 #include "stereocast/decoder.h"
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
+#include "stereocast/occlusion_layer.h"
 #include "stereocast/unit_references.h"
 
 namespace stereocast {
@@ -68,14 +69,18 @@ struct Pair {
   RigCamera left_camera, right_camera;
 };
 
-// Encoded and written as a lossless stream: what a receiver gets.
-Result<std::vector<std::uint8_t>> broadcast(const Pair& pair, EncodeDiagnostics& diagnostics) {
+// Encoded and written as a lossless stream: what a receiver gets; with `layers`, with the
+// views' occlusion layers.
+Result<std::vector<std::uint8_t>> broadcast(
+    const Pair& pair, EncodeDiagnostics& diagnostics,
+    const std::optional<OcclusionLayerOptions>& layers = std::nullopt) {
   ViewInput left{pair.left_camera, pair.left, pair.delta_left};
   ViewInput right{pair.right_camera, pair.right, pair.delta_right};
   STEREOCAST_ASSIGN_OR_RETURN(std::vector<ReferenceView> views,
                               encode_frame(left, right, EncoderOptions{}, &diagnostics));
   AccessUnit unit;
   unit.views = std::move(views);
+  if (layers) STEREOCAST_RETURN_IF_ERROR(add_occlusion_layers(unit, *layers));
   StreamWriter writer{StreamOptions{}};
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
   return writer.finish();
@@ -90,9 +95,10 @@ Result<UnitReferences> references_of(const std::vector<std::uint8_t>& bytes) {
   return prepare_references(std::move(stream.units.front()));
 }
 
-// What a receiver shows: the stream through the Decoder, as stereocast-dec decodes it.
-Result<Image> decoded_view(const std::vector<std::uint8_t>& bytes, const View& desired,
-                           const SynthesisOptions& synthesis) {
+// What a receiver shows: the stream through the Decoder, as stereocast-dec decodes it (with
+// which pixels no warp covered).
+Result<WarpedImage> decoded(const std::vector<std::uint8_t>& bytes, const View& desired,
+                            const SynthesisOptions& synthesis) {
   DecoderOptions options;
   options.synthesis = synthesis;
   Decoder decoder(options);
@@ -103,7 +109,13 @@ Result<Image> decoded_view(const std::vector<std::uint8_t>& bytes, const View& d
   const View views[] = {desired};
   WarpedImage out[1];
   decoder.render(views, out);
-  return std::move(out[0].colour);
+  return std::move(out[0]);
+}
+
+Result<Image> decoded_view(const std::vector<std::uint8_t>& bytes, const View& desired,
+                           const SynthesisOptions& synthesis) {
+  STEREOCAST_ASSIGN_OR_RETURN(WarpedImage out, decoded(bytes, desired, synthesis));
+  return std::move(out.colour);
 }
 
 WarpedImage synthesized(const UnitReferences& refs, const View& desired, SynthesisOptions options) {
@@ -266,6 +278,55 @@ Status evaluate(const char* scene, const char* label, const Pair& pair,
   return Status::Ok();
 }
 
+// PSNR over the interior pixels where `mask` is `inside` (1: the disocclusions).
+double masked_psnr(const Image& test, const Image& truth, const Mask& mask, bool inside) {
+  double sse = 0;
+  long n = 0;
+  for (int y = kBorder; y < truth.height() - kBorder; ++y)
+    for (int x = kBorder; x < truth.width() - kBorder; ++x) {
+      if (bool(mask.at(x, y)) != inside) continue;
+      for (int c = 0; c < 3; ++c) sse += std::pow(double(test.at(x, y, c)) - truth.at(x, y, c), 2);
+      n += 3;
+    }
+  return sse > 0 ? 10 * std::log10(255.0 * 255.0 * double(n) / sse) : 99.0;
+}
+
+// Cameras beyond the pair (extrapolation, where disocclusions are widest): the default
+// receiver from the stream without layers and with each kind of occlusion layer, PSNR also
+// over the pixels no warp covered without layers and over the rest.
+Status evaluate_beyond(const char* scene, const Pair& pair,
+                       const std::vector<std::pair<std::string, double>>& targets,
+                       const std::string& dir) {
+  EncodeDiagnostics diagnostics;
+  OcclusionLayerOptions seen;
+  seen.inpaint = false;
+  const std::pair<const char*, std::optional<OcclusionLayerOptions>> streams[] = {
+      {"no layer", std::nullopt},
+      {"layers seen", seen},
+      {"layers inpainted", OcclusionLayerOptions{}}};
+  std::vector<std::vector<std::uint8_t>> bytes;
+  for (const auto& [name, layers] : streams) {
+    STEREOCAST_ASSIGN_OR_RETURN(std::vector<std::uint8_t> b, broadcast(pair, diagnostics, layers));
+    bytes.push_back(std::move(b));
+  }
+  for (const auto& [file, alpha] : targets) {
+    STEREOCAST_ASSIGN_OR_RETURN(const Image truth, read_image(dir + "/" + file));
+    const View desired =
+        View::pinhole(truth.width(), truth.height(), truth.width(), {alpha, 0, 0}).value();
+    Mask holes;
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      STEREOCAST_ASSIGN_OR_RETURN(const WarpedImage out, decoded(bytes[i], desired, {}));
+      if (i == 0) holes = out.holes;
+      const Quality q = measure(out.colour, truth);
+      std::printf("| %s | %s | %s | %zu | %.2f | %.4f | %.2f | %.4f | %.2f | %.2f |\n", scene,
+                  file.c_str(), streams[i].first, bytes[i].size(), q.psnr, q.ssim, q.psnr_interior,
+                  q.ssim_interior, masked_psnr(out.colour, truth, holes, true),
+                  masked_psnr(out.colour, truth, holes, false));
+    }
+  }
+  return Status::Ok();
+}
+
 Result<Pair> load_pair(const std::string& dir, const std::string& left, const std::string& right) {
   STEREOCAST_ASSIGN_OR_RETURN(Image l, read_image(dir + "/" + left));
   STEREOCAST_ASSIGN_OR_RETURN(Image r, read_image(dir + "/" + right));
@@ -316,6 +377,25 @@ int main(int argc, char** argv) {
     s = tsu.ok() ? evaluate("Tsukuba", "stereocast", *tsu,
                             {{"view2.png", 0.25}, {"view3.png", 0.5}, {"view4.png", 0.75}}, tsukuba)
                  : tsu.status();
+  // Beyond the pair: Tsukuba view2 + view3 (now at 0 and 1) -> view1, view4, view5; Cones
+  // im2 + im4 -> im6.
+  if (s.ok())
+    std::printf(
+        "\nCameras beyond the pair (the default receiver; PSNR also over the interior pixels "
+        "that no warp covers without layers, and over the rest):\n\n"
+        "| scene | camera | stream | bytes | PSNR | SSIM | PSNR interior | SSIM interior | "
+        "PSNR disoccluded | PSNR rest |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  Result<Pair> inner_tsukuba = load_pair(tsukuba, "view2.png", "view3.png");
+  if (s.ok())
+    s = inner_tsukuba.ok()
+            ? evaluate_beyond("Tsukuba", *inner_tsukuba,
+                              {{"view1.png", -1.0}, {"view4.png", 2.0}, {"view5.png", 3.0}},
+                              tsukuba)
+            : inner_tsukuba.status();
+  Result<Pair> inner_cones = load_pair(cones, "im2.png", "im4.png");
+  if (s.ok())
+    s = inner_cones.ok() ? evaluate_beyond("Cones", *inner_cones, {{"im6.png", 2.0}}, cones)
+                         : inner_cones.status();
   if (!s.ok()) {
     std::fprintf(stderr, "stereocast-eval-views: %s\n", s.to_string().c_str());
     return 1;
