@@ -94,13 +94,18 @@ ParseStatus HevcDecoder::decode(std::span<const std::uint8_t> data, const Pictur
   if (!status) {
     const bool wide = format.bit_depth > 8;
     out.bit_depth = format.bit_depth;
-    out.y = SamplePlane(format.width, format.height);
+    // A picture of the size `out` already has reuses its storage (every sample is written):
+    // fresh pages cost more than the copy.
+    const auto sized = [](SamplePlane& p, int w, int h) {
+      if (p.width() != w || p.height() != h) p = SamplePlane(w, h);
+    };
+    sized(out.y, format.width, format.height);
     copy_plane(f->data[0], f->linesize[0], wide, out.y);
     if (format.monochrome) {
       out.cb = out.cr = SamplePlane();
     } else {
-      out.cb = SamplePlane((format.width + 1) / 2, (format.height + 1) / 2);
-      out.cr = SamplePlane(out.cb.width(), out.cb.height());
+      sized(out.cb, (format.width + 1) / 2, (format.height + 1) / 2);
+      sized(out.cr, out.cb.width(), out.cb.height());
       copy_plane(f->data[1], f->linesize[1], wide, out.cb);
       copy_plane(f->data[2], f->linesize[2], wide, out.cr);
     }

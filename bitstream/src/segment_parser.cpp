@@ -172,7 +172,7 @@ SegmentOutcome parse_segment(std::span<const std::uint8_t> bytes, bool closed, S
   if (bytes.size() - pos < uh.body_bytes)
     return need_more_or_truncated(closed, unit_offset, "an access unit");
   const std::size_t end = pos + static_cast<std::size_t>(uh.body_bytes);
-  UnitBody body(uh, *stream.header, limits, stream.video.get(), at);
+  UnitBody body(uh, *stream.header, limits, stream.video.get(), at, stream.pool);
   while (pos < end) {  // phase A: every chunk of the body in order; none may cross its end
     RawChunk c;
     ParseError err;

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "plane_pool.h"
 #include "stereocast/bitstream.h"
 #include "video_state.h"
 
@@ -21,6 +22,7 @@ struct StreamState {
   bool tuning_in = false;             // joined mid-stream: units before the first SHDR are skipped
   bool keep_pictures = false;         // the reader's choice, for the video state
   std::unique_ptr<VideoState> video;  // the video profile's (spec §13), once its SHDR is in force
+  PlanePool* pool = nullptr;          // the reader's: where decoded planes are taken from
 };
 
 struct SegmentOutcome {

@@ -22,12 +22,14 @@ struct StreamReader::Impl {
   std::uint64_t base = 0;  // stream offset of buffer[0]
   bool closed = false;
   StreamState stream;
+  PlanePool pool;
   std::uint64_t stream_count = 0;  // the index of the stream in force (UnitInfo::stream)
   std::vector<StreamError> errors;
 
   Impl(ReadLimits l, StartMode m)
       : limits(l), state(m == StartMode::kStreamStart ? State::kSignature : State::kScan) {
     stream.tuning_in = m == StartMode::kMidStream;
+    stream.pool = &pool;
   }
 
   std::size_t available() const { return buffer.size() - pos; }
@@ -54,6 +56,7 @@ struct StreamReader::Impl {
   void reset_stream() {
     stream = StreamState{};
     stream.keep_pictures = keep_pictures;
+    stream.pool = &pool;
   }
   // A signature met where a stream may start (spec §2.2): a new stream with nothing in force.
   void start_stream() {
@@ -210,6 +213,9 @@ std::optional<DecodedUnit> StreamReader::next() {
   }
   return out;
 }
+
+void StreamReader::recycle(Image texture) { impl_->pool.give(std::move(texture)); }
+void StreamReader::recycle(DeltaMap delta) { impl_->pool.give(std::move(delta)); }
 
 void StreamReader::keep_pictures(bool keep) {
   impl_->keep_pictures = impl_->stream.keep_pictures = keep;

@@ -91,12 +91,13 @@ struct UnitBody::ViewChunks {
 };
 
 UnitBody::UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
-                   VideoState* video, std::uint64_t segment_at)
+                   VideoState* video, std::uint64_t segment_at, PlanePool* pool)
     : unit_(unit),
       header_(header),
       limits_(limits),
       video_(video),
       segment_at_(segment_at),
+      pool_(pool),
       expect_(unit.has_placement ? Expect::kPlacement : Expect::kView) {}
 UnitBody::~UnitBody() = default;
 
@@ -321,7 +322,7 @@ std::optional<StreamError> UnitBody::decode_video_planes(std::vector<ReferenceVi
     ReferenceView& rv = views[index];
     ViewCodingInfo& info = infos[index];
     const int w = rv.view.width(), h = rv.view.height();
-    VideoPicture picture;
+    VideoPicture& picture = video_->pictures[task];
     if (task % 2 == 0) {
       if (ParseStatus e = video_->texture[index].decode(v.texture_data,
                                                         texture_picture_format(w, h), ra, picture))
@@ -338,6 +339,7 @@ std::optional<StreamError> UnitBody::decode_video_planes(std::vector<ReferenceVi
     return std::nullopt;
   };
   const std::size_t tasks = 2 * views_.size();
+  if (video_->pictures.size() < tasks) video_->pictures.resize(tasks);
   std::vector<std::future<std::optional<StreamError>>> others;
   for (std::size_t t = 1; t < tasks; ++t)
     others.push_back(std::async(std::launch::async, plane, t));
@@ -354,8 +356,9 @@ std::optional<StreamError> UnitBody::decode(DecodedUnit& out) {
   std::vector<ViewCodingInfo> infos(views_.size());
   for (const ViewChunks& v : views_) {
     const View& view = *v.view;
-    views.push_back({v.header.name, view, Image(view.width(), view.height(), 3),
-                     DeltaMap(view.width(), view.height()), v.correspondences, std::nullopt});
+    const int w = view.width(), h = view.height();
+    views.push_back({v.header.name, view, pool_ ? pool_->image(w, h) : Image(w, h, 3),
+                     pool_ ? pool_->delta(w, h) : DeltaMap(w, h), v.correspondences, std::nullopt});
   }
   if (video_)
     if (auto e = decode_video_planes(views, infos)) return e;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "chunk.h"
+#include "plane_pool.h"
 #include "stereocast/bitstream.h"
 #include "syntax.h"
 #include "video_state.h"
@@ -31,9 +32,10 @@ ChunkInfo info_of(const RawChunk& c);
 class UnitBody {
  public:
   // `video` is the stream's video state in the video profile (spec §13), else null;
-  // `segment_at` the segment's offset in the stream (for the notes).
+  // `segment_at` the segment's offset in the stream (for the notes); planes come from `pool`
+  // when given.
   UnitBody(const UnitHeader& unit, const StreamHeader& header, const ReadLimits& limits,
-           VideoState* video, std::uint64_t segment_at);
+           VideoState* video, std::uint64_t segment_at, PlanePool* pool = nullptr);
   ~UnitBody();
 
   // Phase A: one CRC-checked chunk of the body, in stream order. Ancillary chunks never fail
@@ -65,6 +67,7 @@ class UnitBody {
   const ReadLimits& limits_;
   VideoState* video_;
   std::uint64_t segment_at_;
+  PlanePool* pool_;
   // "<type> at byte <stream offset> ignored: <why>", for UnitInfo::notes.
   std::string ignored(const char* type, std::size_t offset, const std::string& why) const;
   Expect expect_;

@@ -20,6 +20,8 @@ struct VideoPeriodView {
 struct VideoState {
   std::vector<VideoPeriodView> period;
   std::vector<HevcDecoder> texture, delta;  // per view index
+  // The last picture of each (2 per view: texture, δ), whose storage the next one reuses.
+  std::vector<VideoPicture> pictures;
   // The index of the last unit decoded: a unit that is not random-access is decodable only
   // right after its predecessor (spec §13.1).
   std::optional<std::uint64_t> last_index;

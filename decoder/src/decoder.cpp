@@ -91,12 +91,19 @@ struct Decoder::State {
   void make_current(UnitReferences refs, double seconds) {
     if (any_unit) ++position;
     any_unit = true;
-    current = std::move(refs);
+    std::optional<UnitReferences> previous = std::exchange(current, std::move(refs));
     current_seconds = seconds;
     std::vector<const Reference*> pointers;
     for (const Reference& r : current->references) pointers.push_back(&r);
     receiver.set_references(pointers);
     receiver.set_exposure(current->exposure);
+    // The unit before is no longer rendered: its planes go back to the reader for the next.
+    if (previous)
+      for (Reference& r : previous->references) {
+        Reference::Planes planes = std::move(r).release();
+        reader.recycle(std::move(planes.colour));
+        reader.recycle(std::move(planes.delta));
+      }
   }
 };
 

@@ -112,15 +112,18 @@ ExposureCorrection fit_exposure(const Reference& anchor_in, const Reference& oth
   return correction;
 }
 
-Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction) {
-  // One table per channel: the same rounding as per sample, 256 evaluations instead of 3·w·h.
+namespace {
+
+// One table per channel: the same rounding as per sample, 256 evaluations instead of 3·w·h.
+struct ExposureTable {
   std::array<std::array<std::uint8_t, 256>, 3> table;
-  for (int c = 0; c < 3; ++c)
-    for (int u = 0; u < 256; ++u)
-      table[c][u] = std::uint8_t(
-          std::clamp(std::lround(correction.gain[c] * u + correction.offset[c]), 0L, 255L));
-  const auto corrected_copy = [&](const Image& colour) {
-    Image texture = colour;
+  explicit ExposureTable(const ExposureCorrection& correction) {
+    for (int c = 0; c < 3; ++c)
+      for (int u = 0; u < 256; ++u)
+        table[c][u] = std::uint8_t(
+            std::clamp(std::lround(correction.gain[c] * u + correction.offset[c]), 0L, 255L));
+  }
+  Image applied(Image texture) const {
     std::uint8_t* p = texture.data();
     for (std::size_t i = 0; i + 2 < texture.size(); i += 3) {
       p[i] = table[0][p[i]];
@@ -128,13 +131,35 @@ Reference apply_exposure(const Reference& reference, const ExposureCorrection& c
       p[i + 2] = table[2][p[i + 2]];
     }
     return texture;
-  };
+  }
+};
+
+// The layer shows the same camera's exposure, so it gets the same correction.
+void correct_layer(const Reference* layer, const ExposureTable& table, Reference& out) {
+  if (layer) (void)out.set_occlusion_layer(table.applied(layer->colour()), layer->delta());
+}
+
+}  // namespace
+
+Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction) {
+  const ExposureTable table(correction);
   Reference out =
-      Reference::create(reference.view(), corrected_copy(reference.colour()), reference.delta())
+      Reference::create(reference.view(), table.applied(reference.colour()), reference.delta())
           .value();
-  // The layer shows the same camera's exposure, so it gets the same correction.
-  if (const Reference* layer = reference.occlusion_layer())
-    (void)out.set_occlusion_layer(corrected_copy(layer->colour()), layer->delta());
+  correct_layer(reference.occlusion_layer(), table, out);
+  return out;
+}
+
+Reference apply_exposure(Reference&& reference, const ExposureCorrection& correction) {
+  const ExposureTable table(correction);
+  const View view = reference.view();
+  std::optional<Reference> layer;
+  if (reference.occlusion_layer()) layer = *reference.occlusion_layer();
+  Reference::Planes planes = std::move(reference).release();
+  Reference out =
+      Reference::create(view, table.applied(std::move(planes.colour)), std::move(planes.delta))
+          .value();
+  correct_layer(layer ? &*layer : nullptr, table, out);
   return out;
 }
 

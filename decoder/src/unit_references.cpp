@@ -28,7 +28,7 @@ Result<UnitReferences> prepare_references(AccessUnit unit, bool compensate_expos
     for (std::size_t i = 1; i < out.references.size(); ++i) {
       out.exposure[i] = fit_exposure(out.references[0], out.references[i]);
       if (out.exposure[i].samples > 0)
-        out.references[i] = apply_exposure(out.references[i], out.exposure[i]);
+        out.references[i] = apply_exposure(std::move(out.references[i]), out.exposure[i]);
     }
   }
   return out;

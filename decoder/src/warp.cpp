@@ -32,6 +32,11 @@ Status Reference::set_occlusion_layer(Image colour, DeltaMap delta) {
   return {};
 }
 
+Reference::Planes Reference::release() && {
+  occlusion_.reset();
+  return {std::move(colour_), std::move(delta_)};
+}
+
 std::optional<Reconstruction> parse_reconstruction(std::string_view name) {
   if (name == "points") return Reconstruction::kPoints;
   if (name == "splats") return Reconstruction::kSplats;

@@ -280,6 +280,11 @@ class StreamReader {
   // The stream header in force in the current stream (none before its first SHDR).
   const std::optional<StreamHeader>& header() const;
   const std::vector<StreamError>& errors() const;
+  // Gives back planes of a unit already used (its textures and δ planes): later units of the
+  // same view sizes decode into their storage instead of fresh memory, which at 1080p saves
+  // about a fifth of a unit's decoding. Optional; a few planes of each kind are kept.
+  void recycle(Image texture);
+  void recycle(DeltaMap delta);
   // Video profile: also return each decoded HEVC picture (ViewCodingInfo::texture_picture,
   // delta_picture), as conformance checks them. Off by default: a receiver needs only planes.
   void keep_pictures(bool keep);

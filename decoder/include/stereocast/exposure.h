@@ -27,6 +27,9 @@ ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
 
 // `reference` with the correction applied to its texture (rounded, clamped to 0..255).
 Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction);
+// The same in place: the texture is corrected where it is and δ moved, not copied (at 1080p
+// 14 MB a unit that the copy would write).
+Reference apply_exposure(Reference&& reference, const ExposureCorrection& correction);
 
 // The mapping back from the common exposure (the one every corrected texture shares) to the
 // exposure interpolated at a desired view: `applied[i]` is the correction reference i's

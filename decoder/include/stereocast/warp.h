@@ -36,6 +36,14 @@ class Reference {
   Status set_occlusion_layer(Image colour, DeltaMap delta);
   const Reference* occlusion_layer() const { return occlusion_.get(); }
 
+  // The colour and δ planes moved out, the reference left empty: for a caller that corrects
+  // them in place or gives them back to the reader for reuse (StreamReader::recycle).
+  struct Planes {
+    Image colour;
+    DeltaMap delta;
+  };
+  Planes release() &&;
+
  private:
   Reference(View v, Image c, DeltaMap d)
       : view_(std::move(v)), colour_(std::move(c)), delta_(std::move(d)) {}

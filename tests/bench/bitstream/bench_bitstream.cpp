@@ -120,7 +120,7 @@ const Programme& programme() {
 // One unit per iteration: both textures and both δ planes to the RGB and float planes a
 // receiver renders from. The reader runs through the programme again and again (each pass is
 // a new stream), so the median unit is a predicted one and the random-access unit counts once
-// in 30.
+// in 30. Each unit's planes are given back to the reader (StreamReader::recycle).
 void decode_stereo_unit(benchmark::State& state) {
   const Programme& p = programme();
   StreamReader reader;
@@ -132,6 +132,12 @@ void decode_stereo_unit(benchmark::State& state) {
     }
     if (!unit || unit->unit.views.size() != 2) state.SkipWithError("decode failed");
     benchmark::DoNotOptimize(unit);
+    // As a receiver does once a unit is shown (the Decoder does it itself).
+    if (unit)
+      for (ReferenceView& v : unit->unit.views) {
+        reader.recycle(std::move(v.texture));
+        reader.recycle(std::move(v.delta));
+      }
   }
 }
 
