@@ -7,6 +7,7 @@
 #include "bindings.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/encoder.h"
+#include "stereocast/occlusion_layer.h"
 #include "stream_objects.h"
 
 namespace stereocast::python {
@@ -48,7 +49,10 @@ py::bytes encode(const U8Array& left, const std::optional<U8Array>& right, const
                  const std::optional<F32Array>& delta_left,
                  const std::optional<F32Array>& delta_right, const std::string& texture,
                  int jpeg_quality, const std::string& features, int threads,
-                 std::int64_t timestamp) {
+                 std::int64_t timestamp, const std::optional<std::string>& occlusion_layer) {
+  if (occlusion_layer && *occlusion_layer != "seen" && *occlusion_layer != "inpainted")
+    throw py::value_error("occlusion_layer must be None, 'seen' or 'inpainted', not '" +
+                          *occlusion_layer + "'");
   Image left_image = image_from_array(left, "left");
   auto [left_camera, right_camera] =
       encode_cameras(rig, left_image.width(), left_image.height(), right.has_value());
@@ -71,6 +75,11 @@ py::bytes encode(const U8Array& left, const std::optional<U8Array>& right, const
     AccessUnit unit;
     unit.timestamp = timestamp;
     unit.views = take(encode_frame(left_view, right_view, options));
+    if (occlusion_layer) {
+      OcclusionLayerOptions layers;
+      layers.inpaint = *occlusion_layer == "inpainted";
+      check(add_occlusion_layers(unit, layers));
+    }
     StreamWriter writer(coding);
     check(writer.add(unit));
     bytes = writer.finish();
@@ -103,12 +112,14 @@ void bind_stream(py::module_& m) {
         py::arg("rig") = py::none(), py::arg("delta_left") = py::none(),
         py::arg("delta_right") = py::none(), py::arg("texture") = "lossless",
         py::arg("jpeg_quality") = 90, py::arg("features") = "sift", py::arg("threads") = 0,
-        py::arg("timestamp") = 0,
+        py::arg("timestamp") = 0, py::arg("occlusion_layer") = py::none(),
         "Encodes one frame into a stream of one access unit (bytes). left, right: HxWx3 uint8; "
         "rig: a rig file's path or JSON text (spec/rig.md; cameras 0 and 1), default the "
         "rectified pair f = width, centres 1 apart; delta_left/right: known δ (HxW float32, NaN "
         "unknown), used instead of an estimate; a lone left view needs delta_left. texture: "
-        "'lossless' or 'jpeg' (jpeg_quality 1..100); threads 0 = all.");
+        "'lossless' or 'jpeg' (jpeg_quality 1..100); threads 0 = all; occlusion_layer: None, "
+        "'seen' or 'inpainted', each view's occlusion layer (spec/bitstream.md §8.2), as "
+        "stereocast-enc --occlusion-layer.");
   m.def("read_stream", &read_whole_stream, py::arg("data"),
         "Reads a whole stream (bytes): every intact unit, and an error for each damaged part. "
         "Raises stereocast.Error when no unit can be decoded.");

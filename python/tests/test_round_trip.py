@@ -1,9 +1,12 @@
 """python.round_trip: encode a synthetic pair, read the stream back, check what came out."""
+import json
+import os
+import subprocess
 import unittest
 
 import numpy as np
 import stereocast
-from support import Scratch
+from support import BUILD, Scratch
 
 
 class RoundTrip(unittest.TestCase):
@@ -62,6 +65,21 @@ class RoundTrip(unittest.TestCase):
         view = stream.units[0].views[0]
         self.assertTrue(np.isfinite(view.delta).all())
         self.assertLess(np.abs(view.texture.astype(int) - self.s.left).mean(), 10)
+
+    def test_occlusion_layer(self):
+        plain = self.s.encode()
+        layered = self.s.encode(occlusion_layer="inpainted")
+        self.assertGreater(len(layered), len(plain))
+        # stereocast-inspect sees a layer with samples in both views.
+        path = self.s.write("layered.scast", layered)
+        report = subprocess.run([os.path.join(BUILD, "bitstream/tools/stereocast-inspect"),
+                                 "--json", path], capture_output=True, check=True, text=True)
+        views = json.loads(report.stdout)["units"][0]["views"]
+        self.assertEqual(len(views), 2)
+        for view in views:
+            self.assertGreater(view["occlusion"]["samples"], 0)
+        with self.assertRaises(ValueError):
+            self.s.encode(occlusion_layer="nearest")
 
     def test_damage_is_reported_with_its_id_and_offset(self):
         # Two streams one after another; the second one's unit damaged in its middle.
