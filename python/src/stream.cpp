@@ -48,8 +48,8 @@ std::pair<RigCamera, RigCamera> encode_cameras(const py::object& rig, int width,
 py::bytes encode(const U8Array& left, const std::optional<U8Array>& right, const py::object& rig,
                  const std::optional<F32Array>& delta_left,
                  const std::optional<F32Array>& delta_right, const std::string& texture,
-                 int jpeg_quality, const std::string& features, int threads,
-                 std::int64_t timestamp, const std::optional<std::string>& occlusion_layer) {
+                 int jpeg_quality, const std::string& features, int threads, std::int64_t timestamp,
+                 const std::optional<std::string>& occlusion_layer) {
   if (occlusion_layer && *occlusion_layer != "seen" && *occlusion_layer != "inpainted")
     throw py::value_error("occlusion_layer must be None, 'seen' or 'inpainted', not '" +
                           *occlusion_layer + "'");
