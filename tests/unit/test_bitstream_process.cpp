@@ -281,27 +281,7 @@ TEST(BitstreamReader, RecycledPlanesDecodeToTheSamePlanes) {
   for (const TextureCoding coding : {TextureCoding::kLossless, TextureCoding::kJpeg}) {
     StreamOptions o;
     o.texture = coding;
-    const std::vector<std::uint8_t> bytes = testing::write_units(units_of(4, 37, 23, 2), o);
-    const DecodedStream fresh = read_stream(bytes).value();
-    StreamReader reader;
-    reader.push(bytes);
-    reader.close();
-    std::size_t n = 0;
-    while (std::optional<DecodedUnit> u = reader.next()) {
-      ASSERT_LT(n, fresh.units.size());
-      for (std::size_t v = 0; v < u->unit.views.size(); ++v) {
-        EXPECT_EQ(u->unit.views[v].texture, fresh.units[n].views[v].texture) << n;
-        const DeltaMap &a = u->unit.views[v].delta, &b = fresh.units[n].views[v].delta;
-        ASSERT_EQ(a.size(), b.size());
-        EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << n;
-        u->unit.views[v].texture.fill(77);
-        u->unit.views[v].delta.fill(-3.0f);
-        reader.recycle(std::move(u->unit.views[v].texture));
-        reader.recycle(std::move(u->unit.views[v].delta));
-      }
-      ++n;
-    }
-    EXPECT_EQ(n, fresh.units.size());
+    testing::expect_recycled_planes_decode_alike(testing::write_units(units_of(4, 37, 23, 2), o));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 
+#include "../support/stream_units.h"
 #include "stereocast/bitstream.h"
 #include "stereocast/synth_sequence.h"
 #include "video_planes.h"
@@ -185,30 +186,7 @@ TEST(BitstreamVideo, DamageCostsThePredictedUnitsUpToTheNextRandomAccessUnit) {
 // ones into them, pictures reused likewise: the planes are exactly those of a reader that
 // allocates afresh, whatever the planes held.
 TEST(BitstreamVideo, RecycledPlanesDecodeToTheSamePlanes) {
-  const std::vector<std::uint8_t> bytes = video_stream(sequence_units(8), small_video());
-  const DecodedStream fresh = read_stream(bytes).value();
-  StreamReader reader;
-  reader.push(bytes);
-  reader.close();
-  std::size_t n = 0;
-  while (std::optional<DecodedUnit> u = reader.next()) {
-    ASSERT_LT(n, fresh.units.size());
-    for (std::size_t v = 0; v < u->unit.views.size(); ++v) {
-      EXPECT_EQ(u->unit.views[v].texture, fresh.units[n].views[v].texture) << n;
-      // NaN never equals itself: compare the bytes.
-      const DeltaMap &a = u->unit.views[v].delta, &b = fresh.units[n].views[v].delta;
-      ASSERT_EQ(a.size(), b.size());
-      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << n;
-      // Scribbled over before it goes back: nothing of it may show in a later unit.
-      u->unit.views[v].texture.fill(77);
-      u->unit.views[v].delta.fill(-3.0f);
-      reader.recycle(std::move(u->unit.views[v].texture));
-      reader.recycle(std::move(u->unit.views[v].delta));
-    }
-    ++n;
-  }
-  EXPECT_EQ(n, fresh.units.size());
-  EXPECT_TRUE(reader.errors().empty());
+  testing::expect_recycled_planes_decode_alike(video_stream(sequence_units(8), small_video()));
 }
 
 TEST(BitstreamVideo, AllIntraMakesEveryUnitARandomAccessUnit) {
