@@ -86,4 +86,25 @@ check "--real-time with colours read back bilinearly" 0 "" "$dec" "$work/s.scast
   --colour bilinear -o "$work/rtb"
 exists "its frames are written" "$work/rtb/000000_left.png"
 
+# Occlusion layers (spec/bitstream.md §8.2): written, seen by the inspector, decoded.
+check "encode with occlusion layers" 0 "" "$enc" --left "$work/pair/left.png" \
+  --right "$work/pair/right.png" --rig "$work/pair/rig.json" \
+  --delta-left "$work/pair/left_delta.exr" --delta-right "$work/pair/right_delta.exr" \
+  --occlusion-layer inpainted -o "$work/layered.scast"
+if grep -Eq "occlusion layers: [1-9][0-9]* samples" "$work/out.txt"; then
+  pass "the summary counts the layers' samples"
+else
+  fail "the summary counts the layers' samples"
+fi
+if [ "$("$inspect" "$work/layered.scast" | grep -c "occlusion layer")" = 2 ]; then
+  pass "inspect shows a layer for each view"
+else
+  fail "inspect shows a layer for each view"
+fi
+check "decode the layered stream for a camera file" 0 "" "$dec" "$work/layered.scast" \
+  --cameras "$work/cams.json" -o "$work/layered"
+exists "its image" "$work/layered/middle.png"
+check "an unknown --occlusion-layer" 1 "occlusion-layer" "$enc" --left "$work/pair/left.png" \
+  --right "$work/pair/right.png" --occlusion-layer nearest -o "$work/x.scast"
+
 finish
