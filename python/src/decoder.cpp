@@ -68,9 +68,13 @@ class PyDecoder {
   std::vector<PyReferenceView> references() const {
     const UnitReferences& u = unit();
     std::vector<PyReferenceView> out;
-    for (std::size_t i = 0; i < u.references.size(); ++i)
-      out.push_back(make_reference_view(u.names[i], u.references[i].view(),
-                                        u.references[i].colour(), u.references[i].delta()));
+    for (std::size_t i = 0; i < u.references.size(); ++i) {
+      const Reference& r = u.references[i];
+      const Reference* layer = r.occlusion_layer();
+      out.push_back(make_reference_view(u.names[i], r.view(), r.colour(), r.delta(),
+                                        layer ? &layer->colour() : nullptr,
+                                        layer ? &layer->delta() : nullptr));
+    }
     return out;
   }
 

@@ -96,7 +96,9 @@ Stream read_whole_stream(const py::bytes& data) {
   for (AccessUnit& unit : decoded.units) {
     StreamUnit u{unit.index, unit.timestamp, base.seconds(unit.timestamp), {}, py::none()};
     for (const ReferenceView& v : unit.views)
-      u.views.push_back(make_reference_view(v.name, v.view, v.texture, v.delta));
+      u.views.push_back(make_reference_view(v.name, v.view, v.texture, v.delta,
+                                            v.occlusion ? &v.occlusion->colour : nullptr,
+                                            v.occlusion ? &v.occlusion->delta : nullptr));
     if (unit.placement) u.placement = placement_object(*unit.placement);
     out.units.push_back(std::move(u));
   }

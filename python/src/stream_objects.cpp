@@ -7,15 +7,19 @@
 namespace stereocast::python {
 
 PyReferenceView make_reference_view(const std::string& name, const View& view, const Image& texture,
-                                    const DeltaMap& delta) {
-  return {name,
-          view,
-          array_from_vec3(view.C()),
-          array_from_vec3(view.U()),
-          array_from_vec3(view.V()),
-          array_from_vec3(view.O()),
-          array_from_image(texture),
-          array_from_delta(delta)};
+                                    const DeltaMap& delta, const Image* layer_colour,
+                                    const DeltaMap* layer_delta) {
+  PyReferenceView v{name,
+                    view,
+                    array_from_vec3(view.C()),
+                    array_from_vec3(view.U()),
+                    array_from_vec3(view.V()),
+                    array_from_vec3(view.O()),
+                    array_from_image(texture),
+                    array_from_delta(delta)};
+  if (layer_colour && layer_delta)
+    v.occlusion = py::make_tuple(array_from_image(*layer_colour), array_from_delta(*layer_delta));
+  return v;
 }
 
 py::dict placement_object(const Placement& placement) {
@@ -40,6 +44,9 @@ void bind_stream_objects(py::module_& m) {
       .def_readonly("O", &PyReferenceView::O)
       .def_readonly("texture", &PyReferenceView::texture)
       .def_readonly("delta", &PyReferenceView::delta)
+      .def_readonly("occlusion", &PyReferenceView::occlusion,
+                    "None, or the occlusion layer (colour, delta), delta NaN where it has no "
+                    "sample")
       .def("__repr__", [](const PyReferenceView& v) {
         return "<stereocast.ReferenceView '" + v.name + "' " + std::to_string(v.view.width()) +
                "x" + std::to_string(v.view.height()) + ">";

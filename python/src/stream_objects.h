@@ -23,6 +23,9 @@ struct PyReferenceView {
   py::array C, U, V, O;  // float64 3-vectors
   py::array texture;     // HxWx3 uint8
   py::array delta;       // HxW float32, NaN = unknown
+  // None, or the view's occlusion layer (spec/bitstream.md §8.2) as (colour HxWx3 uint8,
+  // δ HxW float32, NaN where the layer has no sample).
+  py::object occlusion = py::none();
 };
 
 struct StreamUnit {
@@ -44,8 +47,10 @@ struct Stream {
   std::vector<PyStreamError> errors;
 };
 
+// `layer_colour` and `layer_delta` are the occlusion layer's, or both null.
 PyReferenceView make_reference_view(const std::string& name, const View& view, const Image& texture,
-                                    const DeltaMap& delta);
+                                    const DeltaMap& delta, const Image* layer_colour = nullptr,
+                                    const DeltaMap* layer_delta = nullptr);
 py::dict placement_object(const Placement& placement);
 PyStreamError error_object(const StreamError& error);
 void bind_stream_objects(py::module_& m);

@@ -78,6 +78,16 @@ class RoundTrip(unittest.TestCase):
         self.assertEqual(len(views), 2)
         for view in views:
             self.assertGreater(view["occlusion"]["samples"], 0)
+        # read_stream gives each layer as (colour, δ), δ NaN where it has no sample, behind
+        # the view's own δ; a stream without layers gives None.
+        for view in stereocast.read_stream(layered).units[0].views:
+            colour, delta = view.occlusion
+            self.assertEqual(colour.shape, (120, 160, 3))
+            self.assertEqual(delta.shape, (120, 160))
+            present = ~np.isnan(delta)
+            self.assertGreater(present.sum(), 0)
+            self.assertTrue((delta[present] <= view.delta[present] * 1.001).all())
+        self.assertIsNone(stereocast.read_stream(plain).units[0].views[0].occlusion)
         with self.assertRaises(ValueError):
             self.s.encode(occlusion_layer="nearest")
 
