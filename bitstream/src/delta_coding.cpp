@@ -7,11 +7,7 @@
 #include "prediction.h"
 
 namespace stereocast::bitstream_internal {
-namespace {
-
-std::size_t mask_bytes(std::size_t n) { return (n + 7) / 8; }
-
-}  // namespace
+namespace {}  // namespace
 
 float delta_of_code(const DeltaPlaneHeader& h, std::uint16_t code) {
   // Two separately rounded binary64 operations, then one rounding to binary32.
@@ -51,11 +47,10 @@ std::vector<std::uint8_t> encode_delta(const DeltaMap& delta, const DeltaPlaneHe
     const float d = delta.data()[i];
     unknown[i] = std::isnan(d) ? 1 : 0;
     if (unknown[i]) {
-      raw[i / 8] = static_cast<std::uint8_t>(raw[i / 8] | (0x80u >> (i % 8)));
+      set_mask_bit(raw.data(), i);
       continue;
     }
-    const long long c = std::llround((double(d) - header.offset) / header.step);
-    codes[i] = static_cast<std::uint16_t>(std::clamp(c, 0LL, 65535LL));
+    codes[i] = code_of_delta(header, d);
   }
   residual_plane<std::uint16_t>(codes.data(), unknown.data(), w, h, header.predictor,
                                 residual.data());
@@ -76,7 +71,7 @@ ParseStatus decode_delta(std::span<const std::uint8_t> data, const DeltaPlaneHea
   const std::size_t n = w * h;  // the caller checked w, h against the limits
   std::vector<std::uint8_t> raw(mask_bytes(n) + 2 * n);
   if (auto e = zstd_decompress_exact(data, raw)) return e;
-  if (n % 8 != 0 && (raw[n / 8] & (0xFFu >> (n % 8))) != 0)
+  if (!mask_padding_clear(raw.data(), n))
     return ParseError{StreamErrorId::kPlaneDecodeFailed, "δ mask padding bits not 0"};
   std::vector<std::uint16_t> codes(n);
   const std::uint8_t* low = raw.data() + mask_bytes(n);
@@ -94,7 +89,7 @@ ParseStatus decode_delta(std::span<const std::uint8_t> data, const DeltaPlaneHea
   unknown_samples = 0;
   float* out = delta.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const bool unknown = (raw[i / 8] >> (7 - i % 8)) & 1u;
+    const bool unknown = mask_bit(raw.data(), i);
     unknown_samples += unknown;
     out[i] = unknown ? kUnknownDelta
                      : (table.empty() ? delta_of_code(header, codes[i]) : table[codes[i]]);

@@ -9,9 +9,6 @@
 namespace stereocast::bitstream_internal {
 namespace {
 
-std::size_t mask_bytes(std::size_t n) { return (n + 7) / 8; }
-bool present(const std::uint8_t* mask, std::size_t i) { return (mask[i / 8] >> (7 - i % 8)) & 1u; }
-
 DeltaPlaneHeader mapping_of(const OcclusionLayerHeader& h) {
   DeltaPlaneHeader d;
   d.offset = h.offset;
@@ -32,20 +29,20 @@ std::vector<std::uint8_t> encode_occlusion_layer(const OcclusionLayer& layer,
   std::uint8_t* const colour = raw.data() + mask_bytes(n);  // k R, then k G, then k B
   std::uint8_t* const low = colour + 3 * k;
   std::uint8_t* const high = low + k;
+  const DeltaPlaneHeader mapping = mapping_of(header);
   std::uint8_t previous[3] = {0, 0, 0};
   std::uint16_t previous_code = 0;
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const float d = layer.delta.data()[i];
     if (std::isnan(d)) continue;
-    raw[i / 8] = static_cast<std::uint8_t>(raw[i / 8] | (0x80u >> (i % 8)));
+    set_mask_bit(raw.data(), i);
     for (int c = 0; c < 3; ++c) {
       const std::uint8_t v = layer.colour.data()[3 * i + static_cast<std::size_t>(c)];
       colour[static_cast<std::size_t>(c) * k + j] = static_cast<std::uint8_t>(v - previous[c]);
       previous[c] = v;
     }
-    const long long q = std::llround((double(d) - header.offset) / header.step);
-    const auto code = static_cast<std::uint16_t>(std::clamp(q, 0LL, 65535LL));
+    const std::uint16_t code = code_of_delta(mapping, d);
     const std::uint16_t z = zigzag(static_cast<std::uint16_t>(code - previous_code));
     previous_code = code;
     low[j] = static_cast<std::uint8_t>(z & 0xFF);
@@ -83,10 +80,9 @@ ParseStatus decode_occlusion_layer(std::span<const std::uint8_t> data,
   std::vector<std::uint8_t> raw(declared);
   if (auto e = zstd_decompress_exact(data, raw)) return e;
   const std::uint8_t* const mask = raw.data();
-  if (n % 8 != 0 && (mask[n / 8] & (0xFFu >> (n % 8))) != 0)
-    return failed("presence mask padding bits not 0");
+  if (!mask_padding_clear(mask, n)) return failed("presence mask padding bits not 0");
   std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) k += present(mask, i);
+  for (std::size_t i = 0; i < n; ++i) k += mask_bit(mask, i);
   if (declared != mask_bytes(n) + 5 * k)
     return failed("content of " + std::to_string(declared) + " bytes for " + std::to_string(k) +
                   " samples (needs " + std::to_string(mask_bytes(n) + 5 * k) + ")");
@@ -100,7 +96,7 @@ ParseStatus decode_occlusion_layer(std::span<const std::uint8_t> data,
   std::uint16_t code = 0;
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!present(mask, i)) continue;
+    if (!mask_bit(mask, i)) continue;
     for (std::size_t c = 0; c < 3; ++c) {
       value[c] = static_cast<std::uint8_t>(value[c] + colour[c * k + j]);
       layer.colour.data()[3 * i + c] = value[c];

@@ -128,10 +128,9 @@ VideoPicture delta_to_picture(const DeltaMap& d, const DeltaPlaneHeader& m) {
 }
 
 std::vector<std::uint8_t> encode_unknown_mask(const DeltaMap& d, int level) {
-  std::vector<std::uint8_t> bits((d.size() + 7) / 8, 0);
+  std::vector<std::uint8_t> bits(mask_bytes(d.size()), 0);
   for (std::size_t i = 0; i < d.size(); ++i)
-    if (std::isnan(d.data()[i]))
-      bits[i / 8] = static_cast<std::uint8_t>(bits[i / 8] | (0x80u >> (i % 8)));
+    if (std::isnan(d.data()[i])) set_mask_bit(bits.data(), i);
   return zstd_compress(bits, level);
 }
 
@@ -139,9 +138,9 @@ ParseStatus picture_to_delta(const VideoPicture& p, std::span<const std::uint8_t
                              const DeltaPlaneHeader& m, DeltaMap& d,
                              std::uint64_t& unknown_samples) {
   const std::size_t n = d.size();
-  std::vector<std::uint8_t> bits((n + 7) / 8);
+  std::vector<std::uint8_t> bits(mask_bytes(n));
   if (auto e = zstd_decompress_exact(mask, bits)) return e;
-  if (n % 8 != 0 && (bits[n / 8] & (0xFFu >> (n % 8))) != 0)
+  if (!mask_padding_clear(bits.data(), n))
     return ParseError{StreamErrorId::kPlaneDecodeFailed, "δ mask padding bits not 0"};
   std::vector<float> table(kVideoDeltaMaxCode + 1);
   for (std::size_t c = 0; c < table.size(); ++c)
@@ -152,7 +151,7 @@ ParseStatus picture_to_delta(const VideoPicture& p, std::span<const std::uint8_t
     const std::uint16_t* codes = p.y.row(y);
     float* out = d.row(y);
     for (int x = 0; x < d.width(); ++x, ++i) {
-      const bool unknown = (bits[i / 8] >> (7 - i % 8)) & 1u;
+      const bool unknown = mask_bit(bits.data(), i);
       unknown_samples += unknown;
       // The decoder's samples have 10 bits: the table covers every code.
       out[x] = unknown ? kUnknownDelta : table[codes[x] & kVideoDeltaMaxCode];
