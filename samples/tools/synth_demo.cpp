@@ -7,8 +7,10 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "stereocast/composite.h"
+#include "stereocast/decoder.h"
 #include "stereocast/display.h"
 #include "stereocast/image_io.h"
 #include "stereocast/image_metrics.h"
@@ -35,9 +37,24 @@ std::string frame_path(const std::string& dir, int frame, const char* suffix) {
   return (std::filesystem::path(dir) / name).string();
 }
 
-Result<Reference> render_reference(const synth::Scene& scene, const View& view) {
-  synth::Rendering r = synth::render(scene, view);
-  return Reference::create(view, std::move(r.colour), std::move(r.delta));
+// The pair as a receiver gets it: one access unit in a lossless stream, made current in a
+// Decoder (two threads: the eyes render side by side).
+Result<Decoder> receiver_for(const synth::Scene& scene, const synth::Rig& rig) {
+  AccessUnit unit;
+  for (const auto& [view, name] : {std::pair{rig.left, "left"}, std::pair{rig.right, "right"}}) {
+    synth::Rendering r = synth::render(scene, view);
+    unit.views.push_back({name, view, std::move(r.colour), std::move(r.delta), {}});
+  }
+  StreamWriter writer{StreamOptions{}};
+  STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
+  DecoderOptions options;
+  options.threads = 2;
+  Decoder decoder(options);
+  decoder.push(writer.finish());
+  decoder.close();
+  STEREOCAST_ASSIGN_OR_RETURN(const bool decoded, decoder.next_unit());
+  if (!decoded) return Status(ErrorCode::kCorruptStream, "the demo's stream did not decode");
+  return decoder;
 }
 
 Status run_demo(const DemoOptions& options) {
@@ -46,41 +63,41 @@ Status run_demo(const DemoOptions& options) {
   if (options.frames < 1) return Status(ErrorCode::kInvalidArgument, "--frames must be at least 1");
   STEREOCAST_ASSIGN_OR_RETURN(const synth::Scene scene, synth::make_scene(options.scene));
   const synth::Rig rig = synth::default_rig(scene, width, height);
-  STEREOCAST_ASSIGN_OR_RETURN(const Reference left_ref, render_reference(scene, rig.left));
-  STEREOCAST_ASSIGN_OR_RETURN(const Reference right_ref, render_reference(scene, rig.right));
-  const Reference* const left = &left_ref;
-  const Reference* const right = &right_ref;
+  STEREOCAST_ASSIGN_OR_RETURN(Decoder decoder, receiver_for(scene, rig));
+  const Reference& left = decoder.unit().references[0];
+  const Reference& right = decoder.unit().references[1];
   STEREOCAST_ASSIGN_OR_RETURN(const Display display, desktop_display());
   const Vec3 centres[] = {rig.left.C(), rig.right.C()};
   STEREOCAST_ASSIGN_OR_RETURN(const Placement placement,
-                              default_placement(display, rig.left, left->delta(), centres));
+                              default_placement(display, rig.left, left.delta(), centres));
 
   STEREOCAST_RETURN_IF_ERROR(make_output_directory(options.output));
   const std::string dir = options.output;
-  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_left.png", left->colour()));
-  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_right.png", right->colour()));
+  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_left.png", left.colour()));
+  STEREOCAST_RETURN_IF_ERROR(write_image(dir + "/reference_right.png", right.colour()));
 
-  const Reference* references[] = {left, right};
-  WarpedImage eye_image;
-  SynthesisScratch scratch;
   double hole_sum = 0, psnr_sum = 0, seconds = 0;
   for (int frame = 0; frame < options.frames; ++frame) {
     const double phase = 2 * std::numbers::pi * frame / options.frames;
     Pose head;
     head.p = display.nominal_eye() + display.screen().right * (options.sway_m * std::sin(phase));
     const EyePair eyes = eyes_for_pose(display, head);
-    for (const auto& [eye, suffix] :
-         {std::pair{eyes.left, "left"}, std::pair{eyes.right, "right"}}) {
+    std::vector<View> desired;
+    for (const Vec3& eye : {eyes.left, eyes.right}) {
       STEREOCAST_ASSIGN_OR_RETURN(const View eye_view, display.eye_view(eye));
-      const View desired = placement.view_to_scene(eye_view);
-      const auto start = std::chrono::steady_clock::now();
-      synthesize_view(references, desired, WarpOptions{}, eye_image, scratch);
-      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      hole_sum += eye_image.hole_fraction();
-      STEREOCAST_RETURN_IF_ERROR(write_image(frame_path(dir, frame, suffix), eye_image.colour));
+      desired.push_back(placement.view_to_scene(eye_view));
+    }
+    WarpedImage eye_images[2];
+    const auto start = std::chrono::steady_clock::now();
+    decoder.render(desired, eye_images);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (int e = 0; e < 2; ++e) {
+      const char* suffix = e == 0 ? "left" : "right";
+      hole_sum += eye_images[e].hole_fraction();
+      STEREOCAST_RETURN_IF_ERROR(write_image(frame_path(dir, frame, suffix), eye_images[e].colour));
       if (options.truth) {
-        const synth::Rendering truth = synth::render(scene, desired);
-        psnr_sum += psnr(eye_image.colour, truth.colour);
+        const synth::Rendering truth = synth::render(scene, desired[e]);
+        psnr_sum += psnr(eye_images[e].colour, truth.colour);
         STEREOCAST_RETURN_IF_ERROR(write_image(
             frame_path(dir, frame, (std::string(suffix) + "_truth").c_str()), truth.colour));
       }
@@ -93,8 +110,10 @@ Status run_demo(const DemoOptions& options) {
               1000 * display.viewer().ipd_m);
   std::printf("demo: %d stereo frames %dx%d per eye -> %s/NNNNNN_{left,right}.png\n",
               options.frames, display.screen().width_px, display.screen().height_px, dir.c_str());
-  std::printf("demo: %.2f%% of each eye synthesised by hole filling; %.1f ms per eye view\n",
-              100 * hole_sum / eyes_written, 1000 * seconds / eyes_written);
+  std::printf(
+      "demo: %.2f%% of each eye synthesised by hole filling; %.1f ms per stereo frame (two "
+      "threads)\n",
+      100 * hole_sum / eyes_written, 1000 * seconds / options.frames);
   if (options.truth)
     std::printf("demo: PSNR against the rendered ground truth %.2f dB (mean over eyes)\n",
                 psnr_sum / eyes_written);

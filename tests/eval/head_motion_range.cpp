@@ -3,8 +3,9 @@
 //
 // On a synthetic scene with exact δ and the default placement in front of a desktop display,
 // the head moves from the nominal position along one axis in steps of a quarter IPD; both
-// eyes are synthesised from one reference (the left) and from two, and compared with the
-// rendered ground truth. The range is the largest displacement up to which every step keeps
+// eyes are synthesised from one reference (the left) and from two, each unit written as a
+// lossless stream and shown through the Decoder as stereocast-dec shows it, and compared with
+// the rendered ground truth. The range is the largest displacement up to which every step keeps
 // the PSNR of both eyes at or above 30 dB.
 //
 // Usage: stereocast-eval-head-motion [--scene NAME|all] [--csv FILE] [--figure DIR] [--bench]
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <optional>
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "stereocast/composite.h"
+#include "stereocast/decoder.h"
 #include "stereocast/display.h"
 #include "stereocast/image_io.h"
 #include "stereocast/image_metrics.h"
@@ -127,16 +130,41 @@ struct StereoQuality {
 // A 24-inch desktop monitor at a reduced resolution, viewed from 0.6 m.
 Display desktop_display() { return centred_display(0.531, 0.299, 480, 270, 0.6).value(); }
 
+// The configurations the range is measured for.
+enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen, kTwoTrue };
+constexpr int kConfigCount = 5;
+
 struct Setup {
   synth::Scene scene;
-  std::vector<Reference> references;  // left, right
-  std::vector<Reference> layered;     // the same with their occlusion layers
-  std::vector<Reference> seen;        // ... with layers of what the other reference saw only
-  std::vector<Reference> oracle;      // ... with the true hidden surface on the layers' pixels
+  // What a receiver shows in each configuration: the unit through a lossless stream and the
+  // Decoder, as stereocast-dec decodes it. kOne: the left view alone; kTwo: left and right;
+  // kTwoLayered: with their occlusion layers; kTwoSeen: with layers of what the other
+  // reference saw only; kTwoTrue: with the true hidden surface on the layers' pixels.
+  std::array<Decoder, kConfigCount> receivers;
   Display display;
   Placement placement;
   double layer_share = 0;  // of the references' pixels that have a layer sample
 };
+
+// A Decoder whose current unit is `unit`, written as a lossless stream.
+Decoder receiver_of(const AccessUnit& unit) {
+  StreamWriter writer{StreamOptions{}};
+  if (const Status added = writer.add(unit); !added.ok()) {
+    std::fprintf(stderr, "writing the stream: %s\n", added.message().c_str());
+    std::exit(1);
+  }
+  DecoderOptions options;
+  options.threads = 2;
+  Decoder decoder(options);
+  decoder.push(writer.finish());
+  decoder.close();
+  const Result<bool> made = decoder.next_unit();
+  if (!made.ok() || !*made || !decoder.take_errors().empty()) {
+    std::fprintf(stderr, "the stream did not decode whole\n");
+    std::exit(1);
+  }
+  return decoder;
+}
 
 // The layer an encoder could at best send on the pixels of `layer`: the true nearest surface
 // behind what `view` sees there (synth::render_behind). An upper bound for the evaluation
@@ -170,95 +198,83 @@ ViewingZone eval_zone(const Display& display, const Placement& placement) {
 Setup make_setup(const std::string& scene_name) {
   synth::Scene scene = synth::make_scene(scene_name).value();
   const synth::Rig rig = synth::default_rig(scene, 480, 360);
-  std::vector<Reference> refs;
+  AccessUnit unit;
   for (const View& v : {rig.left, rig.right}) {
     synth::Rendering r = synth::render(scene, v);
-    refs.push_back(Reference::create(v, std::move(r.colour), std::move(r.delta)).value());
+    unit.views.push_back({"cam", v, std::move(r.colour), std::move(r.delta), {}});
   }
   const Display display = desktop_display();
   const Vec3 centres[] = {rig.left.C(), rig.right.C()};
   const Placement placement =
-      default_placement(display, rig.left, refs[0].delta(), centres).value();
-  // The layers as the encoder makes them, from the two references alone.
-  AccessUnit unit;
-  for (const Reference& r : refs)
-    unit.views.push_back({"cam", r.view(), r.colour(), r.delta(), {}});
+      default_placement(display, rig.left, unit.views[0].delta, centres).value();
   unit.zone = eval_zone(display, placement);
-  double samples = 0, pixels = 0;
-  std::vector<Reference> oracle;
+  // The layers as the encoder makes them, from the two references alone.
   const auto with_layers = [&](bool inpaint) {
     AccessUnit u = unit;
     OcclusionLayerOptions options;
     options.inpaint = inpaint;
     if (const Status made = add_occlusion_layers(u, options); !made.ok())
       std::fprintf(stderr, "occlusion layers: %s\n", made.message().c_str());
-    std::vector<Reference> out = refs, best = refs;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      if (inpaint) pixels += double(u.views[i].delta.size());
-      if (!u.views[i].occlusion) continue;
-      const OcclusionLayer& layer = *u.views[i].occlusion;
-      for (std::size_t k = 0; inpaint && k < layer.delta.size(); ++k)
-        samples += !std::isnan(layer.delta.data()[k]);
-      (void)out[i].set_occlusion_layer(layer.colour, layer.delta);
-      OcclusionLayer truth = true_layer(scene, refs[i].view(), layer);
-      (void)best[i].set_occlusion_layer(std::move(truth.colour), std::move(truth.delta));
-    }
-    if (inpaint) oracle = std::move(best);
-    return out;
+    return u;
   };
-  std::vector<Reference> layered = with_layers(true), seen = with_layers(false);
-  return {std::move(scene),  std::move(refs), std::move(layered), std::move(seen),
-          std::move(oracle), display,         placement,          samples / pixels};
+  const AccessUnit layered = with_layers(true), seen = with_layers(false);
+  AccessUnit oracle = layered, one = unit;
+  double samples = 0, pixels = 0;
+  for (ReferenceView& v : oracle.views) {
+    pixels += double(v.delta.size());
+    if (!v.occlusion) continue;
+    for (std::size_t k = 0; k < v.occlusion->delta.size(); ++k)
+      samples += !std::isnan(v.occlusion->delta.data()[k]);
+    v.occlusion = true_layer(scene, v.view, *v.occlusion);
+  }
+  one.views.erase(one.views.begin() + 1, one.views.end());
+  return {std::move(scene),
+          {receiver_of(one), receiver_of(unit), receiver_of(layered), receiver_of(seen),
+           receiver_of(oracle)},
+          display,
+          placement,
+          samples / pixels};
 }
 
 // The worse of the two eyes' PSNR for a head at `head`; nothing if an eye is behind the screen.
 // "Interior" leaves out silhouettes, creases and grazing surfaces (synth::resolved_pixels),
 // whose point-sampled edges cost a full-contrast error for any sub-pixel shift.
-// The configurations the range is measured for.
-enum class Config { kOne, kTwo, kTwoLayered, kTwoSeen, kTwoTrue };
-constexpr int kConfigCount = 5;
-
 // When `fill` is given, each eye's holes are filled again with each rule and pooled into it.
 
 // With `layers` (for kTwo), each eye is synthesised again with each kind of layer and pooled
 // over the pixels that were holes without them.
-std::optional<StereoQuality> stereo_psnr(const Setup& s, const Vec3& head, Config config,
+std::optional<StereoQuality> stereo_psnr(Setup& s, const Vec3& head, Config config,
                                          FillQuality* fill = nullptr,
                                          LayerQuality* layers = nullptr) {
   Pose pose;
   pose.p = head;
   const EyePair eyes = eyes_for_pose(s.display, pose);
-  const std::vector<Reference>& from = config == Config::kTwoLayered ? s.layered
-                                       : config == Config::kTwoSeen  ? s.seen
-                                       : config == Config::kTwoTrue  ? s.oracle
-                                                                     : s.references;
-  const Reference* refs[] = {&from[0], &from[1]};
-  const std::size_t reference_count = config == Config::kOne ? 1 : 2;
-  StereoQuality worst;
-  WarpedImage out;
-  SynthesisScratch scratch;
+  std::vector<View> desired;
   for (const Vec3& eye : {eyes.left, eyes.right}) {
     const Result<View> tracker_view = s.display.eye_view(eye);
     if (!tracker_view.ok()) return std::nullopt;
-    const View desired = s.placement.view_to_scene(*tracker_view);
-    synthesize_view({refs, reference_count}, desired, WarpOptions{}, out, scratch);
-    const synth::Rendering truth = synth::render(s.scene, desired);
-    worst.whole = std::min(worst.whole, psnr(out.colour, truth.colour));
-    worst.interior =
-        std::min(worst.interior,
-                 psnr(out.colour, truth.colour, synth::resolved_pixels(s.scene, desired, truth)));
+    desired.push_back(s.placement.view_to_scene(*tracker_view));
+  }
+  std::array<WarpedImage, 2> out;
+  s.receivers[int(config)].render(desired, out);
+  // Each kind of layer's eyes, for the pooled comparison over the pixels `out` left as holes.
+  std::array<std::array<WarpedImage, 2>, 2> layered;
+  for (int l = 0; layers && l < 2; ++l)
+    s.receivers[int(l == 0 ? Config::kTwoLayered : Config::kTwoSeen)].render(desired, layered[l]);
+  StereoQuality worst;
+  for (int e = 0; e < 2; ++e) {
+    const synth::Rendering truth = synth::render(s.scene, desired[e]);
+    worst.whole = std::min(worst.whole, psnr(out[e].colour, truth.colour));
+    worst.interior = std::min(
+        worst.interior,
+        psnr(out[e].colour, truth.colour, synth::resolved_pixels(s.scene, desired[e], truth)));
     for (int r = 0; fill && r < kRuleCount; ++r) {
-      WarpedImage refilled = out;
+      WarpedImage refilled = out[e];
       fill_holes_from_background(refilled, kRules[r]);
-      pool(refilled.colour, truth.colour, out.holes, (*fill)[r]);
+      pool(refilled.colour, truth.colour, out[e].holes, (*fill)[r]);
     }
-    for (int l = 0; layers && l < 2; ++l) {
-      const std::vector<Reference>& with = l == 0 ? s.layered : s.seen;
-      const Reference* layered[] = {&with[0], &with[1]};
-      WarpedImage other;
-      synthesize_view(layered, desired, WarpOptions{}, other, scratch);
-      pool(other.colour, truth.colour, out.holes, (*layers)[l]);
-    }
+    for (int l = 0; layers && l < 2; ++l)
+      pool(layered[l][e].colour, truth.colour, out[e].holes, (*layers)[l]);
   }
   return worst;
 }
@@ -277,20 +293,19 @@ void paste_zoomed(const Image& image, int x0, int y0, int w, int h, int zoom, in
 
 // The left eye for a head at `head`, two references: where its holes are densest, a crop of
 // (holes in magenta over the truth | truth | each rule of kRules).
-Status write_figure(const Setup& s, const Vec3& head, const std::string& path) {
+Status write_figure(Setup& s, const Vec3& head, const std::string& path) {
   Pose pose;
   pose.p = head;
-  const View desired =
-      s.placement.view_to_scene(*s.display.eye_view(eyes_for_pose(s.display, pose).left));
-  const Reference* refs[] = {&s.references[0], &s.references[1]};
-  WarpedImage out;
-  SynthesisScratch scratch;
-  synthesize_view(refs, desired, WarpOptions{}, out, scratch);
-  const Image truth = synth::render(s.scene, desired).colour;
+  const View desired[] = {
+      s.placement.view_to_scene(*s.display.eye_view(eyes_for_pose(s.display, pose).left))};
+  WarpedImage eye[1];
+  s.receivers[int(Config::kTwo)].render(desired, eye);
+  const WarpedImage& out = eye[0];
+  const Image truth = synth::render(s.scene, desired[0]).colour;
   constexpr int kW = 120, kH = 90, kZoom = 3, kGap = 4;
   int best = -1, bx = 0, by = 0;
-  for (int y0 = 0; y0 + kH <= desired.height(); y0 += 6)
-    for (int x0 = 0; x0 + kW <= desired.width(); x0 += 6) {
+  for (int y0 = 0; y0 + kH <= desired[0].height(); y0 += 6)
+    for (int x0 = 0; x0 + kW <= desired[0].width(); x0 += 6) {
       int n = 0;
       for (int y = y0; y < y0 + kH; ++y)
         for (int x = x0; x < x0 + kW; ++x) n += out.holes.at(x, y);
@@ -398,7 +413,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "unknown scene '%s'\n", scene.c_str());
       return 2;
     }
-    const Setup s = make_setup(scene);
+    Setup s = make_setup(scene);
     const double ipd = s.display.viewer().ipd_m;
     const Direction directions[] = {{"right", {1, 0, 0}},   {"left", {-1, 0, 0}},
                                     {"up", {0, 1, 0}},      {"down", {0, -1, 0}},
