@@ -133,28 +133,24 @@ bool small_enough(const std::array<const MeshVertex*, 3>& t, double max_extent) 
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out) {
   WarpedRowCache cache(ref, plan);
-  for (const IndexRun& rows : order.rows) {
-    for (int j = rows.begin; j != rows.end; j += rows.step) {
-      const std::vector<MeshVertex>& top = cache.row(j, j + 1);
-      const std::vector<MeshVertex>& bottom = cache.row(j + 1, j);
-      for (const IndexRun& cols : order.columns) {
-        for (int i = cols.begin; i != cols.end; i += cols.step) {
-          const MeshVertex* q00 = &top[i];
-          const MeshVertex* q10 = &top[i + 1];
-          const MeshVertex* q01 = &bottom[i];
-          const MeshVertex* q11 = &bottom[i + 1];
-          // The quad split along its (0,0)-(1,1) diagonal; each half is kept or broken alone.
-          for (const std::array<const MeshVertex*, 3>& tri :
-               {std::array{q00, q10, q11}, std::array{q00, q11, q01}}) {
-            if (!tri[0]->valid || !tri[1]->valid || !tri[2]->valid) continue;
-            if (!small_enough(tri, options.max_facet_extent_px)) continue;
-            if (!one_surface(tri, plan, options)) continue;
-            rasterise_triangle(tri, out);
-          }
-        }
+  order.for_each_row([&](int j) {
+    const std::vector<MeshVertex>& top = cache.row(j, j + 1);
+    const std::vector<MeshVertex>& bottom = cache.row(j + 1, j);
+    order.for_each_column([&](int i) {
+      const MeshVertex* q00 = &top[i];
+      const MeshVertex* q10 = &top[i + 1];
+      const MeshVertex* q01 = &bottom[i];
+      const MeshVertex* q11 = &bottom[i + 1];
+      // The quad split along its (0,0)-(1,1) diagonal; each half is kept or broken alone.
+      for (const std::array<const MeshVertex*, 3>& tri :
+           {std::array{q00, q10, q11}, std::array{q00, q11, q01}}) {
+        if (!tri[0]->valid || !tri[1]->valid || !tri[2]->valid) continue;
+        if (!small_enough(tri, options.max_facet_extent_px)) continue;
+        if (!one_surface(tri, plan, options)) continue;
+        rasterise_triangle(tri, out);
       }
-    }
-  }
+    });
+  });
   // Samples that no drawn triangle reached still carry a point sample: those on the image
   // border (pixel centres on the mesh's outer edge) and those beside broken facets. They
   // only fill what the mesh left empty, in occlusion-compatible order among themselves.

@@ -278,16 +278,15 @@ void paint_cell_row(const CellResults& results, const OcclusionOrder& order, War
     delta[p] = dp;
     holes[p] = 0;
   };
-  for (const IndexRun& cols : order.columns)
-    for (int i = cols.begin; i != cols.end; i += cols.step) {
-      if (r.pixel[i] >= 0)
-        store(r.pixel[i], r.red[i], r.green[i], r.blue[i], r.delta_prime[i]);
-      else if (r.pixel[i] == kCellIsComplex)
-        paint_complex(i);
-      if (r.second_pixel[i] >= 0)
-        store(r.second_pixel[i], r.second_red[i], r.second_green[i], r.second_blue[i],
-              r.second_delta_prime[i]);
-    }
+  order.for_each_column([&](int i) {
+    if (r.pixel[i] >= 0)
+      store(r.pixel[i], r.red[i], r.green[i], r.blue[i], r.delta_prime[i]);
+    else if (r.pixel[i] == kCellIsComplex)
+      paint_complex(i);
+    if (r.second_pixel[i] >= 0)
+      store(r.second_pixel[i], r.second_red[i], r.second_green[i], r.second_blue[i],
+            r.second_delta_prime[i]);
+  });
 }
 
 // Two warped rows: cell row j needs rows j and j + 1, and consecutive cell rows of a run
@@ -340,30 +339,26 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
   const int n = ref.view().width(), m = ref.view().height();
   const OcclusionOrder order = OcclusionOrder::for_pixels(plan.epipole, n, m);
   std::uint8_t* const hole = out.holes.data();
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      const std::int32_t* target = targets + static_cast<std::size_t>(y) * n;
-      const float* delta_row = ref.delta().row(y);
-      const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
-      for (const IndexRun& cols : order.columns) {
-        for (int x = cols.begin; x != cols.end; x += cols.step) {
-          const std::int32_t t = target[x];
-          if (t < 0 || !hole[t]) continue;
-          const float d = delta_row[x];
-          const double hw = rt.z + static_cast<double>(x) * plan.A(2, 0) + d * plan.e.z;
-          const float dp = static_cast<float>(d * (1.0 / hw));
-          const std::uint8_t* rgb = ref.colour().row(y) + 3 * x;
-          const std::uint8_t r = rgb[0], g = rgb[1], b = rgb[2];
-          std::uint8_t* c = out.colour.data() + 3 * static_cast<std::size_t>(t);
-          c[0] = r;
-          c[1] = g;
-          c[2] = b;
-          out.delta.data()[t] = dp;
-          hole[t] = 2;
-        }
-      }
-    }
-  }
+  order.for_each_row([&](int y) {
+    const std::int32_t* target = targets + static_cast<std::size_t>(y) * n;
+    const float* delta_row = ref.delta().row(y);
+    const Vec3 rt = plan.A.col(1) * y + plan.A.col(2);
+    order.for_each_column([&](int x) {
+      const std::int32_t t = target[x];
+      if (t < 0 || !hole[t]) return;
+      const float d = delta_row[x];
+      const double hw = rt.z + static_cast<double>(x) * plan.A(2, 0) + d * plan.e.z;
+      const float dp = static_cast<float>(d * (1.0 / hw));
+      const std::uint8_t* rgb = ref.colour().row(y) + 3 * x;
+      const std::uint8_t r = rgb[0], g = rgb[1], b = rgb[2];
+      std::uint8_t* c = out.colour.data() + 3 * static_cast<std::size_t>(t);
+      c[0] = r;
+      c[1] = g;
+      c[2] = b;
+      out.delta.data()[t] = dp;
+      hole[t] = 2;
+    });
+  });
   finish_hole_painting(out);
 }
 
@@ -386,16 +381,14 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   const CellResults results = settled.resize(n - 1);
   const CellLimits limits{W, H, float(std::min(options.max_facet_extent_px, 1e30)),
                           float(options.break_relative_delta)};
-  for (const IndexRun& rows : order.rows) {
-    for (int j = rows.begin; j != rows.end; j += rows.step) {
-      const VertexRow& top = cache.row(j, j + 1);
-      const VertexRow& bottom = cache.row(j + 1, j);
-      settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
-      // Invariant: cells are painted in the facet order, each exactly as plain paints it.
-      paint_cell_row(results, order, out,
-                     [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
-    }
-  }
+  order.for_each_row([&](int j) {
+    const VertexRow& top = cache.row(j, j + 1);
+    const VertexRow& bottom = cache.row(j + 1, j);
+    settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
+    // Invariant: cells are painted in the facet order, each exactly as plain paints it.
+    paint_cell_row(results, order, out,
+                   [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
+  });
   paint_points_into_holes(ref, plan, point_targets, out);
 }
 

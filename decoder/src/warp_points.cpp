@@ -52,19 +52,15 @@ namespace {
 template <typename Visit>
 void for_each_warped_sample(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                             Visit&& visit) {
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      const float* delta_row = ref.delta().row(y);
-      const std::uint8_t* colour_row = ref.colour().row(y);
-      const Vec3 rt = row_term(plan, y);
-      for (const IndexRun& cols : order.columns) {
-        for (int x = cols.begin; x != cols.end; x += cols.step) {
-          WarpedSample s;
-          if (warp_sample(plan, rt, x, delta_row[x], s)) visit(colour_row + 3 * x, s);
-        }
-      }
-    }
-  }
+  order.for_each_row([&](int y) {
+    const float* delta_row = ref.delta().row(y);
+    const std::uint8_t* colour_row = ref.colour().row(y);
+    const Vec3 rt = row_term(plan, y);
+    order.for_each_column([&](int x) {
+      WarpedSample s;
+      if (warp_sample(plan, rt, x, delta_row[x], s)) visit(colour_row + 3 * x, s);
+    });
+  });
 }
 
 // Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
@@ -84,21 +80,16 @@ void paint_point_samples(const Reference& ref, const WarpPlan& plan, const Occlu
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out) {
   const int W = out.colour.width(), H = out.colour.height();
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      const RowWarp k(plan, y);
-      const float* delta_row = ref.delta().row(y);
-      const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns) {
-        for (int x = cols.begin; x != cols.end; x += cols.step) {
-          float delta_prime;
-          const std::int32_t target = point_target(k, x, delta_row[x], W, H, delta_prime);
-          if (target >= 0)
-            paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
-        }
-      }
-    }
-  }
+  order.for_each_row([&](int y) {
+    const RowWarp k(plan, y);
+    const float* delta_row = ref.delta().row(y);
+    const std::uint8_t* colour_row = ref.colour().row(y);
+    order.for_each_column([&](int x) {
+      float delta_prime;
+      const std::int32_t target = point_target(k, x, delta_row[x], W, H, delta_prime);
+      if (target >= 0) paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
+    });
+  });
 }
 
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,

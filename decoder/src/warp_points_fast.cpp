@@ -129,25 +129,22 @@ STEREOCAST_ROW_KERNEL(warp_splat_row)
 
 namespace {
 
-// One run of a row's point targets, in its order. Out of line, so that the loop has the
+// A row's point targets, in its column order. Out of line, so that the loop has the
 // registers to itself: inlined into the row loop, its values were spilled to the stack and
 // reloaded around every pixel.
 template <typename Planes>
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-void paint_point_run(const Planes& planes, const IndexRun& cols, const std::int32_t* pixel,
+void paint_point_row(const Planes& planes, const OcclusionOrder& order, const std::int32_t* pixel,
                      const float* delta_prime, const std::uint8_t* colour_row) {
   const Planes p = planes;
-  // The run's bounds in registers: through `cols` they would be reloaded after every byte
-  // store.
-  const int begin = cols.begin, end = cols.end, step = cols.step;
-  for (int x = begin; x != end; x += step) {
+  order.for_each_column([&](int x) {
     const std::int32_t target = pixel[x];
-    if (target < 0) continue;
+    if (target < 0) return;
     const std::uint8_t* rgb = colour_row + 3 * x;
     p.paint(static_cast<std::size_t>(target), red_green_of(rgb), rgb[2], delta_prime[x]);
-  }
+  });
 }
 
 template <typename Planes>
@@ -158,40 +155,35 @@ void paint_point_targets(const Reference& ref, const WarpPlan& plan, const Occlu
   std::int32_t* const pixel = thread_buffer(targets.pixel, n);
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
   const Planes planes(out);
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
-      const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns)
-        paint_point_run(planes, cols, pixel, delta_prime, colour_row);
-    }
-  }
+  order.for_each_row([&](int y) {
+    warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+    paint_point_row(planes, order, pixel, delta_prime, ref.colour().row(y));
+  });
 }
 
-// One run of a row's splat boxes, in its order (inlined: out of line, as paint_point_run,
-// it measured slower).
+// A row's splat boxes, in its column order (inlined: out of line, as paint_point_row, it
+// measured slower).
 template <typename Planes>
-inline void paint_splat_run(const Planes& planes, const IndexRun& cols, int W,
+inline void paint_splat_row(const Planes& planes, const OcclusionOrder& order, int W,
                             const std::int32_t* first, const std::int32_t* columns,
                             const std::int32_t* box_rows, const float* delta_prime,
                             const std::uint8_t* colour_row) {
   const Planes p = planes;
-  const int begin = cols.begin, end = cols.end, step = cols.step;
-  for (int x = begin; x != end; x += step) {
+  order.for_each_column([&](int x) {
     const std::int32_t top_left = first[x];
-    if (top_left < 0) continue;
+    if (top_left < 0) return;
     const std::uint8_t* rgb = colour_row + 3 * x;
     const float dp = delta_prime[x];
     const int box_w = columns[x], box_h = box_rows[x];
     if ((box_w == 1) & (box_h == 1)) {  // most splats near unit magnification
       p.paint(static_cast<std::size_t>(top_left), rgb, dp);
-      continue;
+      return;
     }
     for (int r = 0; r < box_h; ++r) {
       const std::size_t line = static_cast<std::size_t>(top_left) + static_cast<std::size_t>(r) * W;
       for (int c = 0; c < box_w; ++c) p.paint(line + c, rgb, dp);
     }
-  }
+  });
 }
 
 template <typename Planes>
@@ -205,15 +197,11 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
   float* const delta_prime = thread_buffer(boxes.delta_prime, n);
   const Planes planes(out);
   const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
-  for (const IndexRun& rows : order.rows) {
-    for (int y = rows.begin; y != rows.end; y += rows.step) {
-      warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
-                     box_rows, delta_prime);
-      const std::uint8_t* colour_row = ref.colour().row(y);
-      for (const IndexRun& cols : order.columns)
-        paint_splat_run(planes, cols, W, first, columns, box_rows, delta_prime, colour_row);
-    }
-  }
+  order.for_each_row([&](int y) {
+    warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
+                   box_rows, delta_prime);
+    paint_splat_row(planes, order, W, first, columns, box_rows, delta_prime, ref.colour().row(y));
+  });
 }
 
 }  // namespace

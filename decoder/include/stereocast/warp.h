@@ -70,6 +70,13 @@ struct IndexRun {
   int begin = 0, end = 0, step = 1;
   int size() const { return (end - begin) * step; }
   bool operator==(const IndexRun&) const = default;
+  // Calls visit(i) for each index in order. The bounds are copied first: a kernel's byte
+  // stores may alias anything, and bounds read through the run would be reloaded after each.
+  template <typename Visit>
+  void for_each(Visit&& visit) const {
+    const int b = begin, e = end, s = step;
+    for (int i = b; i != e; i += s) visit(i);
+  }
 };
 
 // The occlusion-compatible enumeration (spec/conventions.md, "Occlusion-compatible order") of the
@@ -87,13 +94,22 @@ struct OcclusionOrder {
 
   static OcclusionOrder for_pixels(const Vec3& epipole, int width, int height);
   static OcclusionOrder for_facets(const Vec3& epipole, int width, int height);
+  // The traversal, written once for every kernel: row(y) for each row in paint order, and
+  // within a row, column(x) for each column in paint order. Kernels do their per-row work
+  // (warping a whole row in memory order, which vectorises) in row() and paint in column order
+  // with for_each_column().
+  template <typename Row>
+  void for_each_row(Row&& row) const {
+    for (const IndexRun& r : rows) r.for_each(row);
+  }
+  template <typename Column>
+  void for_each_column(Column&& column) const {
+    for (const IndexRun& c : columns) c.for_each(column);
+  }
   // Calls visit(x, y) in paint order.
   template <typename Visit>
   void for_each(Visit&& visit) const {
-    for (const IndexRun& r : rows)
-      for (int y = r.begin; y != r.end; y += r.step)
-        for (const IndexRun& c : columns)
-          for (int x = c.begin; x != c.end; x += c.step) visit(x, y);
+    for_each_row([&](int y) { for_each_column([&](int x) { visit(x, y); }); });
   }
 };
 
