@@ -115,3 +115,8 @@ target_include_directories(test_bitstream_video PRIVATE ${PROJECT_SOURCE_DIR}/bi
 # The encoder's occlusion layer on synthetic scenes (the background rendered alone is the truth).
 stereocast_test(test_occlusion_layer unit/test_occlusion_layer.cpp)
 target_link_libraries(test_occlusion_layer PRIVATE stereocast_encoder stereocast_synth)
+
+# Every entry of the row-kernel table at every CPU level against the baseline entry.
+stereocast_test(test_row_kernels unit/test_row_kernels.cpp)
+target_link_libraries(test_row_kernels PRIVATE stereocast_decoder)
+target_include_directories(test_row_kernels PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)

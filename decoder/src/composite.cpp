@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "composite_plain.h"
-#include "warp_rows_fast.h"
+#include "row_kernels.h"
 
 namespace stereocast {
 namespace {
@@ -85,7 +85,6 @@ void composite_row_decisions_body(int W, float nearer, float next_weight,
     factor[3 * x] = factor[3 * x + 1] = factor[3 * x + 2] = t;
   }
 }
-STEREOCAST_ROW_KERNEL(composite_row_decisions)
 
 STEREOCAST_ROW_BODY
 void composite_row_colours_body(int bytes, const float* __restrict factor,
@@ -97,7 +96,6 @@ void composite_row_colours_body(int bytes, const float* __restrict factor,
     colour[k] = round_to_byte(float(c) + factor[k] * float(n - c));
   }
 }
-STEREOCAST_ROW_KERNEL(composite_row_colours)
 
 // Both composite()s: composite_plain's result, in two passes over each row that the
 // compiler vectorises. The first decides every pixel's outcome from the planar δ', hole and
@@ -113,15 +111,22 @@ void composite_rows(WarpedImage& accumulated, const WarpedImage& next, float nex
   const int W = accumulated.colour.width();
   thread_local std::vector<float> factor;
   if (factor.size() < 3 * std::size_t(W)) factor.resize(3 * std::size_t(W));
+  const detail::fast::RowKernels& kernels = detail::fast::row_kernels();
   for (int y = 0; y < accumulated.colour.height(); ++y) {
-    composite_row_decisions(W, nearer, next_weight, next.holes.row(y), next.delta.row(y),
-                            accumulated.holes.row(y), accumulated.delta.row(y), weight_row(y),
-                            factor.data());
-    composite_row_colours(3 * W, factor.data(), next.colour.row(y), accumulated.colour.row(y));
+    kernels.composite_row_decisions(W, nearer, next_weight, next.holes.row(y), next.delta.row(y),
+                                    accumulated.holes.row(y), accumulated.delta.row(y),
+                                    weight_row(y), factor.data());
+    kernels.composite_row_colours(3 * W, factor.data(), next.colour.row(y),
+                                  accumulated.colour.row(y));
   }
 }
 
 }  // namespace
+
+void detail::fast::init_composite_row_kernels(RowKernels& table, CpuLevel level) {
+  STEREOCAST_FILL_ROW_KERNEL(table, composite_row_decisions, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, composite_row_colours, level);
+}
 
 void composite(WarpedImage& accumulated, Plane<float>& weight, const WarpedImage& next,
                float next_weight, double same_surface_tolerance) {

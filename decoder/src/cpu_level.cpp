@@ -1,8 +1,10 @@
-// The run-time choice of the fast row kernels' CPU level (warp_rows_fast.h).
+// The run-time choice of the fast row kernels' CPU level (warp_rows_fast.h) and the table of
+// row kernels for each level (row_kernels.h).
+#include <array>
 #include <atomic>
 #include <cstdlib>
 
-#include "warp_rows_fast.h"
+#include "row_kernels.h"
 
 namespace stereocast::detail::fast {
 namespace {
@@ -28,7 +30,25 @@ std::atomic<int>& level_in_use() {
   return level;
 }
 
+RowKernels table_for(CpuLevel level) {
+  RowKernels table{};
+  table.level = level;
+  init_point_row_kernels(table, level);
+  init_facet_row_kernels(table, level);
+  init_cell_row_kernels(table, level);
+  init_composite_row_kernels(table, level);
+  init_fetch_row_kernels(table, level);
+  return table;
+}
+
 }  // namespace
+
+const RowKernels& row_kernels() {
+  static const std::array<RowKernels, 3> tables = {table_for(CpuLevel::kBaseline),
+                                                   table_for(CpuLevel::kX86_64_v3),
+                                                   table_for(CpuLevel::kX86_64_v4)};
+  return tables[std::size_t(cpu_level())];
+}
 
 CpuLevel best_cpu_level() {
   static const CpuLevel best = detect();

@@ -13,32 +13,15 @@
 #include <vector>
 
 #include "fetch_backward.h"
-#include "warp_rows_fast.h"
+#include "row_kernels.h"
 
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
 
 namespace stereocast::detail::fast {
-namespace {
 
-// The warp back from a source pixel (u, v) with its own δ to the desired view, in floats.
-struct BackWarp {
-  float a00, a01, a02, a10, a11, a12, a20, a21, a22, ex, ey, ez;
-  explicit BackWarp(const WarpPlan& p)
-      : a00(float(p.A(0, 0))),
-        a01(float(p.A(0, 1))),
-        a02(float(p.A(0, 2))),
-        a10(float(p.A(1, 0))),
-        a11(float(p.A(1, 1))),
-        a12(float(p.A(1, 2))),
-        a20(float(p.A(2, 0))),
-        a21(float(p.A(2, 1))),
-        a22(float(p.A(2, 2))),
-        ex(float(p.e.x)),
-        ey(float(p.e.y)),
-        ez(float(p.e.z)) {}
-};
+namespace {
 
 // For desired row y: (u, v), the surface's position in the source, and at[x], the index of
 // the source's sample nearest it, or −1 where the pixel is a hole, its δ' is unknown or the
@@ -67,7 +50,6 @@ void locate_row_body(const RowWarp& to_source, const float* __restrict delta_pri
     v_out[x] = v;
   }
 }
-STEREOCAST_ROW_KERNEL(locate_row)
 
 // seen[x] = 1 where the source sees the surface it was located at: its own δ there (`own`,
 // the sample at[x]), warped back, lands within the tolerance of the desired pixel
@@ -90,7 +72,6 @@ void sees_row_body(const BackWarp& from_source, const float* __restrict u,
     seen[x] = (at[x] >= 0) & known_delta(d) & (qw > 0) & (du * du + dv * dv <= tolerance_squared);
   }
 }
-STEREOCAST_ROW_KERNEL(sees_row)
 
 // Keys' cubic convolution weights (a = −0.5) for taps −1, 0, 1, 2 from floor(t), t ∈ [0, 1).
 inline void keys_weights(float t, float (&w)[4]) {
@@ -156,20 +137,6 @@ void sample_bilinear(const Image& texture, int x0, int y0, const float (&wx)[4],
     rgb[c] = wy[0] * t + wy[1] * b;
   }
 }
-
-// The row's sums of weighted colour and weight per pixel.
-struct RowSums {
-  float* r;
-  float* g;
-  float* b;
-  float* total;
-  void add(int x, float weight, const float (&rgb)[3]) const {
-    r[x] += weight * rgb[0];
-    g[x] += weight * rgb[1];
-    b[x] += weight * rgb[2];
-    total[x] += weight;
-  }
-};
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define STEREOCAST_FETCH_GATHERS 1
@@ -307,22 +274,18 @@ __attribute__((target("avx2"))) int gather_own_delta_avx2(const float* source_de
 }
 #endif
 
-// The source's δ at the samples `at` (kUnknownDelta where −1).
-void gather_own_delta(const float* source_delta, const std::int32_t* at, int n, float* own) {
-  int x = 0;
-#if defined(STEREOCAST_FETCH_GATHERS)
-  if (cpu_level() >= CpuLevel::kX86_64_v3) x = gather_own_delta_avx2(source_delta, at, n, own);
-#endif
+// The source's δ at the samples `at` (kUnknownDelta where −1), from `x` on.
+void gather_own_delta_from(int x, const float* source_delta, const std::int32_t* at, int n,
+                           float* own) {
   for (; x < n; ++x) own[x] = at[x] >= 0 ? source_delta[at[x]] : kUnknownDelta;
 }
+void gather_own_delta_body(const float* source_delta, const std::int32_t* at, int n, float* own) {
+  gather_own_delta_from(0, source_delta, at, n, own);
+}
 
-// Adds what the source shows at every pixel it sees to `sums`. `seen` is cleared where done.
-void accumulate(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
-                const float* v, float weight, int n, const RowSums& sums) {
-#if defined(STEREOCAST_FETCH_GATHERS)
-  if (cpu_level() >= CpuLevel::kX86_64_v3)
-    accumulate_gathered(texture, bicubic, seen, u, v, weight, n, sums);
-#endif
+// Adds what the source shows at every pixel it sees to `sums`, one pixel at a time.
+void accumulate_body(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
+                     const float* v, float weight, int n, const RowSums& sums) {
   for (int x = 0; x < n; ++x) {
     if (!seen[x]) continue;
     const Taps t(u[x], v[x], bicubic);
@@ -334,6 +297,19 @@ void accumulate(const Image& texture, bool bicubic, std::int32_t* seen, const fl
     sums.add(x, weight, rgb);
   }
 }
+
+#if defined(STEREOCAST_FETCH_GATHERS)
+// The x86-64-v3 entries: the AVX2 gathers, then the per-pixel loop for what they left.
+void gather_own_delta_with_gathers(const float* source_delta, const std::int32_t* at, int n,
+                                   float* own) {
+  gather_own_delta_from(gather_own_delta_avx2(source_delta, at, n, own), source_delta, at, n, own);
+}
+void accumulate_with_gathers(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
+                             const float* v, float weight, int n, const RowSums& sums) {
+  accumulate_gathered(texture, bicubic, seen, u, v, weight, n, sums);  // clears what it did
+  accumulate_body(texture, bicubic, seen, u, v, weight, n, sums);
+}
+#endif
 
 }  // namespace
 
@@ -355,16 +331,18 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
     from_source.push_back(WarpPlan::create(s.reference->view(), desired));
   }
   const bool bicubic = filter == FetchFilter::kBicubic;
+  const RowKernels& kernels = row_kernels();
   const float tolerance_squared = float(visibility_px * visibility_px);
   for (int y = 0; y < H; ++y) {
     std::fill(sum_planes, sum_planes + 4 * W, 0.0f);
     for (std::size_t i = 0; i < sources.size(); ++i) {
       const Reference& ref = *sources[i].reference;
       const int TW = ref.view().width(), TH = ref.view().height();
-      locate_row(RowWarp(to_source[i], y), out.delta.row(y), out.holes.row(y), W, TW, TH, u, v, at);
-      gather_own_delta(ref.delta().data(), at, W, own);
-      sees_row(BackWarp(from_source[i]), u, v, at, own, W, y, tolerance_squared, seen);
-      accumulate(ref.colour(), bicubic, seen, u, v, float(sources[i].weight), W, sums);
+      kernels.locate_row(RowWarp(to_source[i], y), out.delta.row(y), out.holes.row(y), W, TW, TH, u,
+                         v, at);
+      kernels.gather_own_delta(ref.delta().data(), at, W, own);
+      kernels.sees_row(BackWarp(from_source[i]), u, v, at, own, W, y, tolerance_squared, seen);
+      kernels.accumulate(ref.colour(), bicubic, seen, u, v, float(sources[i].weight), W, sums);
     }
     std::uint8_t* colour = out.colour.row(y);
     for (int x = 0; x < W; ++x) {
@@ -375,6 +353,19 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
         colour[3 * x + c] = std::uint8_t(int(clamp_to(rgb[c] * inv, 0.0f, 255.0f) + 0.5f));
     }
   }
+}
+
+void init_fetch_row_kernels(RowKernels& table, CpuLevel level) {
+  STEREOCAST_FILL_ROW_KERNEL(table, locate_row, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, sees_row, level);
+  table.gather_own_delta = gather_own_delta_body;
+  table.accumulate = accumulate_body;
+#if defined(STEREOCAST_FETCH_GATHERS)
+  if (level >= CpuLevel::kX86_64_v3) {
+    table.gather_own_delta = gather_own_delta_with_gathers;
+    table.accumulate = accumulate_with_gathers;
+  }
+#endif
 }
 
 }  // namespace stereocast::detail::fast

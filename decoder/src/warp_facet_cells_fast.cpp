@@ -4,6 +4,8 @@
 // single precision.
 #include "warp_facet_cells_fast.h"
 
+#include "row_kernels.h"
+
 // The arrays come from distinct buffers; STEREOCAST_ROW_LOOP_IVDEP tells GCC so, which spares
 // it run-time overlap checks for two dozen streams that it would otherwise refuse to vectorise.
 // The loop body must be one straight block for the vectoriser: a call stops it.
@@ -194,11 +196,9 @@ void settle_simple_cells_body(const VertexArrays& top_rows, const VertexArrays& 
     out.second_delta_prime[i] = second_paint.delta_prime;
   }
 }
-STEREOCAST_ROW_KERNEL_LEVELS(settle_simple_cells)
 
-void settle_simple_cells(const VertexArrays& top, const VertexArrays& bottom, int cells,
-                         const CellLimits& limits, const CellResults& out) {
-  settle_simple_cells_at_level(top, bottom, cells, limits, out);
+void init_cell_row_kernels(RowKernels& table, CpuLevel level) {
+  STEREOCAST_FILL_ROW_KERNEL(table, settle_simple_cells, level);
 }
 
 }  // namespace stereocast::detail::fast

@@ -37,8 +37,7 @@ struct CellLimits {
   float relative_delta;  // WarpOptions::break_relative_delta
 };
 
-// Cells 0 .. cells − 1 between rows `top` and `bottom`.
-void settle_simple_cells(const VertexArrays& top, const VertexArrays& bottom, int cells,
-                         const CellLimits& limits, const CellResults& out);
+// The cell stage, RowKernels::settle_simple_cells (row_kernels.h), settles cells
+// 0 .. cells − 1 between rows `top` and `bottom`.
 
 }  // namespace stereocast::detail::fast

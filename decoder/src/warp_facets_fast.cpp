@@ -16,8 +16,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "row_kernels.h"
 #include "warp_facet_cells_fast.h"
-#include "warp_rows_fast.h"
 
 namespace stereocast::detail::fast {
 namespace {
@@ -102,7 +102,6 @@ void warp_vertex_row_body(const RowWarp& row_warp, const float* __restrict delta
     point_targets[x] = point_target(k, x, d, W, H, unused_delta_prime);
   }
 }
-STEREOCAST_ROW_KERNEL(warp_vertex_row)
 
 // The row's colours as floats, for the cell stage.
 STEREOCAST_ROW_BODY
@@ -115,7 +114,6 @@ void widen_colours_body(const std::uint8_t* __restrict rgb, int n, float* __rest
     blue[x] = rgb[3 * x + 2];
   }
 }
-STEREOCAST_ROW_KERNEL(widen_colours)
 
 // The break rule (warp_kernels.h) on gathered corners, their x̄' read back from their rows.
 bool one_surface(const Corner* const t[3], const WarpPlan& plan, const WarpOptions& options) {
@@ -295,7 +293,12 @@ class VertexRowCache {
  public:
   VertexRowCache(const Reference& ref, const WarpPlan& plan, int W, int H,
                  std::int32_t* point_targets)
-      : ref_(ref), plan_(plan), W_(W), H_(H), point_targets_(point_targets) {
+      : ref_(ref),
+        plan_(plan),
+        kernels_(row_kernels()),
+        W_(W),
+        H_(H),
+        point_targets_(point_targets) {
     for (VertexRow& r : rows_) {
       r.y = -1;
       r.resize(ref.view().width());
@@ -307,20 +310,21 @@ class VertexRowCache {
     VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
     const int n = ref_.view().width();
     VertexRow& r = slot;
-    warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(), r.hy.data(),
-                    r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(), r.valid.data(),
-                    r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(), r.v_floor.data(),
-                    point_targets_ + static_cast<std::size_t>(y) * n);
+    kernels_.warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
+                             r.hy.data(), r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
+                             r.valid.data(), r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(),
+                             r.v_floor.data(), point_targets_ + static_cast<std::size_t>(y) * n);
     slot.y = y;
     slot.rgb = ref_.colour().row(y);
     slot.delta = ref_.delta().row(y);
-    widen_colours(slot.rgb, n, slot.red.data(), slot.green.data(), slot.blue.data());
+    kernels_.widen_colours(slot.rgb, n, slot.red.data(), slot.green.data(), slot.blue.data());
     return slot;
   }
 
  private:
   const Reference& ref_;
   const WarpPlan& plan_;
+  const RowKernels& kernels_;
   int W_, H_;
   std::int32_t* point_targets_;
   static thread_local VertexRow rows_[2];
@@ -376,6 +380,7 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   }
   thread_local std::vector<std::int32_t> targets;
   std::int32_t* point_targets = thread_buffer(targets, n * m);
+  const RowKernels& kernels = row_kernels();
   VertexRowCache cache(ref, plan, W, H, point_targets);
   thread_local CellRow settled;
   const CellResults results = settled.resize(n - 1);
@@ -384,12 +389,17 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
   order.for_each_row([&](int j) {
     const VertexRow& top = cache.row(j, j + 1);
     const VertexRow& bottom = cache.row(j + 1, j);
-    settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
+    kernels.settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
     // Invariant: cells are painted in the facet order, each exactly as plain paints it.
     paint_cell_row(results, order, out,
                    [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
   });
   paint_points_into_holes(ref, plan, point_targets, out);
+}
+
+void init_facet_row_kernels(RowKernels& table, CpuLevel level) {
+  STEREOCAST_FILL_ROW_KERNEL(table, warp_vertex_row, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, widen_colours, level);
 }
 
 }  // namespace stereocast::detail::fast

@@ -5,8 +5,9 @@
 // warp_facets.cpp), and a fast twin (warp_*_fast.cpp) that tests/unit/test_warp_fast*.cpp
 // checks against it: points bit-identical (both single precision), Jacobian splats and
 // facets (single precision in the fast kernels, double in the plain ones) within the
-// tolerance stated there. A table of the three picks one set, as dav1d picks its DSP
-// functions.
+// tolerance stated there. A table of the three picks one set; the fast kernels' row loops
+// come from the table of row kernels for the CPU's level (row_kernels.h), as dav1d picks its
+// DSP functions.
 //
 // Each kernel paints `out`, already reset to the desired size (all holes), in `order`; the
 // reset is a memset, cheaper at 1080p than tracking the painted pixels and clearing the rest

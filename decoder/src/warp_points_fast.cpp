@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "warp_rows_fast.h"
+#include "row_kernels.h"
 
 namespace stereocast::detail::fast {
 namespace {
@@ -33,7 +33,6 @@ void warp_point_row_body(const RowWarp& row_warp, const float* __restrict delta_
     delta_prime[x] = dp;
   }
 }
-STEREOCAST_ROW_KERNEL(warp_point_row)
 
 // The desired image's planes as raw pointers, held in registers by the painting loops: a
 // byte store may alias anything, so pointers read through WarpedImage would be reloaded
@@ -123,7 +122,6 @@ void warp_splat_row_body(const RowWarp& row_warp, float max_half, const float* _
     delta_prime[x] = d * inv_w;
   }
 }
-STEREOCAST_ROW_KERNEL(warp_splat_row)
 
 }  // namespace
 
@@ -155,8 +153,9 @@ void paint_point_targets(const Reference& ref, const WarpPlan& plan, const Occlu
   std::int32_t* const pixel = thread_buffer(targets.pixel, n);
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
   const Planes planes(out);
+  const RowKernels& kernels = row_kernels();
   order.for_each_row([&](int y) {
-    warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+    kernels.warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
     paint_point_row(planes, order, pixel, delta_prime, ref.colour().row(y));
   });
 }
@@ -197,9 +196,10 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
   float* const delta_prime = thread_buffer(boxes.delta_prime, n);
   const Planes planes(out);
   const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
+  const RowKernels& kernels = row_kernels();
   order.for_each_row([&](int y) {
-    warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
-                   box_rows, delta_prime);
+    kernels.warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
+                           box_rows, delta_prime);
     paint_splat_row(planes, order, W, first, columns, box_rows, delta_prime, ref.colour().row(y));
   });
 }
@@ -227,6 +227,11 @@ void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
                              WarpedImage& out) {
   paint_splat_boxes<HolePaintPlanes>(ref, plan, order, options, out);
   finish_hole_painting(out);
+}
+
+void init_point_row_kernels(RowKernels& table, CpuLevel level) {
+  STEREOCAST_FILL_ROW_KERNEL(table, warp_point_row, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, warp_splat_row, level);
 }
 
 void finish_hole_painting(WarpedImage& out) {

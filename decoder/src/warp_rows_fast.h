@@ -20,62 +20,27 @@ namespace stereocast::detail::fast {
 // and -ffp-contract=off, so that no multiply-add is fused: a kernel that shares its
 // arithmetic with its plain twin (points) stays bit-identical to it on every CPU.
 
-// Each row loop is written once, as NAME_body (always inlined), and STEREOCAST_ROW_KERNEL(NAME)
-// compiles it again for each x86-64 level (x86-64-v3: AVX2 and FMA; x86-64-v4: AVX-512) and
-// defines NAME, which runs the copy for cpu_level(): the CPU's best level, chosen once at run
-// time from its features, or a lower one forced by tests (every level this CPU can run is
-// tested against the plain kernels) and by STEREOCAST_CPU_LEVEL. The level copies differ only
-// in instructions: -ffp-contract=off keeps their arithmetic the same. (The higher levels also
-// vectorise std::floor, roundps / vrndscaleps; the baseline SSE2 copy calls it per element.)
+// Each row loop is written once, as NAME_body (always inlined), and compiled again for each
+// x86-64 level (x86-64-v3: AVX2 and FMA; x86-64-v4: AVX-512) into the one table of row kernels
+// (row_kernels.h), whose copy for cpu_level() the kernels use: the CPU's best level, chosen once
+// at run time from its features, or a lower one forced by tests (every level this CPU can run
+// is tested against the plain kernels) and by STEREOCAST_CPU_LEVEL. The level copies differ
+// only in instructions: -ffp-contract=off keeps their arithmetic the same. (The higher levels
+// also vectorise std::floor, roundps / vrndscaleps; the baseline SSE2 copy calls it per
+// element.)
 enum class CpuLevel : int { kBaseline = 0, kX86_64_v3 = 1, kX86_64_v4 = 2 };
 
 // What this CPU runs (kBaseline where the levels are not built: other CPUs and compilers).
 CpuLevel best_cpu_level();
 // The level the row kernels use: best_cpu_level(), or the one forced (never above the best).
 CpuLevel cpu_level();
-// Forces a level for what follows (nothing: back to the best). Read by every row call, so
-// tests switch levels between warps; not meant to change while kernels run on other threads.
+// Forces a level for what follows (nothing: back to the best). Read by every warp, so tests
+// switch levels between warps; not meant to change while kernels run on other threads.
 void force_cpu_level(std::optional<CpuLevel> level);
 const char* cpu_level_name(CpuLevel level);
 // "baseline", "x86-64-v3" or "x86-64-v4"; anything else is nothing.
 std::optional<CpuLevel> parse_cpu_level(std::string_view name);
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define STEREOCAST_ROW_KERNEL_LEVELS(name)                                    \
-  template <typename... A>                                                    \
-  __attribute__((target("arch=x86-64-v4"))) void name##_x86_64_v4(A&&... a) { \
-    name##_body(std::forward<A>(a)...);                                       \
-  }                                                                           \
-  template <typename... A>                                                    \
-  __attribute__((target("arch=x86-64-v3"))) void name##_x86_64_v3(A&&... a) { \
-    name##_body(std::forward<A>(a)...);                                       \
-  }                                                                           \
-  template <typename... A>                                                    \
-  void name##_at_level(A&&... a) {                                            \
-    switch (::stereocast::detail::fast::cpu_level()) {                        \
-      case ::stereocast::detail::fast::CpuLevel::kX86_64_v4:                  \
-        return name##_x86_64_v4(std::forward<A>(a)...);                       \
-      case ::stereocast::detail::fast::CpuLevel::kX86_64_v3:                  \
-        return name##_x86_64_v3(std::forward<A>(a)...);                       \
-      case ::stereocast::detail::fast::CpuLevel::kBaseline:                   \
-        break;                                                                \
-    }                                                                         \
-    name##_body(std::forward<A>(a)...);                                       \
-  }
-#else
-#define STEREOCAST_ROW_KERNEL_LEVELS(name) \
-  template <typename... A>                 \
-  void name##_at_level(A&&... a) {         \
-    name##_body(std::forward<A>(a)...);    \
-  }
-#endif
-// The level copies of NAME_body and NAME, which runs the one for cpu_level().
-#define STEREOCAST_ROW_KERNEL(name)         \
-  STEREOCAST_ROW_KERNEL_LEVELS(name)        \
-  template <typename... A>                  \
-  void name(A&&... a) {                     \
-    name##_at_level(std::forward<A>(a)...); \
-  }
 // The body of a row kernel: one definition, inlined into each level's copy.
 #define STEREOCAST_ROW_BODY [[gnu::always_inline]] inline
 // Before a row kernel's loop. Inlined into its level copies, the body's __restrict pointers
