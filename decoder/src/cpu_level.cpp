@@ -50,6 +50,16 @@ const RowKernels& row_kernels() {
   return tables[std::size_t(cpu_level())];
 }
 
+const RowKernels& plain_row_kernels() {
+  static const RowKernels table = [] {
+    RowKernels t = table_for(CpuLevel::kBaseline);
+    t.warp_point_row = plain::warp_point_row;
+    t.warp_splat_row = plain::warp_splat_row;
+    return t;
+  }();
+  return table;
+}
+
 CpuLevel best_cpu_level() {
   static const CpuLevel best = detect();
   return best;

@@ -57,12 +57,14 @@ struct RowSums {
 
 struct RowKernels {
   CpuLevel level;
-  // Points and splats (warp_points_fast.cpp): each sample's target pixel, or box, and δ'.
+  // Points and splats (warp_points_fast.cpp): each sample of reference row y, its target pixel
+  // (or −1), or box (first pixel, or −1, columns and rows), and δ'. Their plain twins are in
+  // warp_points.cpp.
   void (*warp_point_row)(const RowWarp& row, const float* delta_row, int n, int W, int H,
                          std::int32_t* pixel, float* delta_prime);
-  void (*warp_splat_row)(const RowWarp& row, float max_half, const float* delta_row, int n, int W,
-                         int H, std::int32_t* first, std::int32_t* columns, std::int32_t* rows,
-                         float* delta_prime);
+  void (*warp_splat_row)(const WarpPlan& plan, int y, float max_half, const float* delta_row, int n,
+                         int W, int H, std::int32_t* first, std::int32_t* columns,
+                         std::int32_t* rows, float* delta_prime);
   // Facets (warp_facets_fast.cpp, warp_facet_cells_fast.cpp): a row of mesh vertices, its
   // colours as floats, and the cells between two rows that are settled without rasterising.
   void (*warp_vertex_row)(const RowWarp& row, const float* delta_row, int n, int W, int H,
@@ -92,6 +94,10 @@ struct RowKernels {
 
 // The table for cpu_level(): look it up once per warp, not per row.
 const RowKernels& row_kernels();
+// The plain set's table: the baseline one with the plain twins of the rows that have one
+// (points, and splats in double precision), which the fast rows are tested against through
+// the warps they make (test_warp_fast).
+const RowKernels& plain_row_kernels();
 
 // Each kernel file's part of the table for `level`.
 void init_point_row_kernels(RowKernels& table, CpuLevel level);

@@ -1,4 +1,6 @@
-// Point samples and Jacobian-sized splats, painted in occlusion-compatible order.
+// The plain definitions of the point and splat rows, and the point pass of the plain facet
+// kernel (points into the pixels a mask allows). The painting of the point and splat warps in
+// occlusion-compatible order is shared with the fast set (warp_points_fast.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -77,46 +79,45 @@ void paint_point_samples(const Reference& ref, const WarpPlan& plan, const Occlu
 
 }  // namespace
 
-void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  WarpedImage& out) {
-  const int W = out.colour.width(), H = out.colour.height();
-  order.for_each_row([&](int y) {
-    const RowWarp k(plan, y);
-    const float* delta_row = ref.delta().row(y);
-    const std::uint8_t* colour_row = ref.colour().row(y);
-    order.for_each_column([&](int x) {
-      float delta_prime;
-      const std::int32_t target = point_target(k, x, delta_row[x], W, H, delta_prime);
-      if (target >= 0) paint_pixel(out, target % W, target / W, colour_row + 3 * x, delta_prime);
-    });
-  });
-}
-
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
                              const OcclusionOrder& order, const Mask& allowed, WarpedImage& out) {
   paint_point_samples(
       ref, plan, order, [&](int px, int py) { return allowed.at(px, py) != 0; }, out);
 }
 
-void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  const WarpOptions& options, WarpedImage& out) {
-  const int W = out.colour.width(), H = out.colour.height();
-  const double max_half = 0.5 * std::max(1.0, options.max_splat_px);
-  const Vec3 a0 = plan.A.col(0), a1 = plan.A.col(1);
-  for_each_warped_sample(ref, plan, order, [&](const std::uint8_t* rgb, const WarpedSample& s) {
+// The plain twins of the point and splat rows (row_kernels.h), one sample at a time: the
+// point row is point_target itself, as the fast row vectorises it; the splat row takes its box
+// from the local Jacobian in double precision.
+void warp_point_row(const RowWarp& row, const float* delta_row, int n, int W, int H,
+                    std::int32_t* pixel, float* delta_prime) {
+  for (int x = 0; x < n; ++x) pixel[x] = point_target(row, x, delta_row[x], W, H, delta_prime[x]);
+}
+
+void warp_splat_row(const WarpPlan& plan, int y, float max_half, const float* delta_row, int n,
+                    int W, int H, std::int32_t* first, std::int32_t* columns, std::int32_t* rows,
+                    float* delta_prime) {
+  const Vec3 a0 = plan.A.col(0), a1 = plan.A.col(1), rt = row_term(plan, y);
+  for (int x = 0; x < n; ++x) {
+    first[x] = -1;
+    columns[x] = rows[x] = 0;
+    delta_prime[x] = kUnknownDelta;
+    WarpedSample s;
+    if (!warp_sample(plan, rt, x, delta_row[x], s)) continue;
     // The local Jacobian ∂(u, v)/∂(x, y) at constant δ; the box bounds the image of the
     // sample's unit footprint, so neighbouring splats meet without cracks.
     const double du_dx = (a0.x - s.u * a0.z) * s.inv_w, du_dy = (a1.x - s.u * a1.z) * s.inv_w;
     const double dv_dx = (a0.y - s.v * a0.z) * s.inv_w, dv_dy = (a1.y - s.v * a1.z) * s.inv_w;
     const double half_u =
-        std::min(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
+        std::min<double>(max_half, 0.5 * std::max(1.0, std::abs(du_dx) + std::abs(du_dy)));
     const double half_v =
-        std::min(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
+        std::min<double>(max_half, 0.5 * std::max(1.0, std::abs(dv_dx) + std::abs(dv_dy)));
     int x0, x1, y0, y1;
-    if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1)) return;
-    for (int py = y0; py <= y1; ++py)
-      for (int px = x0; px <= x1; ++px) paint_pixel(out, px, py, rgb, s.delta_prime);
-  });
+    if (!covered_range(s.u, half_u, W, x0, x1) || !covered_range(s.v, half_v, H, y0, y1)) continue;
+    first[x] = y0 * W + x0;
+    columns[x] = x1 - x0 + 1;
+    rows[x] = y1 - y0 + 1;
+    delta_prime[x] = s.delta_prime;
+  }
 }
 
 }  // namespace stereocast::detail::plain

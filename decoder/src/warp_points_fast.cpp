@@ -94,11 +94,11 @@ struct SplatBoxes {
 // rounding (about 1e-4 px at 2000 px) of a pixel centre, and δ' differs in its last bits;
 // test_warp_fast states the tolerance.
 STEREOCAST_ROW_BODY
-void warp_splat_row_body(const RowWarp& row_warp, float max_half, const float* __restrict delta_row,
-                         int n, int W, int H, std::int32_t* __restrict first,
-                         std::int32_t* __restrict columns, std::int32_t* __restrict rows,
-                         float* __restrict delta_prime) {
-  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
+void warp_splat_row_body(const WarpPlan& plan, int y, float max_half,
+                         const float* __restrict delta_row, int n, int W, int H,
+                         std::int32_t* __restrict first, std::int32_t* __restrict columns,
+                         std::int32_t* __restrict rows, float* __restrict delta_prime) {
+  const RowWarp k(plan, y);
   STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     const float d = delta_row[x];
@@ -146,14 +146,13 @@ void paint_point_row(const Planes& planes, const OcclusionOrder& order, const st
 }
 
 template <typename Planes>
-void paint_point_targets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                         WarpedImage& out) {
+void paint_point_targets(const RowKernels& kernels, const Reference& ref, const WarpPlan& plan,
+                         const OcclusionOrder& order, WarpedImage& out) {
   thread_local PointTargets targets;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
   std::int32_t* const pixel = thread_buffer(targets.pixel, n);
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
   const Planes planes(out);
-  const RowKernels& kernels = row_kernels();
   order.for_each_row([&](int y) {
     kernels.warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
     paint_point_row(planes, order, pixel, delta_prime, ref.colour().row(y));
@@ -186,8 +185,8 @@ inline void paint_splat_row(const Planes& planes, const OcclusionOrder& order, i
 }
 
 template <typename Planes>
-void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                       const WarpOptions& options, WarpedImage& out) {
+void paint_splat_boxes(const RowKernels& kernels, const Reference& ref, const WarpPlan& plan,
+                       const OcclusionOrder& order, const WarpOptions& options, WarpedImage& out) {
   thread_local SplatBoxes boxes;
   const int n = ref.view().width(), W = out.colour.width(), H = out.colour.height();
   std::int32_t* const first = thread_buffer(boxes.first, n);
@@ -196,10 +195,9 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
   float* const delta_prime = thread_buffer(boxes.delta_prime, n);
   const Planes planes(out);
   const float max_half = float(std::min(0.5 * std::max(1.0, options.max_splat_px), 1e30));
-  const RowKernels& kernels = row_kernels();
   order.for_each_row([&](int y) {
-    kernels.warp_splat_row(RowWarp(plan, y), max_half, ref.delta().row(y), n, W, H, first, columns,
-                           box_rows, delta_prime);
+    kernels.warp_splat_row(plan, y, max_half, ref.delta().row(y), n, W, H, first, columns, box_rows,
+                           delta_prime);
     paint_splat_row(planes, order, W, first, columns, box_rows, delta_prime, ref.colour().row(y));
   });
 }
@@ -208,26 +206,46 @@ void paint_splat_boxes(const Reference& ref, const WarpPlan& plan, const Occlusi
 
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out) {
-  paint_point_targets<PaintPlanes>(ref, plan, order, out);
+  paint_point_targets<PaintPlanes>(row_kernels(), ref, plan, order, out);
 }
 
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out) {
-  paint_splat_boxes<PaintPlanes>(ref, plan, order, options, out);
+  paint_splat_boxes<PaintPlanes>(row_kernels(), ref, plan, order, options, out);
 }
 
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
                              const OcclusionOrder& order, WarpedImage& out) {
-  paint_point_targets<HolePaintPlanes>(ref, plan, order, out);
+  paint_point_targets<HolePaintPlanes>(row_kernels(), ref, plan, order, out);
   finish_hole_painting(out);
 }
 
 void paint_splats_into_holes(const Reference& ref, const WarpPlan& plan,
                              const OcclusionOrder& order, const WarpOptions& options,
                              WarpedImage& out) {
-  paint_splat_boxes<HolePaintPlanes>(ref, plan, order, options, out);
+  paint_splat_boxes<HolePaintPlanes>(row_kernels(), ref, plan, order, options, out);
   finish_hole_painting(out);
 }
+
+}  // namespace stereocast::detail::fast
+
+namespace stereocast::detail::plain {
+
+// The plain set paints as the fast one does, from its own rows (plain_row_kernels()).
+void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  WarpedImage& out) {
+  fast::paint_point_targets<fast::PaintPlanes>(fast::plain_row_kernels(), ref, plan, order, out);
+}
+
+void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  fast::paint_splat_boxes<fast::PaintPlanes>(fast::plain_row_kernels(), ref, plan, order, options,
+                                             out);
+}
+
+}  // namespace stereocast::detail::plain
+
+namespace stereocast::detail::fast {
 
 void init_point_row_kernels(RowKernels& table, CpuLevel level) {
   STEREOCAST_FILL_ROW_KERNEL(table, warp_point_row, level);

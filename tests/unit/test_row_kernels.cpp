@@ -120,7 +120,7 @@ TEST_P(RowKernelLevels, WarpRowsGiveTheBaselineBits) {
     const auto run = [&](const RowKernels& k) {
       Out o;
       k.warp_point_row(row, delta.data(), kN, W, H, o.pixel.data(), o.f[0].data());
-      k.warp_splat_row(row, 2.5f, delta.data(), kN, W, H, o.first.data(), o.columns.data(),
+      k.warp_splat_row(plan, y, 2.5f, delta.data(), kN, W, H, o.first.data(), o.columns.data(),
                        o.rows.data(), o.f[1].data());
       k.warp_vertex_row(row, delta.data(), kN, W, H, o.f[2].data(), o.f[3].data(), o.f[4].data(),
                         o.f[5].data(), o.f[6].data(), o.f[7].data(), o.f[8].data(), o.f[9].data(),
