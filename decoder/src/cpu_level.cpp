@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "row_kernels.h"
+#include "warp_facet_cells_fast.h"
 
 namespace stereocast::detail::fast {
 namespace {
@@ -55,6 +56,8 @@ const RowKernels& plain_row_kernels() {
     RowKernels t = table_for(CpuLevel::kBaseline);
     t.warp_point_row = plain::warp_point_row;
     t.warp_splat_row = plain::warp_splat_row;
+    t.warp_vertex_row = plain::warp_vertex_row;
+    t.settle_simple_cells = plain::settle_simple_cells;
     return t;
   }();
   return table;

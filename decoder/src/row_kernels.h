@@ -67,7 +67,7 @@ struct RowKernels {
                          std::int32_t* rows, float* delta_prime);
   // Facets (warp_facets_fast.cpp, warp_facet_cells_fast.cpp): a row of mesh vertices, its
   // colours as floats, and the cells between two rows that are settled without rasterising.
-  void (*warp_vertex_row)(const RowWarp& row, const float* delta_row, int n, int W, int H,
+  void (*warp_vertex_row)(const WarpPlan& plan, int y, const float* delta_row, int n, int W, int H,
                           float* hx, float* hy, float* hw, float* u, float* v, float* delta_prime,
                           float* valid, float* u_ceil, float* u_floor, float* v_ceil,
                           float* v_floor, std::int32_t* point_targets);
@@ -95,8 +95,9 @@ struct RowKernels {
 // The table for cpu_level(): look it up once per warp, not per row.
 const RowKernels& row_kernels();
 // The plain set's table: the baseline one with the plain twins of the rows that have one
-// (points, and splats in double precision), which the fast rows are tested against through
-// the warps they make (test_warp_fast).
+// (points; splats and facet vertices in double precision; a facet cell stage that leaves every
+// cell to the scalar rasteriser), which the fast rows are tested against through the warps
+// they make (test_warp_fast).
 const RowKernels& plain_row_kernels();
 
 // Each kernel file's part of the table for `level`.

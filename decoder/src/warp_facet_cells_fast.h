@@ -31,6 +31,10 @@ struct CellResults {
 };
 inline constexpr std::int32_t kCellPaintsNothing = -1, kCellIsComplex = -2;
 
+// The pixel-centre bounds of an invalid vertex (VertexArrays::u_ceil and the others): they
+// never widen a box.
+inline constexpr float kNoLow = 1 << 29, kNoHigh = -(1 << 29);
+
 struct CellLimits {
   int width, height;     // of the desired image
   float max_extent;      // WarpOptions::max_facet_extent_px
@@ -41,3 +45,9 @@ struct CellLimits {
 // 0 .. cells − 1 between rows `top` and `bottom`.
 
 }  // namespace stereocast::detail::fast
+
+namespace stereocast::detail::plain {
+// The plain cell stage (warp_facets.cpp): every cell to the scalar rasteriser.
+void settle_simple_cells(const fast::VertexArrays& top, const fast::VertexArrays& bottom, int cells,
+                         const fast::CellLimits& limits, const fast::CellResults& out);
+}  // namespace stereocast::detail::plain

@@ -22,8 +22,6 @@
 namespace stereocast::detail::fast {
 namespace {
 
-constexpr float kNoLow = 1 << 29, kNoHigh = -(1 << 29);  // bounds of an invalid vertex
-
 struct VertexRow;
 
 // A warped sample gathered for the scalar cell painter.
@@ -68,14 +66,14 @@ struct VertexRow {
 // final point pass. Outputs are parameters, not members, so that `__restrict` tells the
 // vectoriser they do not overlap.
 STEREOCAST_ROW_BODY
-void warp_vertex_row_body(const RowWarp& row_warp, const float* __restrict delta_row, int n, int W,
-                          int H, float* __restrict hx_out, float* __restrict hy_out,
+void warp_vertex_row_body(const WarpPlan& plan, int y, const float* __restrict delta_row, int n,
+                          int W, int H, float* __restrict hx_out, float* __restrict hy_out,
                           float* __restrict hw_out, float* __restrict u_out,
                           float* __restrict v_out, float* __restrict delta_prime_out,
                           float* __restrict valid_out, float* __restrict u_ceil,
                           float* __restrict u_floor, float* __restrict v_ceil,
                           float* __restrict v_floor, std::int32_t* __restrict point_targets) {
-  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
+  const RowWarp k(plan, y);
   const float u_max = float(W) + 1.0f, v_max = float(H) + 1.0f;
   STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
@@ -291,14 +289,9 @@ void paint_cell_row(const CellResults& results, const OcclusionOrder& order, War
 // share one, so each reference row is warped about once.
 class VertexRowCache {
  public:
-  VertexRowCache(const Reference& ref, const WarpPlan& plan, int W, int H,
-                 std::int32_t* point_targets)
-      : ref_(ref),
-        plan_(plan),
-        kernels_(row_kernels()),
-        W_(W),
-        H_(H),
-        point_targets_(point_targets) {
+  VertexRowCache(const RowKernels& kernels, const Reference& ref, const WarpPlan& plan, int W,
+                 int H, std::int32_t* point_targets)
+      : ref_(ref), plan_(plan), kernels_(kernels), W_(W), H_(H), point_targets_(point_targets) {
     for (VertexRow& r : rows_) {
       r.y = -1;
       r.resize(ref.view().width());
@@ -310,8 +303,8 @@ class VertexRowCache {
     VertexRow& slot = rows_[0].y == keep ? rows_[1] : rows_[0];
     const int n = ref_.view().width();
     VertexRow& r = slot;
-    kernels_.warp_vertex_row(RowWarp(plan_, y), ref_.delta().row(y), n, W_, H_, r.hx.data(),
-                             r.hy.data(), r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
+    kernels_.warp_vertex_row(plan_, y, ref_.delta().row(y), n, W_, H_, r.hx.data(), r.hy.data(),
+                             r.hw.data(), r.u.data(), r.v.data(), r.delta_prime.data(),
                              r.valid.data(), r.u_ceil.data(), r.u_floor.data(), r.v_ceil.data(),
                              r.v_floor.data(), point_targets_ + static_cast<std::size_t>(y) * n);
     slot.y = y;
@@ -366,22 +359,26 @@ void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
   finish_hole_painting(out);
 }
 
-}  // namespace
-
-void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                  const WarpOptions& options, WarpedImage& out) {
+// The facet kernel on a table's rows: the fast set's (row_kernels()) or the plain set's
+// (plain_row_kernels(), whose cell stage leaves every cell to the scalar rasteriser).
+void paint_facets_with(const RowKernels& kernels, const Reference& ref, const WarpPlan& plan,
+                       const OcclusionOrder& order, const WarpOptions& options, WarpedImage& out) {
   const int n = ref.view().width(), m = ref.view().height();
   const int W = out.colour.width(), H = out.colour.height();
-  // Every sample's point target: the cell rows cover every reference row, and each row
-  // stores its targets when it is warped.
-  if (n < 2 || m < 2) {  // no cells at all: only the point pass paints
-    plain::paint_facets(ref, plan, order, options, out);
-    return;
-  }
+  // Every sample's point target, for the point pass: the vertex rows store them as they are
+  // warped, and the cell rows cover every reference row.
   thread_local std::vector<std::int32_t> targets;
   std::int32_t* point_targets = thread_buffer(targets, n * m);
-  const RowKernels& kernels = row_kernels();
-  VertexRowCache cache(ref, plan, W, H, point_targets);
+  if (n < 2 || m < 2) {  // no cells at all: only the point pass paints
+    thread_local std::vector<float> delta_prime;
+    float* const dp = thread_buffer(delta_prime, n);
+    for (int y = 0; y < m; ++y)
+      kernels.warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H,
+                             point_targets + static_cast<std::size_t>(y) * n, dp);
+    paint_points_into_holes(ref, plan, point_targets, out);
+    return;
+  }
+  VertexRowCache cache(kernels, ref, plan, W, H, point_targets);
   thread_local CellRow settled;
   const CellResults results = settled.resize(n - 1);
   const CellLimits limits{W, H, float(std::min(options.max_facet_extent_px, 1e30)),
@@ -390,11 +387,19 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
     const VertexRow& top = cache.row(j, j + 1);
     const VertexRow& bottom = cache.row(j + 1, j);
     kernels.settle_simple_cells(top.arrays(), bottom.arrays(), n - 1, limits, results);
-    // Invariant: cells are painted in the facet order, each exactly as plain paints it.
+    // Invariant: cells are painted in the facet order, each exactly as the scalar rasteriser
+    // paints it.
     paint_cell_row(results, order, out,
                    [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
   });
   paint_points_into_holes(ref, plan, point_targets, out);
+}
+
+}  // namespace
+
+void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  paint_facets_with(row_kernels(), ref, plan, order, options, out);
 }
 
 void init_facet_row_kernels(RowKernels& table, CpuLevel level) {
@@ -403,3 +408,14 @@ void init_facet_row_kernels(RowKernels& table, CpuLevel level) {
 }
 
 }  // namespace stereocast::detail::fast
+
+namespace stereocast::detail::plain {
+
+void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
+                  const WarpOptions& options, WarpedImage& out) {
+  fast::paint_facets_with(fast::plain_row_kernels(), ref, plan, order, options, out);
+}
+
+}  // namespace stereocast::detail::plain
+
+namespace stereocast::detail::fast {}  // namespace stereocast::detail::fast

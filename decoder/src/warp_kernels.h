@@ -1,13 +1,15 @@
 // The reconstruction kernels behind warp_into(); internal to the decoder (tests and
 // benchmarks reach them through the decoder's private include directory).
 //
-// Every kernel exists twice: a plain version that is the definition (warp_points.cpp,
-// warp_facets.cpp), and a fast twin (warp_*_fast.cpp) that tests/unit/test_warp_fast*.cpp
-// checks against it: points bit-identical (both single precision), Jacobian splats and
-// facets (single precision in the fast kernels, double in the plain ones) within the
-// tolerance stated there. A table of the three picks one set; the fast kernels' row loops
-// come from the table of row kernels for the CPU's level (row_kernels.h), as dav1d picks its
-// DSP functions.
+// The kernels are one traversal (OcclusionOrder::for_each_row / for_each_column) and one
+// painting in occlusion order per reconstruction, over row kernels that exist twice: a plain
+// definition (warp_points.cpp, warp_facets.cpp: point_target, splat boxes and facet vertices
+// in double precision, no cell settled without the scalar rasteriser) and a fast twin
+// (warp_*_fast.cpp: single precision, vectorised, compiled per CPU level), in the tables
+// plain_row_kernels() and row_kernels() (row_kernels.h). tests/unit/test_warp_fast*.cpp checks
+// the fast set's warps against the plain set's: points bit-identical, Jacobian splats and
+// facets within the tolerance stated there; test_row_kernels checks every level's rows
+// against the baseline's. The WarpKernels table below names the two sets.
 //
 // Each kernel paints `out`, already reset to the desired size (all holes), in `order`; the
 // reset is a memset, cheaper at 1080p than tracking the painted pixels and clearing the rest
@@ -69,11 +71,12 @@ void warp_point_row(const RowWarp& row, const float* delta_row, int n, int W, in
 void warp_splat_row(const WarpPlan& plan, int y, float max_half, const float* delta_row, int n,
                     int W, int H, std::int32_t* first, std::int32_t* columns, std::int32_t* rows,
                     float* delta_prime);
+void warp_vertex_row(const WarpPlan& plan, int y, const float* delta_row, int n, int W, int H,
+                     float* hx, float* hy, float* hw, float* u, float* v, float* delta_prime,
+                     float* valid, float* u_ceil, float* u_floor, float* v_ceil, float* v_floor,
+                     std::int32_t* point_targets);
 void paint_points(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   WarpedImage& out);
-// paint_points restricted to the desired pixels where `allowed` is 1.
-void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
-                             const OcclusionOrder& order, const Mask& allowed, WarpedImage& out);
 void paint_splats(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
                   const WarpOptions& options, WarpedImage& out);
 void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,

@@ -1,6 +1,6 @@
-// The plain definitions of the point and splat rows, and the point pass of the plain facet
-// kernel (points into the pixels a mask allows). The painting of the point and splat warps in
-// occlusion-compatible order is shared with the fast set (warp_points_fast.cpp).
+// The plain definitions of the point and splat rows (row_kernels.h). The painting of the
+// point and splat warps in occlusion-compatible order is shared with the fast set
+// (warp_points_fast.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -45,45 +45,6 @@ inline bool covered_range(double c, double half, int n, int& lo, int& hi) {
 }
 
 }  // namespace
-
-namespace {
-
-// Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
-// Visits every sample in paint order that lands in front of the desired view:
-// visit(colour of the sample, its WarpedSample).
-template <typename Visit>
-void for_each_warped_sample(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                            Visit&& visit) {
-  order.for_each_row([&](int y) {
-    const float* delta_row = ref.delta().row(y);
-    const std::uint8_t* colour_row = ref.colour().row(y);
-    const Vec3 rt = row_term(plan, y);
-    order.for_each_column([&](int x) {
-      WarpedSample s;
-      if (warp_sample(plan, rt, x, delta_row[x], s)) visit(colour_row + 3 * x, s);
-    });
-  });
-}
-
-// Every sample as a point, into the pixel it lands in; `accept(px, py)` may refuse pixels.
-template <typename Accept>
-void paint_point_samples(const Reference& ref, const WarpPlan& plan, const OcclusionOrder& order,
-                         Accept&& accept, WarpedImage& out) {
-  const int W = out.colour.width(), H = out.colour.height();
-  for_each_warped_sample(ref, plan, order, [&](const std::uint8_t* rgb, const WarpedSample& s) {
-    int px, px_hi, py, py_hi;
-    if (!covered_range(s.u, 0.5, W, px, px_hi) || !covered_range(s.v, 0.5, H, py, py_hi)) return;
-    if (accept(px, py)) paint_pixel(out, px, py, rgb, s.delta_prime);
-  });
-}
-
-}  // namespace
-
-void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
-                             const OcclusionOrder& order, const Mask& allowed, WarpedImage& out) {
-  paint_point_samples(
-      ref, plan, order, [&](int px, int py) { return allowed.at(px, py) != 0; }, out);
-}
 
 // The plain twins of the point and splat rows (row_kernels.h), one sample at a time: the
 // point row is point_target itself, as the fast row vectorises it; the splat row takes its box

@@ -122,9 +122,10 @@ TEST_P(RowKernelLevels, WarpRowsGiveTheBaselineBits) {
       k.warp_point_row(row, delta.data(), kN, W, H, o.pixel.data(), o.f[0].data());
       k.warp_splat_row(plan, y, 2.5f, delta.data(), kN, W, H, o.first.data(), o.columns.data(),
                        o.rows.data(), o.f[1].data());
-      k.warp_vertex_row(row, delta.data(), kN, W, H, o.f[2].data(), o.f[3].data(), o.f[4].data(),
-                        o.f[5].data(), o.f[6].data(), o.f[7].data(), o.f[8].data(), o.f[9].data(),
-                        o.f[10].data(), o.f[11].data(), o.f[12].data(), o.targets.data());
+      k.warp_vertex_row(plan, y, delta.data(), kN, W, H, o.f[2].data(), o.f[3].data(),
+                        o.f[4].data(), o.f[5].data(), o.f[6].data(), o.f[7].data(), o.f[8].data(),
+                        o.f[9].data(), o.f[10].data(), o.f[11].data(), o.f[12].data(),
+                        o.targets.data());
       return o;
     };
     const Out base = run(at(CpuLevel::kBaseline)), got = run(at(GetParam()));
@@ -156,7 +157,7 @@ TEST_P(RowKernelLevels, CellsColoursAndCompositingGiveTheBaselineBits) {
       rows[r].assign(15, std::vector<float>(kN));
       auto& f = rows[r];
       at(CpuLevel::kBaseline)
-          .warp_vertex_row(RowWarp(plan, r), deltas[r].data(), kN, W, H, f[0].data(), f[1].data(),
+          .warp_vertex_row(plan, r, deltas[r].data(), kN, W, H, f[0].data(), f[1].data(),
                            f[2].data(), f[3].data(), f[4].data(), f[5].data(), f[6].data(),
                            f[7].data(), f[8].data(), f[9].data(), f[10].data(), targets.data());
       at(CpuLevel::kBaseline)
