@@ -1,6 +1,7 @@
 # common: camera model, generalized disparity, image planes, errors, image I/O.
 add_library(stereocast_common
   src/camera.cpp
+  src/cpu_level.cpp
   src/frame_pattern.cpp
   src/geometry.cpp
   src/image_io.cpp

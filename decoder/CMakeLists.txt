@@ -6,7 +6,7 @@ option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar 
 add_library(stereocast_decoder
   src/composite.cpp
   src/hole_fill.cpp
-  src/cpu_level.cpp
+  src/row_kernels.cpp
   src/decoder.cpp
   src/viewing_zone.cpp
   src/view_synthesis.cpp

@@ -59,6 +59,7 @@ void picture_to_texture(const VideoPicture& p, Image& t) {
   // pixel (×16), then the matrix.
   std::vector<int> cb4(static_cast<std::size_t>(cw)), cr4(static_cast<std::size_t>(cw));
   std::vector<int> u(static_cast<std::size_t>(2 * cw)), v(static_cast<std::size_t>(2 * cw));
+  std::vector<std::uint8_t> r(static_cast<std::size_t>(w)), g(r.size()), b(r.size());
   for (int y = 0; y < t.height(); ++y) {
     // Vertically: chroma sits between luma rows 2k and 2k+1, so weights 3/4 and 1/4.
     const int k = y >> 1;
@@ -77,13 +78,20 @@ void picture_to_texture(const VideoPicture& p, Image& t) {
       v[2 * j] = 4 * cr4[j] - 2048;
       v[2 * j + 1] = 2 * (cr4[j] + cr4[jr]) - 2048;
     }
+    // The matrix into planar rows, then the bytes interleaved: with the three-byte stores in
+    // the matrix's loop, the compiler vectorises neither.
     const std::uint16_t* luma = p.y.row(y);
-    std::uint8_t* out = t.row(y);
     for (int x = 0; x < w; ++x) {
       const int yv = kY * 16 * (luma[x] - 16);
-      out[3 * x + 0] = clip8((yv + kRv * v[x] + (1 << 16)) >> 17);
-      out[3 * x + 1] = clip8((yv - kGu * u[x] - kGv * v[x] + (1 << 16)) >> 17);
-      out[3 * x + 2] = clip8((yv + kBu * u[x] + (1 << 16)) >> 17);
+      r[x] = clip8((yv + kRv * v[x] + (1 << 16)) >> 17);
+      g[x] = clip8((yv - kGu * u[x] - kGv * v[x] + (1 << 16)) >> 17);
+      b[x] = clip8((yv + kBu * u[x] + (1 << 16)) >> 17);
+    }
+    std::uint8_t* out = t.row(y);
+    for (int x = 0; x < w; ++x) {
+      out[3 * x + 0] = r[x];
+      out[3 * x + 1] = g[x];
+      out[3 * x + 2] = b[x];
     }
   }
 }

@@ -107,30 +107,4 @@ void init_cell_row_kernels(RowKernels& table, CpuLevel level);
 void init_composite_row_kernels(RowKernels& table, CpuLevel level);
 void init_fetch_row_kernels(RowKernels& table, CpuLevel level);
 
-// The copies of one loop, Body, per level, with the signature of its table entry.
-template <auto Body, typename Entry>
-struct LevelCopies;
-template <auto Body, typename... P>
-struct LevelCopies<Body, void (*)(P...)> {
-  static void baseline(P... p) { Body(p...); }
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-  [[gnu::target("arch=x86-64-v3")]] static void x86_64_v3(P... p) { Body(p...); }
-  [[gnu::target("arch=x86-64-v4")]] static void x86_64_v4(P... p) { Body(p...); }
-#endif
-  // Fills `entry` for `level`: the baseline copy, then the level's own.
-  static void fill(void (*&entry)(P...), CpuLevel level) {
-    entry = baseline;
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-    if (level >= CpuLevel::kX86_64_v3) entry = x86_64_v3;
-    if (level >= CpuLevel::kX86_64_v4) entry = x86_64_v4;
-#else
-    (void)level;
-#endif
-  }
-};
-// Fills table entry NAME from NAME_body.
-#define STEREOCAST_FILL_ROW_KERNEL(table, name, level)                                          \
-  ::stereocast::detail::fast::LevelCopies<&name##_body, decltype(table.name)>::fill(table.name, \
-                                                                                    level)
-
 }  // namespace stereocast::detail::fast

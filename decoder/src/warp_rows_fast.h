@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <optional>
-#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "stereocast/cpu_level.h"
 #include "warp_kernels.h"
 
 namespace stereocast::detail::fast {
@@ -21,36 +20,16 @@ namespace stereocast::detail::fast {
 // arithmetic with its plain twin (points) stays bit-identical to it on every CPU.
 
 // Each row loop is written once, as NAME_body (always inlined), and compiled again for each
-// x86-64 level (x86-64-v3: AVX2 and FMA; x86-64-v4: AVX-512) into the one table of row kernels
-// (row_kernels.h), whose copy for cpu_level() the kernels use: the CPU's best level, chosen once
-// at run time from its features, or a lower one forced by tests (every level this CPU can run
-// is tested against the plain kernels) and by STEREOCAST_CPU_LEVEL. The level copies differ
-// only in instructions: -ffp-contract=off keeps their arithmetic the same. (The higher levels
-// also vectorise std::floor, roundps / vrndscaleps; the baseline SSE2 copy calls it per
-// element.)
-enum class CpuLevel : int { kBaseline = 0, kX86_64_v3 = 1, kX86_64_v4 = 2 };
-
-// What this CPU runs (kBaseline where the levels are not built: other CPUs and compilers).
-CpuLevel best_cpu_level();
-// The level the row kernels use: best_cpu_level(), or the one forced (never above the best).
-CpuLevel cpu_level();
-// Forces a level for what follows (nothing: back to the best). Read by every warp, so tests
-// switch levels between warps; not meant to change while kernels run on other threads.
-void force_cpu_level(std::optional<CpuLevel> level);
-const char* cpu_level_name(CpuLevel level);
-// "baseline", "x86-64-v3" or "x86-64-v4"; anything else is nothing.
-std::optional<CpuLevel> parse_cpu_level(std::string_view name);
-
-// The body of a row kernel: one definition, inlined into each level's copy.
-#define STEREOCAST_ROW_BODY [[gnu::always_inline]] inline
-// Before a row kernel's loop. Inlined into its level copies, the body's __restrict pointers
-// no longer tell GCC that its arrays do not overlap, and with many outputs it then gives up
-// vectorising; this states it again: no iteration depends on another's stores.
-#if defined(__GNUC__) && !defined(__clang__)
-#define STEREOCAST_ROW_LOOP_IVDEP _Pragma("GCC ivdep")
-#else
-#define STEREOCAST_ROW_LOOP_IVDEP
-#endif
+// CPU level (stereocast/cpu_level.h) into the one table of row kernels (row_kernels.h), whose
+// copy for cpu_level() the kernels use. The level copies differ only in instructions:
+// -ffp-contract=off keeps their arithmetic the same. (The higher levels also vectorise
+// std::floor, roundps / vrndscaleps; the baseline SSE2 copy calls it per element.)
+using ::stereocast::best_cpu_level;
+using ::stereocast::cpu_level;
+using ::stereocast::cpu_level_name;
+using ::stereocast::CpuLevel;
+using ::stereocast::force_cpu_level;
+using ::stereocast::parse_cpu_level;
 
 // t clamped to [lo, hi]; NaN gives lo. Used before std::floor where every value outside
 // [lo, hi] leads to the same clipped result as lo or hi would, and keeps the conversion to
