@@ -38,6 +38,7 @@ add_library(stereocast_bitstream
   src/ts_demux.cpp
   src/unit_body.cpp
   src/video_planes.cpp
+  src/video_rows.cpp
   src/video_writer.cpp
   src/zstd_frame.cpp)
 add_library(stereocast::bitstream ALIAS stereocast_bitstream)

@@ -120,3 +120,8 @@ target_link_libraries(test_occlusion_layer PRIVATE stereocast_encoder stereocast
 stereocast_test(test_row_kernels unit/test_row_kernels.cpp)
 target_link_libraries(test_row_kernels PRIVATE stereocast_decoder)
 target_include_directories(test_row_kernels PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)
+
+# The video profile's row loops at every CPU level against their plain definitions.
+stereocast_test(test_video_rows unit/test_video_rows.cpp)
+target_link_libraries(test_video_rows PRIVATE stereocast_bitstream)
+target_include_directories(test_video_rows PRIVATE ${PROJECT_SOURCE_DIR}/bitstream/src)

@@ -6,17 +6,9 @@
 #include <limits>
 
 #include "plane_coding.h"
+#include "video_rows.h"
 
 namespace stereocast::bitstream_internal {
-namespace {
-
-std::uint8_t clip8(int v) { return static_cast<std::uint8_t>(std::clamp(v, 0, 255)); }
-
-// BT.709 (Kr = 0.2126, Kb = 0.0722) for limited-range 8-bit samples, as integers of 2^-13:
-// 255/219, 2(1−Kr)·255/224, 2Kb(1−Kb)/Kg·255/224, 2Kr(1−Kr)/Kg·255/224, 2(1−Kb)·255/224.
-constexpr int kY = 9539, kRv = 14686, kGu = 1747, kGv = 4366, kBu = 17305;
-
-}  // namespace
 
 VideoPicture texture_to_picture(const Image& t) {
   const PictureFormat f = texture_picture_format(t.width(), t.height());
@@ -55,44 +47,15 @@ VideoPicture texture_to_picture(const Image& t) {
 
 void picture_to_texture(const VideoPicture& p, Image& t) {
   const int cw = p.cb.width(), ch = p.cb.height(), w = t.width();
-  // Two passes per row, each a straight loop the compiler vectorises: the chroma at every
-  // pixel (×16), then the matrix.
-  std::vector<int> cb4(static_cast<std::size_t>(cw)), cr4(static_cast<std::size_t>(cw));
-  std::vector<int> u(static_cast<std::size_t>(2 * cw)), v(static_cast<std::size_t>(2 * cw));
-  std::vector<std::uint8_t> r(static_cast<std::size_t>(w)), g(r.size()), b(r.size());
+  const VideoRowKernels& kernels = video_row_kernels();
+  thread_local std::vector<std::int32_t> scratch;
+  scratch.resize(std::max(scratch.size(), texture_row_scratch(cw, w)));
   for (int y = 0; y < t.height(); ++y) {
-    // Vertically: chroma sits between luma rows 2k and 2k+1, so weights 3/4 and 1/4.
+    // Chroma sits between luma rows 2k and 2k+1: row k weighs 3/4, its neighbour toward y 1/4.
     const int k = y >> 1;
-    const int nb = (y & 1) ? std::min(k + 1, ch - 1) : std::max(k - 1, 0);
-    const std::uint16_t *cb_k = p.cb.row(k), *cb_n = p.cb.row(nb);
-    const std::uint16_t *cr_k = p.cr.row(k), *cr_n = p.cr.row(nb);
-    for (int i = 0; i < cw; ++i) {
-      cb4[i] = 3 * cb_k[i] + cb_n[i];
-      cr4[i] = 3 * cr_k[i] + cr_n[i];
-    }
-    // Horizontally: co-sited with even columns, the mean of two neighbours at odd ones.
-    for (int j = 0; j < cw; ++j) {
-      const int jr = std::min(j + 1, cw - 1);
-      u[2 * j] = 4 * cb4[j] - 2048;
-      u[2 * j + 1] = 2 * (cb4[j] + cb4[jr]) - 2048;
-      v[2 * j] = 4 * cr4[j] - 2048;
-      v[2 * j + 1] = 2 * (cr4[j] + cr4[jr]) - 2048;
-    }
-    // The matrix into planar rows, then the bytes interleaved: with the three-byte stores in
-    // the matrix's loop, the compiler vectorises neither.
-    const std::uint16_t* luma = p.y.row(y);
-    for (int x = 0; x < w; ++x) {
-      const int yv = kY * 16 * (luma[x] - 16);
-      r[x] = clip8((yv + kRv * v[x] + (1 << 16)) >> 17);
-      g[x] = clip8((yv - kGu * u[x] - kGv * v[x] + (1 << 16)) >> 17);
-      b[x] = clip8((yv + kBu * u[x] + (1 << 16)) >> 17);
-    }
-    std::uint8_t* out = t.row(y);
-    for (int x = 0; x < w; ++x) {
-      out[3 * x + 0] = r[x];
-      out[3 * x + 1] = g[x];
-      out[3 * x + 2] = b[x];
-    }
+    const int n = (y & 1) ? std::min(k + 1, ch - 1) : std::max(k - 1, 0);
+    kernels.texture_row(p.y.row(y), p.cb.row(k), p.cb.row(n), p.cr.row(k), p.cr.row(n), cw, w,
+                        scratch.data(), t.row(y));
   }
 }
 
@@ -154,17 +117,11 @@ ParseStatus picture_to_delta(const VideoPicture& p, std::span<const std::uint8_t
   for (std::size_t c = 0; c < table.size(); ++c)
     table[c] = delta_of_code(m, static_cast<std::uint16_t>(c));
   unknown_samples = 0;
-  std::size_t i = 0;
-  for (int y = 0; y < d.height(); ++y) {
-    const std::uint16_t* codes = p.y.row(y);
-    float* out = d.row(y);
-    for (int x = 0; x < d.width(); ++x, ++i) {
-      const bool unknown = mask_bit(bits.data(), i);
-      unknown_samples += unknown;
-      // The decoder's samples have 10 bits: the table covers every code.
-      out[x] = unknown ? kUnknownDelta : table[codes[x] & kVideoDeltaMaxCode];
-    }
-  }
+  const VideoRowKernels& kernels = video_row_kernels();
+  for (int y = 0; y < d.height(); ++y)
+    unknown_samples +=
+        kernels.delta_row(p.y.row(y), bits.data(), static_cast<std::size_t>(y) * d.width(),
+                          d.width(), table.data(), d.row(y));
   return std::nullopt;
 }
 
