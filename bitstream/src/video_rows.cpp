@@ -110,8 +110,18 @@ std::uint32_t delta_row_body(const std::uint16_t* __restrict codes,
                              const std::uint8_t* __restrict mask, std::size_t first, int n,
                              const float* __restrict table, float* __restrict out) {
   std::uint32_t unknown = 0;
+  int x = 0;
+  if ((first & 7) == 0) {  // rows of a multiple of 8 samples: eight samples per mask byte
+    const std::uint8_t* const bytes = mask + first / 8;
+    for (; x + 8 <= n; x += 8) {
+      const std::uint32_t byte = bytes[x / 8];
+      unknown += std::uint32_t(__builtin_popcount(byte));
+      for (int k = 0; k < 8; ++k)
+        out[x + k] = (byte >> (7 - k)) & 1u ? kUnknownDelta : table[codes[x + k] & 1023];
+    }
+  }
   STEREOCAST_ROW_LOOP_IVDEP
-  for (int x = 0; x < n; ++x) {
+  for (; x < n; ++x) {
     const std::size_t i = first + static_cast<std::size_t>(x);
     const std::uint32_t bit = (mask[i >> 3] >> (7 - (i & 7))) & 1u;
     unknown += bit;
