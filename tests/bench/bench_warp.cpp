@@ -117,6 +117,42 @@ void stereo_frame(benchmark::State& state, const BenchScene& s, int threads,
   }
 }
 
+// `eye` shown at `zoom` times its size: the same camera with pixels 1/zoom as large (the
+// pixel centres kept where they are), as when low-resolution references are shown on a
+// 1080p display.
+View magnified(const View& eye, int zoom) {
+  const double z = zoom, shift = (z - 1) / 2;
+  const Mat3 to_eye = Mat3::from_rows({1 / z, 0, -shift / z}, {0, 1 / z, -shift / z}, {0, 0, 1});
+  return View::from_p(eye.C(), eye.P() * to_eye, zoom * eye.width(), zoom * eye.height()).value();
+}
+
+// A quarter-size reference (480x270) warped with facets into a 1920x1080 eye: every cell
+// covers about sixteen pixels, none is settled by the cell stage.
+void facets_magnified(benchmark::State& state, const detail::WarpKernels& kernels) {
+  const BenchScene& s = scene_of_size(480, 270);
+  const View eye = magnified(s.left_eye, 4);
+  WarpOptions options;
+  WarpedImage out;
+  for (auto _ : state) {
+    detail::warp_with(kernels, *s.left, eye, options, out);
+    benchmark::DoNotOptimize(out.colour.data());
+  }
+}
+
+// Both eyes at 1920x1080 from two 480x270 references, the default synthesis, 2 threads.
+void stereo_frame_magnified(benchmark::State& state) {
+  const BenchScene& s = scene_of_size(480, 270);
+  const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
+  Receiver receiver(2, SynthesisOptions{});
+  receiver.set_references(refs);
+  const std::array<View, 2> eyes{magnified(s.left_eye, 4), magnified(s.right_eye, 4)};
+  std::array<WarpedImage, 2> out;
+  for (auto _ : state) {
+    receiver.render(eyes, out);
+    benchmark::DoNotOptimize(out[0].colour.data());
+  }
+}
+
 struct Size {
   const char* label;
   int width, height;
@@ -169,6 +205,16 @@ void register_all() {
             });
     }
   }
+  const auto add_magnified = [](const std::string& name, auto&& body) {
+    benchmark::RegisterBenchmark(("480x270_to_1920x1080/" + name).c_str(), body)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  };
+  add_magnified("facets",
+                [](benchmark::State& st) { facets_magnified(st, detail::active_warp_kernels()); });
+  add_magnified("facets_plain",
+                [](benchmark::State& st) { facets_magnified(st, detail::plain_warp_kernels()); });
+  add_magnified("stereo_frame_default_threads_2", stereo_frame_magnified);
 }
 
 // ---- Receiver figures (issue 6): peak memory, memory per viewer, pose-to-frame time.
