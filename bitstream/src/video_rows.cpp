@@ -3,7 +3,6 @@
 #include "video_rows.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 
 #include "stereocast/image.h"
@@ -140,10 +139,7 @@ VideoRowKernels table_for(CpuLevel level) {
 }  // namespace
 
 const VideoRowKernels& video_row_kernels() {
-  static const std::array<VideoRowKernels, 3> tables = {table_for(CpuLevel::kBaseline),
-                                                        table_for(CpuLevel::kX86_64_v3),
-                                                        table_for(CpuLevel::kX86_64_v4)};
-  return tables[std::size_t(cpu_level())];
+  return detail::table_at_level<VideoRowKernels, table_for>();
 }
 
 const VideoRowKernels& plain_video_row_kernels() {

@@ -1,8 +1,6 @@
 // The table of row kernels for each CPU level (row_kernels.h), and the plain set's.
 #include "row_kernels.h"
 
-#include <array>
-
 #include "warp_facet_cells_fast.h"
 
 namespace stereocast::detail::fast {
@@ -22,10 +20,7 @@ RowKernels table_for(CpuLevel level) {
 }  // namespace
 
 const RowKernels& row_kernels() {
-  static const std::array<RowKernels, 3> tables = {table_for(CpuLevel::kBaseline),
-                                                   table_for(CpuLevel::kX86_64_v3),
-                                                   table_for(CpuLevel::kX86_64_v4)};
-  return tables[std::size_t(cpu_level())];
+  return ::stereocast::detail::table_at_level<RowKernels, table_for>();
 }
 
 const RowKernels& plain_row_kernels() {

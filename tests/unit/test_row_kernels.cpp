@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/cpu_levels.h"
 #include "row_kernels.h"
 #include "warp_facet_cells_fast.h"
 
@@ -23,12 +24,6 @@ namespace stereocast::detail::fast {
 namespace {
 
 constexpr int kN = 203;  // not a multiple of any vector width: the loops' tails run too
-
-std::vector<CpuLevel> higher_levels() {
-  std::vector<CpuLevel> levels;
-  for (int l = 1; l <= int(best_cpu_level()); ++l) levels.push_back(CpuLevel(l));
-  return levels;
-}
 
 // A row of δ within ±spread/2 of `scale`, with the edge values sprinkled in.
 std::vector<float> random_delta(std::mt19937& rng, float scale, float spread = 1.0f) {
@@ -267,13 +262,9 @@ TEST_P(RowKernelLevels, FetchRowsGiveTheBaselineBits) {
   EXPECT_GT(seen_pixels, 1000) << "the rows should exercise the texture reads";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryLevelOfThisCpu, RowKernelLevels, ::testing::ValuesIn(higher_levels()),
-                         [](const ::testing::TestParamInfo<CpuLevel>& level) {
-                           std::string name = cpu_level_name(level.param);
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryLevelOfThisCpu, RowKernelLevels,
+                         ::testing::ValuesIn(test::levels_of_this_cpu(CpuLevel::kX86_64_v3)),
+                         test::level_test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RowKernelLevels);
 
 }  // namespace

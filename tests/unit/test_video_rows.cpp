@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/cpu_levels.h"
 #include "stereocast/image.h"
 #include "video_rows.h"
 
@@ -19,12 +20,6 @@ namespace {
 using bitstream_internal::plain_video_row_kernels;
 using bitstream_internal::texture_row_scratch;
 using bitstream_internal::video_row_kernels;
-
-std::vector<CpuLevel> levels_of_this_cpu() {
-  std::vector<CpuLevel> levels;
-  for (int l = 0; l <= int(best_cpu_level()); ++l) levels.push_back(CpuLevel(l));
-  return levels;
-}
 
 class VideoRows : public ::testing::TestWithParam<CpuLevel> {
  protected:
@@ -87,13 +82,8 @@ TEST_P(VideoRows, DeltaRowsAreTheDefinitionsBits) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CpuLevels, VideoRows, ::testing::ValuesIn(levels_of_this_cpu()),
-                         [](const ::testing::TestParamInfo<CpuLevel>& level) {
-                           std::string name = cpu_level_name(level.param);
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(CpuLevels, VideoRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
+                         test::level_test_name);
 
 }  // namespace
 }  // namespace stereocast

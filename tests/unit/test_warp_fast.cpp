@@ -15,6 +15,7 @@
 #include <cstring>
 #include <random>
 
+#include "../support/cpu_levels.h"
 #include "../support/synthetic_pair.h"
 #include "composite_plain.h"
 #include "stereocast/composite.h"
@@ -33,11 +34,7 @@ using detail::fast::CpuLevel;
 // Every test of the fast kernels runs once per CPU level this machine can run (the row
 // kernels' copies for x86-64, x86-64-v3 and x86-64-v4, warp_rows_fast.h), each against the
 // plain kernels: a level the CI machine would not pick is tested too.
-std::vector<CpuLevel> levels_of_this_cpu() {
-  std::vector<CpuLevel> levels;
-  for (int l = 0; l <= int(detail::fast::best_cpu_level()); ++l) levels.push_back(CpuLevel(l));
-  return levels;
-}
+using test::levels_of_this_cpu;
 
 class FastKernels : public ::testing::TestWithParam<CpuLevel> {
  protected:
@@ -454,11 +451,7 @@ TEST(FastKernelLevels, EveryLevelGivesTheBaselinesImages) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CpuLevels, FastKernels, ::testing::ValuesIn(levels_of_this_cpu()),
-                         [](const ::testing::TestParamInfo<CpuLevel>& level) {
-                           std::string name = detail::fast::cpu_level_name(level.param);
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         test::level_test_name);
 
 }  // namespace
 }  // namespace stereocast

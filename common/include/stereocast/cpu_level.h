@@ -52,6 +52,14 @@ struct LevelCopies<Body, R (*)(P...)> {
   }
 };
 
+// The table for cpu_level() among those Make(level) builds, one per level, once.
+template <typename Table, Table (*Make)(CpuLevel)>
+const Table& table_at_level() {
+  static const Table tables[] = {Make(CpuLevel::kBaseline), Make(CpuLevel::kX86_64_v3),
+                                 Make(CpuLevel::kX86_64_v4)};
+  return tables[static_cast<int>(cpu_level())];
+}
+
 }  // namespace detail
 
 // Fills table entry NAME from the loop NAME_body.
