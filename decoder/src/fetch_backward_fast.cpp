@@ -1,7 +1,7 @@
 // The fast twin of the backward colour fetch (fetch_backward.h), in single precision.
 //
 // Each desired row is done in passes per source. Two row kernels compiled per CPU level
-// (warp_rows_fast.h), written without branches so that the compiler vectorises them, locate
+// (row_kernels.h), written without branches so that the compiler vectorises them, locate
 // every pixel's surface in the source and decide whether the source sees it, around a loop
 // that reads the source's δ at the nearest samples. The last pass reads the texture
 // (bicubically or bilinearly) where the source sees the surface and adds it, weighted, to the

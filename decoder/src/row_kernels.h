@@ -2,14 +2,16 @@
 // function tables: every entry first gets the baseline build of its loop (x86-64, SSE2, what
 // any CPU of the architecture runs), then each level the CPU has overrides the entries it
 // builds better (x86-64-v3: AVX2 and FMA, and the hand-written AVX2 gathers; x86-64-v4:
-// AVX-512). The table for the level in use is chosen once at run time from the CPU's features
-// (cpu_level(), warp_rows_fast.h); the kernels look their row loops up in it and never test
-// the CPU themselves. tests/unit/test_warp_fast.cpp runs every level the machine can run
-// against the plain kernels, as dav1d's checkasm does.
+// AVX-512). The table for the level in use is chosen at run time from the CPU's features
+// (cpu_level(), stereocast/cpu_level.h); the kernels look their row loops up in it once per
+// warp and never test the CPU themselves. plain_row_kernels() is the same table with the plain
+// twins of the rows that have one. tests/unit/test_row_kernels.cpp checks every level's
+// entries against the baseline's bit for bit, and test_warp_fast.cpp every level's warps
+// against the plain set's, as dav1d's checkasm does.
 //
 // Each loop is written once, as a NAME_body function (always inlined) in the file of the
-// kernel that uses it; LevelCopies compiles it again per level, and that file's
-// init_*_row_kernels() puts the copies in the table.
+// kernel that uses it; detail::LevelCopies compiles it again per level, and that file's
+// init_*_row_kernels() puts the copies in the table (row_kernels.cpp builds the tables).
 #pragma once
 
 #include <cstdint>

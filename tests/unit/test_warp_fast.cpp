@@ -32,7 +32,7 @@ using detail::plain_warp_kernels;
 using detail::fast::CpuLevel;
 
 // Every test of the fast kernels runs once per CPU level this machine can run (the row
-// kernels' copies for x86-64, x86-64-v3 and x86-64-v4, warp_rows_fast.h), each against the
+// kernels' copies for x86-64, x86-64-v3 and x86-64-v4, row_kernels.h), each against the
 // plain kernels: a level the CI machine would not pick is tested too.
 using test::levels_of_this_cpu;
 
