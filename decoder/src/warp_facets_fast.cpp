@@ -172,6 +172,7 @@ void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
   const double inv_area = 1.0 / area;
   // Edge k is opposite vertex k, its value weighs that vertex.
   const CanonicalEdge edge[3] = {{*vtx[1], *vtx[2]}, {*vtx[2], *vtx[0]}, {*vtx[0], *vtx[1]}};
+  const PixelPlanes planes(out);
   for (int py = y0; py <= y1; ++py) {
     for (int px = x0; px <= x1; ++px) {
       double bary[3];
@@ -181,7 +182,7 @@ void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
         inside &= (bary[i] > 0) | ((bary[i] == 0) & edge[i].owns_ties);
       }
       if (!inside) continue;
-      paint_interpolated(out, px, py, vtx, bary, inv_area);
+      paint_interpolated(planes, px, py, vtx, bary, inv_area);
     }
   }
 }

@@ -181,11 +181,26 @@ inline void paint_pixel(WarpedImage& out, int px, int py, const std::uint8_t* rg
   out.holes.at(px, py) = 0;
 }
 
+// A desired image's planes as raw pointers, for loops that paint many pixels: a byte store
+// may alias anything, so pointers and sizes read through WarpedImage would be reloaded after
+// every store.
+struct PixelPlanes {
+  std::uint8_t* colour;
+  float* delta;
+  std::uint8_t* holes;
+  std::size_t width;
+  explicit PixelPlanes(WarpedImage& out)
+      : colour(out.colour.data()),
+        delta(out.delta.data()),
+        holes(out.holes.data()),
+        width(std::size_t(out.colour.width())) {}
+};
+
 // Paints (px, py) with the colour and δ' of a triangle's corners interpolated at barycentric
-// weights bary[i]·inv_area. One definition for the plain kernel and the fast kernel's scalar
-// cells. Corners have `rgb` (3 bytes) and `delta_prime`.
+// weights bary[i]·inv_area: the facet kernel's scalar rasteriser. Corners have `rgb` (3 bytes)
+// and `delta_prime`.
 template <typename Corners, typename Weights>
-inline void paint_interpolated(WarpedImage& out, int px, int py, const Corners& vtx,
+inline void paint_interpolated(const PixelPlanes& out, int px, int py, const Corners& vtx,
                                const Weights& bary, double inv_area) {
   double rgb[3] = {0, 0, 0};
   double delta_prime = 0;
@@ -194,10 +209,11 @@ inline void paint_interpolated(WarpedImage& out, int px, int py, const Corners& 
     for (int c = 0; c < 3; ++c) rgb[c] += l * vtx[i]->rgb[c];
     delta_prime += l * vtx[i]->delta_prime;
   }
-  std::uint8_t rgb8[3];
+  const std::size_t pixel = std::size_t(py) * out.width + std::size_t(px);
   for (int c = 0; c < 3; ++c)
-    rgb8[c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
-  paint_pixel(out, px, py, rgb8, static_cast<float>(delta_prime));
+    out.colour[3 * pixel + c] = static_cast<std::uint8_t>(std::clamp(rgb[c] + 0.5, 0.0, 255.0));
+  out.delta[pixel] = static_cast<float>(delta_prime);
+  out.holes[pixel] = 0;
 }
 
 }  // namespace stereocast::detail
