@@ -1,7 +1,7 @@
 // See warp_facet_cells_fast.h. Every quantity here is a float (or an int32, the same width)
 // and every decision a select, so that the loop vectorises sixteen cells to an AVX-512
-// register; the arithmetic of an accepted cell is plain's, operation for operation, in
-// single precision.
+// register; the arithmetic of an accepted cell is the rasteriser's, operation for operation,
+// in single precision.
 #include "warp_facet_cells_fast.h"
 
 #include "row_kernels.h"
@@ -26,8 +26,8 @@ inline Vertex vertex(const VertexArrays& r, int x) {
   return {r.u[x], r.v[x], r.delta_prime[x], r.red[x], r.green[x], r.blue[x]};
 }
 
-// plain's edge_function(a, b, p) with the edge in canonical order. Its tie flag is not
-// needed here: a pixel centre exactly on an edge sends its cell to the scalar painter.
+// The scalar rasteriser's edge function of a→b at p, the edge in canonical order. Its tie flag
+// is not needed here: a pixel centre exactly on an edge sends its cell to the scalar painter.
 inline float edge_value(const Vertex& a, const Vertex& b, float pu, float pv) {
   const bool swapped = (b.v < a.v) | ((b.v == a.v) & (b.u < a.u));
   const float au = swapped ? b.u : a.u, av = swapped ? b.v : a.v;
@@ -36,12 +36,12 @@ inline float edge_value(const Vertex& a, const Vertex& b, float pu, float pv) {
   return swapped ? -e : e;
 }
 
-// plain::rasterise_triangle at the one pixel centre q, for corners t0, t1, t2: whether q is
-// painted, and with what (colour rounded and clamped, δ'). `tie`
-// is set when q lies exactly on an edge or the triangle is degenerate: then plain's tie
-// rule decides, and the cell goes to the scalar painter.
-// plain reorients a folded triangle (area < 0) to (t0, t2, t1). Its canonical edges are then
-// the same three edges reversed, whose values are exactly negated; and its weights, a
+// The scalar rasteriser (rasterise_triangle) at the one pixel centre q, for corners t0, t1,
+// t2: whether q is painted, and with what (colour rounded and clamped, δ'). `tie` is set when
+// q lies exactly on an edge or the triangle is degenerate: then the rasteriser's tie rule
+// decides, and the cell goes to the scalar painter. The rasteriser reorients a folded
+// triangle (area < 0) to (t0, t2, t1). Its canonical edges are then the same three edges
+// reversed, whose values are exactly negated; and its weights, a
 // negated edge value times 1 / (−area), are the unflipped ones. So the flip changes only the
 // signs and the order of the sums.
 STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, const Vertex& t2,
@@ -58,7 +58,7 @@ STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, co
   const bool inside = (s0 > 0) & (s1 > 0) & (s2 > 0);
   const float inv_area = 1.0f / area;
   const float l0 = b0 * inv_area, l1 = b1 * inv_area, l2 = b2 * inv_area;
-  // ((0 + w0) + w1) + w2 in plain's vertex order: t0, t1, t2, or t0, t2, t1 when flipped.
+  // ((0 + w0) + w1) + w2 in the rasteriser's vertex order: t0, t1, t2, or t0, t2, t1 when flipped.
   const auto sum = [area](float w0, float w1, float w2) {
     return ((0.0f + w0) + (area < 0 ? w2 : w1)) + (area < 0 ? w1 : w2);
   };
@@ -76,7 +76,7 @@ STEREOCAST_ALWAYS_INLINE bool triangle_at(const Vertex& t0, const Vertex& t1, co
 
 // The cell's value at pixel centre (cx, cy), and whether the cell holds it: only the half on
 // the centre's side of the diagonal can. `clean` is false where the centre lies on the
-// diagonal or an edge (plain's tie rule then decides, in the scalar painter).
+// diagonal or an edge (the rasteriser's tie rule then decides, in the scalar painter).
 STEREOCAST_ALWAYS_INLINE bool at_centre(const Vertex& q00, const Vertex& q10, const Vertex& q01,
                                         const Vertex& q11, float q10_side, float cx, float cy,
                                         Vertex& paint, bool& clean) {
@@ -110,7 +110,7 @@ inline std::int32_t pixel_index(float cx, float cy, bool inside, float W, float 
   return inside & in_image ? py * Wi + px : kCellPaintsNothing;
 }
 
-// A sufficient condition for plain's one_surface to accept through its relative-δ test
+// A sufficient condition for the break rule (one_surface) to accept through its relative-δ test
 // (computed there in float): the margin covers float rounding of the difference.
 inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
   const float d_max = max2(max2(d0, d1), d2), d_min = min2(min2(d0, d1), d2);
@@ -119,8 +119,9 @@ inline bool clearly_one_surface(float d0, float d1, float d2, float relative) {
 
 }  // namespace
 
-// Invariant: out.pixel[i] >= 0 only for a cell that plain paints in exactly that one pixel,
-// with exactly out's values; kCellPaintsNothing only for a cell plain paints nowhere.
+// Invariant: out.pixel[i] >= 0 only for a cell that the rasteriser paints in exactly that one
+// pixel, with exactly out's values; kCellPaintsNothing only for a cell the rasteriser paints
+// nowhere.
 STEREOCAST_ROW_BODY
 void settle_simple_cells_body(const VertexArrays& top_rows, const VertexArrays& bottom_rows,
                               int cells, const CellLimits& limits, const CellResults& results) {
@@ -131,7 +132,7 @@ void settle_simple_cells_body(const VertexArrays& top_rows, const VertexArrays& 
   const std::int32_t Wi = limits.width, Hi = limits.height;
   const float W = float(Wi), H = float(Hi);
   // A quad whose corners bound one or two pixel centres, unclipped, spans less than 3 px
-  // each way, so plain's extent test (max_extent, 64 by default) passes without being
+  // each way, so the extent test (max_extent, 64 by default) passes without being
   // evaluated. Below 3 px every cell goes to the scalar painter.
   if (!(limits.max_extent >= 3.0f)) {
     STEREOCAST_ROW_LOOP_IVDEP
@@ -168,7 +169,7 @@ void settle_simple_cells_body(const VertexArrays& top_rows, const VertexArrays& 
                                             limits.relative_delta) &
                         clearly_one_surface(top.delta[i], bottom.delta[i + 1], bottom.delta[i],
                                             limits.relative_delta);
-    // The quad's halves as plain splits it, (q00, q10, q11) and (q00, q11, q01), lie on
+    // The quad's halves as the rasteriser splits it, (q00, q10, q11) and (q00, q11, q01), lie on
     // either side of the diagonal q00–q11 unless the quad is folded (q10 and q01 on one
     // side); a folded quad goes to the scalar painter.
     const float q10_side = edge_value(q00, q11, q10.u, q10.v);

@@ -1,10 +1,9 @@
 // The vectorised half of the fast facet kernel: for a whole row of cells at once, in memory
 // order, it settles every "simple" cell — the common one, whose four corners are valid, one
 // surface by the cheap relative-δ test, small, and bound one pixel centre or two side by
-// side — computing the pixels it paints as plain::rasterise_triangle would, in single
-// precision. Everything
-// else is left to the scalar cell painter. The caller then paints the results in occlusion
-// order.
+// side — computing the pixels it paints as the scalar rasteriser (rasterise_triangle) would, in
+// single precision. Everything else is left to the scalar cell painter. The caller then paints the
+// results in occlusion order.
 #pragma once
 
 #include "warp_rows_fast.h"

@@ -1,18 +1,19 @@
-// Facet reconstruction, the fast twin of warp_facets.cpp: the same algorithm on vertices
-// warped in single precision, within the tolerance test_warp_fast.cpp states.
-//
-// What it does differently:
-//  - each reference row is warped once, in single precision, into structure-of-arrays
-//    buffers by a branch-free, vectorised loop, which also keeps every vertex's pixel-centre
-//    bounds (ceil/floor of u and v) and its point-sample target for the final point pass;
-//  - a whole row of cells is first settled by a vectorised stage (warp_facet_cells_fast.cpp):
-//    a cell that bounds one pixel centre, is one surface and has no tie gets that pixel's
-//    value there; the ordered pass then only stores it. The others (about 5% of the cells
-//    in the benchmark scene) are painted here by plain's rasteriser on the same vertices,
-//    with a cell that bounds no pixel centre skipped before any triangle test and each
-//    drawn triangle's edges put in canonical order once, not per pixel;
-//  - the point pass into what the mesh left empty reuses the stored targets instead of
-//    warping every sample again, and looks only at targets that are holes.
+// Facet reconstruction: each 2x2 neighbourhood of reference samples is two triangles,
+// rasterised in the desired view in occlusion-compatible order, and left out where its
+// corners are not one surface (a "rubber sheet" would join foreground to background). The
+// kernel of both sets, over a table's rows (row_kernels.h; the plain rows in warp_facets.cpp):
+//  - each reference row is warped once into structure-of-arrays vertex rows, which also keep
+//    every vertex's pixel-centre bounds (ceil/floor of u and v) and its point-sample target
+//    for the final point pass;
+//  - a whole row of cells is first offered to the cell stage: the fast one
+//    (warp_facet_cells_fast.cpp) settles a cell that bounds one pixel centre, is one surface
+//    and has no tie, computing that pixel's value, and the ordered pass then only stores it;
+//    the plain one settles none. The others (about 5% of the cells in the benchmark scene,
+//    all of them in a magnified view) are drawn here by the scalar rasteriser, the
+//    definition, with a cell that bounds no pixel centre skipped before any triangle test and
+//    each drawn triangle's edges put in canonical order once, not per pixel;
+//  - samples that no drawn triangle reached (on the image border, beside broken facets) are
+//    point samples into what the mesh left empty, from the stored targets.
 #include <algorithm>
 #include <cmath>
 
@@ -59,7 +60,7 @@ struct VertexRow {
   }
 };
 
-// plain's MeshVertex fields for sample (x, y), in single precision (through RowWarp), with
+// The vertex of sample (x, y) in single precision (through RowWarp), with
 // each vertex's pixel-centre bounds — ceil/floor of u and v clamped to [−2, W + 1], which
 // changes no clipped box, or kNoLow/kNoHigh for an invalid vertex — and its point-sample
 // target (point_target, whose arithmetic repeats the above and is merged with it) for the
@@ -128,8 +129,10 @@ bool small_enough(const Corner* const t[3], double max_extent) {
   return u_hi - u_lo <= max_extent && v_hi - v_lo <= max_extent;
 }
 
-// plain's edge_function of a→b with the endpoints put in canonical order once: value(p) is
-// the same for every p, and `owns_ties` is its tie flag.
+// The edge function of a→b with the endpoints put in canonical order once, so that the two
+// triangles sharing an edge compute bit-identical values of opposite sign and a pixel on it
+// belongs to exactly one of them (no cracks, no double painting); `owns_ties` is its tie
+// flag.
 struct CanonicalEdge {
   double au, av, du, dv;
   bool owns_ties;
@@ -149,7 +152,8 @@ struct CanonicalEdge {
   }
 };
 
-// plain's rasterise_triangle: the same pixels, the same interpolated values.
+// The scalar rasteriser: every pixel centre inside the triangle (ties to the edge that owns
+// them) gets the corners' colour and δ' interpolated at its barycentric weights.
 void rasterise_triangle(const Corner* const t[3], WarpedImage& out) {
   const Corner* vtx[3] = {t[0], t[1], t[2]};
   double area = CanonicalEdge(*vtx[0], *vtx[1]).value(vtx[2]->u, vtx[2]->v);
@@ -229,7 +233,7 @@ void paint_cell(const Corner* top, const Corner* bottom, const WarpPlan& plan,
   }
 }
 
-// A cell the cell stage left to the scalar painter: gathered, then painted as plain does.
+// A cell the cell stage left to the scalar painter: gathered, then rasterised.
 // Kept out of line: inlined, its many live values crowd the simple cells' store loop
 // (paint_cell_row) out of registers.
 #if defined(__GNUC__)
@@ -326,7 +330,7 @@ class VertexRowCache {
 
 thread_local VertexRow VertexRowCache::rows_[2];
 
-// plain's point pass (paint_points_into_holes with the holes the mesh left), from the
+// The point pass (point samples into the holes the mesh left), from the
 // targets the row warps stored. Only samples whose target was a hole paint, and such a
 // sample's δ' is recomputed exactly as the point warp computes it.
 void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
