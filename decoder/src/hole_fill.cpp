@@ -122,18 +122,24 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
   above.assign(W, -1);
   below.assign(W, -1);
   const bool periodic = rule == HoleFill::kPeriodicExtension;
+  // The planes as raw pointers: a byte store may alias anything, so pointers and sizes read
+  // through `image` would be reloaded after every store.
+  std::uint8_t* const colour = image.colour.data();
+  float* const delta = image.delta.data();
+  const std::uint8_t* const hole = image.holes.data();
+  const auto at = [W](int x, int y) { return std::size_t(y) * std::size_t(W) + std::size_t(x); };
   thread_local PeriodCache above_period, below_period;
   if (periodic) above_period.reset(W), below_period.reset(W);
   const auto covered_below = [&](int x, int y) {  // at or below y (y a hole: below it), or -1
     int& b = below[x];
     if (b < y && b != H) {
       b = y;
-      while (b < H && image.holes.at(x, b)) ++b;
+      while (b < H && hole[at(x, b)]) ++b;
     }
     return b == H ? -1 : b;
   };
   for (int y = 0; y < H; ++y) {
-    const std::uint8_t* holes = image.holes.row(y);
+    const std::uint8_t* holes = hole + at(0, y);
     // Covered pixels become the nearest covered pixel above for the rows below (a select,
     // which vectorises); holes are then visited run by run.
     unsigned any_hole = 0;
@@ -156,8 +162,7 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
         Candidate c[4];
         int n = 0;
         const auto add = [&](int cx, int cy, int period) {
-          c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), image.delta.at(cx, cy),
-                    period};
+          c[n++] = {cx, cy, float(std::abs(cx - x) + std::abs(cy - y)), delta[at(cx, cy)], period};
         };
         if (left >= 0) add(left, y, left_period);
         if (right >= 0) add(right, y, right_period);
@@ -177,12 +182,12 @@ void fill_holes_from_background(WarpedImage& image, HoleFill rule) {
           const std::uint8_t* src = rule == HoleFill::kBackgroundReflection
                                         ? reflected_colour(image, c[i], x, y, farthest)
                                     : periodic ? extended_colour(image, c[i], x, y, c[i].period)
-                                               : &image.colour.at(c[i].x, c[i].y);
+                                               : colour + 3 * at(c[i].x, c[i].y);
           for (int k = 0; k < 3; ++k) rgb[k] += w * src[k];
           total += w;
         }
-        for (int k = 0; k < 3; ++k) image.colour.at(x, y, k) = round_to_byte(rgb[k] / total);
-        image.delta.at(x, y) = farthest;
+        for (int k = 0; k < 3; ++k) colour[3 * at(x, y) + k] = round_to_byte(rgb[k] / total);
+        delta[at(x, y)] = farthest;
       }
       run_begin = run_end;
     }

@@ -112,7 +112,9 @@ void restore_view_exposure(std::span<const Reference* const> references, const V
     for (int v = 0; v < 256; ++v)
       table[c][v] = std::uint8_t(std::clamp(std::lround(corrected(at_view, c, v)), 0L, 255L));
   std::uint8_t* p = out.colour.data();
-  for (std::size_t i = 0; i < out.colour.size(); ++i) p[i] = table[i % 3][p[i]];
+  const std::size_t pixels = out.colour.size() / 3;
+  for (std::size_t i = 0; i < pixels; ++i, p += 3)  // per pixel: no modulo per byte
+    for (int c = 0; c < 3; ++c) p[c] = table[c][p[c]];
 }
 
 }  // namespace
