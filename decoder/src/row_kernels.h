@@ -62,7 +62,7 @@ struct RowKernels {
   // Points and splats (warp_points_fast.cpp): each sample of reference row y, its target pixel
   // (or −1), or box (first pixel, or −1, columns and rows), and δ'. Their plain twins are in
   // warp_points.cpp.
-  void (*warp_point_row)(const RowWarp& row, const float* delta_row, int n, int W, int H,
+  void (*warp_point_row)(const WarpPlan& plan, int y, const float* delta_row, int n, int W, int H,
                          std::int32_t* pixel, float* delta_prime);
   void (*warp_splat_row)(const WarpPlan& plan, int y, float max_half, const float* delta_row, int n,
                          int W, int H, std::int32_t* first, std::int32_t* columns,

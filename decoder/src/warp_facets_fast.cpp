@@ -378,7 +378,7 @@ void paint_facets_with(const RowKernels& kernels, const Reference& ref, const Wa
     thread_local std::vector<float> delta_prime;
     float* const dp = thread_buffer(delta_prime, n);
     for (int y = 0; y < m; ++y)
-      kernels.warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H,
+      kernels.warp_point_row(plan, y, ref.delta().row(y), n, W, H,
                              point_targets + static_cast<std::size_t>(y) * n, dp);
     paint_points_into_holes(ref, plan, point_targets, out);
     return;

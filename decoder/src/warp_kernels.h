@@ -62,11 +62,9 @@ void warp_with(const WarpKernels& kernels, const Reference& reference, const Vie
 void warp_into_holes_with(const WarpKernels& kernels, const Reference& reference,
                           const View& desired, const WarpOptions& options, WarpedImage& out);
 
-struct RowWarp;
-
 namespace plain {
 // The rows of the plain table (fast::plain_row_kernels(), row_kernels.h).
-void warp_point_row(const RowWarp& row, const float* delta_row, int n, int W, int H,
+void warp_point_row(const WarpPlan& plan, int y, const float* delta_row, int n, int W, int H,
                     std::int32_t* pixel, float* delta_prime);
 void warp_splat_row(const WarpPlan& plan, int y, float max_half, const float* delta_row, int n,
                     int W, int H, std::int32_t* first, std::int32_t* columns, std::int32_t* rows,

@@ -49,8 +49,9 @@ inline bool covered_range(double c, double half, int n, int& lo, int& hi) {
 // The plain twins of the point and splat rows (row_kernels.h), one sample at a time: the
 // point row is point_target itself, as the fast row vectorises it; the splat row takes its box
 // from the local Jacobian in double precision.
-void warp_point_row(const RowWarp& row, const float* delta_row, int n, int W, int H,
+void warp_point_row(const WarpPlan& plan, int y, const float* delta_row, int n, int W, int H,
                     std::int32_t* pixel, float* delta_prime) {
+  const RowWarp row(plan, y);
   for (int x = 0; x < n; ++x) pixel[x] = point_target(row, x, delta_row[x], W, H, delta_prime[x]);
 }
 

@@ -23,9 +23,10 @@ struct PointTargets {
 
 // point_target for every sample of the row, in memory order.
 STEREOCAST_ROW_BODY
-void warp_point_row_body(const RowWarp& row_warp, const float* __restrict delta_row, int n, int W,
-                         int H, std::int32_t* __restrict pixel, float* __restrict delta_prime) {
-  const RowWarp k = row_warp;  // a local copy: its fields stay in registers
+void warp_point_row_body(const WarpPlan& plan, int y, const float* __restrict delta_row, int n,
+                         int W, int H, std::int32_t* __restrict pixel,
+                         float* __restrict delta_prime) {
+  const RowWarp k(plan, y);
   STEREOCAST_ROW_LOOP_IVDEP
   for (int x = 0; x < n; ++x) {
     float dp;
@@ -154,7 +155,7 @@ void paint_point_targets(const RowKernels& kernels, const Reference& ref, const 
   float* const delta_prime = thread_buffer(targets.delta_prime, n);
   const Planes planes(out);
   order.for_each_row([&](int y) {
-    kernels.warp_point_row(RowWarp(plan, y), ref.delta().row(y), n, W, H, pixel, delta_prime);
+    kernels.warp_point_row(plan, y, ref.delta().row(y), n, W, H, pixel, delta_prime);
     paint_point_row(planes, order, pixel, delta_prime, ref.colour().row(y));
   });
 }

@@ -100,7 +100,6 @@ TEST_P(RowKernelLevels, WarpRowsGiveTheBaselineBits) {
   for (int trial = 0; trial < 200; ++trial) {
     const WarpPlan plan = random_plan(rng);
     const int y = int(rng() % 120);
-    const RowWarp row(plan, y);
     const std::vector<float> delta = random_delta(rng, trial % 3 == 0 ? 1e-3f : 0.3f);
     const int W = 150 + int(rng() % 100), H = 80 + int(rng() % 80);
     struct Out {
@@ -114,7 +113,7 @@ TEST_P(RowKernelLevels, WarpRowsGiveTheBaselineBits) {
     };
     const auto run = [&](const RowKernels& k) {
       Out o;
-      k.warp_point_row(row, delta.data(), kN, W, H, o.pixel.data(), o.f[0].data());
+      k.warp_point_row(plan, y, delta.data(), kN, W, H, o.pixel.data(), o.f[0].data());
       k.warp_splat_row(plan, y, 2.5f, delta.data(), kN, W, H, o.first.data(), o.columns.data(),
                        o.rows.data(), o.f[1].data());
       k.warp_vertex_row(plan, y, delta.data(), kN, W, H, o.f[2].data(), o.f[3].data(),
