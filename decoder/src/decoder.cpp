@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <string>
 #include <utility>
 
 #include "stereocast/receiver.h"
@@ -158,6 +159,20 @@ const UnitReferences& Decoder::unit() const { return *state_->current; }
 std::uint64_t Decoder::unit_position() const { return state_->position; }
 double Decoder::unit_seconds() const { return state_->current_seconds; }
 int Decoder::threads() const { return state_->receiver.threads(); }
+
+Result<Decoder> Decoder::of_whole_stream(std::span<const std::uint8_t> bytes,
+                                         DecoderOptions options) {
+  Decoder decoder(std::move(options));
+  decoder.push(bytes);
+  decoder.close();
+  STEREOCAST_ASSIGN_OR_RETURN(const bool unit, decoder.next_unit());
+  if (const std::vector<StreamError> errors = decoder.take_errors(); !errors.empty())
+    return Status(ErrorCode::kCorruptStream, "the stream is damaged at byte " +
+                                                 std::to_string(errors.front().offset) + ": " +
+                                                 errors.front().message);
+  if (!unit) return Status(ErrorCode::kCorruptStream, "the stream has no unit");
+  return decoder;
+}
 
 void Decoder::render(std::span<const View> desired, std::span<WarpedImage> out) {
   assert(has_unit());

@@ -330,11 +330,12 @@ class VertexRowCache {
 
 thread_local VertexRow VertexRowCache::rows_[2];
 
-// The point pass (point samples into the holes the mesh left), from the
-// targets the row warps stored. Only samples whose target was a hole paint, and such a
-// sample's δ' is recomputed exactly as the point warp computes it.
-void paint_points_into_holes(const Reference& ref, const WarpPlan& plan,
-                             const std::int32_t* targets, WarpedImage& out) {
+// The point pass: point samples into the holes the mesh left, from the targets the row warps
+// stored. Only samples whose target was a hole paint, and such a sample's δ' is recomputed
+// exactly as the point warp computes it. (paint_points_into_holes is another thing: the point
+// kernel as the hole filler of a second reference.)
+void paint_point_pass(const Reference& ref, const WarpPlan& plan, const std::int32_t* targets,
+                      WarpedImage& out) {
   // The holes the mesh left are where points may paint, even over an earlier point: a
   // pixel a point paints is marked 2 (still allowed, no longer a hole) and turned to 0 at
   // the end, so no copy of the mask is needed.
@@ -380,7 +381,7 @@ void paint_facets_with(const RowKernels& kernels, const Reference& ref, const Wa
     for (int y = 0; y < m; ++y)
       kernels.warp_point_row(plan, y, ref.delta().row(y), n, W, H,
                              point_targets + static_cast<std::size_t>(y) * n, dp);
-    paint_points_into_holes(ref, plan, point_targets, out);
+    paint_point_pass(ref, plan, point_targets, out);
     return;
   }
   VertexRowCache cache(kernels, ref, plan, W, H, point_targets);
@@ -397,7 +398,7 @@ void paint_facets_with(const RowKernels& kernels, const Reference& ref, const Wa
     paint_cell_row(results, order, out,
                    [&](int i) { paint_complex_cell(top, bottom, i, plan, options, W, H, out); });
   });
-  paint_points_into_holes(ref, plan, point_targets, out);
+  paint_point_pass(ref, plan, point_targets, out);
 }
 
 }  // namespace
@@ -422,5 +423,3 @@ void paint_facets(const Reference& ref, const WarpPlan& plan, const OcclusionOrd
 }
 
 }  // namespace stereocast::detail::plain
-
-namespace stereocast::detail::fast {}  // namespace stereocast::detail::fast

@@ -49,12 +49,7 @@ Result<Decoder> receiver_for(const synth::Scene& scene, const synth::Rig& rig) {
   STEREOCAST_RETURN_IF_ERROR(writer.add(unit));
   DecoderOptions options;
   options.threads = 2;
-  Decoder decoder(options);
-  decoder.push(writer.finish());
-  decoder.close();
-  STEREOCAST_ASSIGN_OR_RETURN(const bool decoded, decoder.next_unit());
-  if (!decoded) return Status(ErrorCode::kCorruptStream, "the demo's stream did not decode");
-  return decoder;
+  return Decoder::of_whole_stream(writer.finish(), options);
 }
 
 Status run_demo(const DemoOptions& options) {

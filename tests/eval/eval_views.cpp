@@ -101,11 +101,7 @@ Result<WarpedImage> decoded(const std::vector<std::uint8_t>& bytes, const View& 
                             const SynthesisOptions& synthesis) {
   DecoderOptions options;
   options.synthesis = synthesis;
-  Decoder decoder(options);
-  decoder.push(bytes);
-  decoder.close();
-  STEREOCAST_ASSIGN_OR_RETURN(const bool unit, decoder.next_unit());
-  if (!unit) return Status(ErrorCode::kCorruptStream, "the stream has no unit");
+  STEREOCAST_ASSIGN_OR_RETURN(Decoder decoder, Decoder::of_whole_stream(bytes, options));
   const View views[] = {desired};
   WarpedImage out[1];
   decoder.render(views, out);

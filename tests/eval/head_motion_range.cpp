@@ -149,21 +149,16 @@ struct Setup {
 // A Decoder whose current unit is `unit`, written as a lossless stream.
 Decoder receiver_of(const AccessUnit& unit) {
   StreamWriter writer{StreamOptions{}};
-  if (const Status added = writer.add(unit); !added.ok()) {
-    std::fprintf(stderr, "writing the stream: %s\n", added.message().c_str());
-    std::exit(1);
-  }
   DecoderOptions options;
   options.threads = 2;
-  Decoder decoder(options);
-  decoder.push(writer.finish());
-  decoder.close();
-  const Result<bool> made = decoder.next_unit();
-  if (!made.ok() || !*made || !decoder.take_errors().empty()) {
-    std::fprintf(stderr, "the stream did not decode whole\n");
+  Status added = writer.add(unit);
+  Result<Decoder> decoder = added.ok() ? Decoder::of_whole_stream(writer.finish(), options)
+                                       : Result<Decoder>(std::move(added));
+  if (!decoder.ok()) {
+    std::fprintf(stderr, "the unit's stream: %s\n", decoder.status().message().c_str());
     std::exit(1);
   }
-  return decoder;
+  return std::move(*decoder);
 }
 
 // The layer an encoder could at best send on the pixels of `layer`: the true nearest surface

@@ -94,6 +94,24 @@ TEST(DecoderApi, ADamagedUnitCostsOnlyItselfAndIsReported) {
   EXPECT_TRUE(decoder.take_errors().empty()) << "errors are handed out once";
 }
 
+TEST(DecoderApi, AWholeStreamInMemoryOpensAtItsFirstUnitOrNamesItsDamage) {
+  std::vector<std::uint8_t> bytes = pair_stream(2);
+  const Result<Decoder> whole = Decoder::of_whole_stream(bytes);
+  ASSERT_TRUE(whole.ok()) << whole.status().message();
+  EXPECT_TRUE(whole->has_unit());
+  EXPECT_EQ(whole->unit_position(), 0u);
+
+  bytes[bytes.size() / 4] ^= 0x5A;  // inside the first unit
+  const Result<Decoder> damaged = Decoder::of_whole_stream(bytes);
+  ASSERT_FALSE(damaged.ok());
+  EXPECT_EQ(damaged.status().code(), ErrorCode::kCorruptStream);
+  EXPECT_NE(damaged.status().message().find("damaged at byte"), std::string::npos)
+      << damaged.status().message();
+
+  const std::vector<std::uint8_t> header_only(bytes.begin(), bytes.begin() + 16);
+  EXPECT_FALSE(Decoder::of_whole_stream(header_only).ok());
+}
+
 TEST(DecoderApi, StreamsOneAfterAnotherMakeOneTimeline) {
   std::vector<std::uint8_t> bytes = pair_stream(2);
   const std::vector<std::uint8_t> second = pair_stream(2);

@@ -104,6 +104,12 @@ class Decoder {
 
   int threads() const;
 
+  // A decoder over a stream held in memory, its first unit current: the road from bytes an
+  // encoder just wrote to their views (evaluations, demos, tests). Nothing may be damaged up to
+  // that unit: kCorruptStream, naming the first damage, else when the stream has no unit.
+  static Result<Decoder> of_whole_stream(std::span<const std::uint8_t> bytes,
+                                         DecoderOptions options = {});
+
  private:
   struct State;
   std::unique_ptr<State> state_;
