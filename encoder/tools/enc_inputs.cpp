@@ -192,6 +192,16 @@ Result<FrameReader> FrameReader::open(const InputSpec& spec) {
 double FrameReader::frame_rate() const {
   if (left_->video() && left_->rate_numerator() > 0)
     return double(left_->rate_numerator()) / left_->rate_denominator();
+  // --timestamps: the mean rate over the frames taken, from the first to the last time the
+  // file gives for them (the rate control spends rate × duration on those frames; --fps is
+  // for sequences without times).
+  const std::int64_t known = std::int64_t(timestamp_ns_.size());
+  const std::int64_t end = total_ < 0 ? known : std::min(known, spec_.start + total_);
+  std::optional<std::pair<std::int64_t, std::int64_t>> first, last;  // (frame, ns)
+  for (std::int64_t i = spec_.start; i < end; ++i)
+    if (const auto& t = timestamp_ns_[std::size_t(i)]) (first ? last : first) = std::pair{i, *t};
+  if (first && last && last->second > first->second)
+    return double(last->first - first->first) * 1e9 / double(last->second - first->second);
   return spec_.fps;
 }
 

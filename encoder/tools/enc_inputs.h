@@ -71,7 +71,8 @@ class FrameReader {
   bool sequence() const { return sequence_; }
   bool has_alpha() const { return left_->has_alpha(); }
   const std::string& name() const { return left_->name(); }  // the left (or packed) input
-  // Frames per second: a video's own rate when it declares one, else --fps.
+  // Frames per second: a video's own rate when it declares one; for an image sequence with
+  // --timestamps, the mean rate of the frames taken; else --fps.
   double frame_rate() const;
   // Frames it will give; -1 when only the end of a video tells.
   std::int64_t total() const { return total_; }

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "enc_inputs.h"
@@ -317,6 +318,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
   std::string matches_csv = "frame,left_x,left_y,right_x,right_y\n";
   std::string size_text;
   Progress progress(reader.total());
+  std::set<std::string> said;  // the encoder's notes printed so far
   for (;;) {
     Result<std::optional<LoadedFrame>> frame = reader.next(*cameras);
     if (!frame.ok()) return report(exit_code_of(frame.status()), frame.status());
@@ -326,7 +328,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features
     EncodeDiagnostics diagnostics;
     auto views = sequence_encoder.encode(input.left, input.right, &diagnostics);
     totals.kept += sequence_encoder.kept_fraction();
-    for (const std::string& note : diagnostics.notes) std::fprintf(stderr, "%s\n", note.c_str());
+    for (const std::string& note : diagnostics.notes)  // each once, not once a frame
+      if (said.insert(note).second) std::fprintf(stderr, "%s\n", note.c_str());
     if (!views.ok()) return report(exit_code_of(views.status()), views.status());
     report_slow_stages(index, diagnostics.times);
     add_times(totals.times, diagnostics.times);

@@ -33,6 +33,16 @@ sys.exit(0 if abs(int(sys.argv[2]) * 8 / rate - 1) <= 0.10 else 1)
 PY
 done
 
+# The same 25 frames with EuRoC's 20 frames/s in a timestamps file: 1.25 s of programme, so
+# the rate control must work from the times, not from --fps's default of 25.
+python3 -c 'print("frame,timestamp_ns"); [print(f"{i},{1403715273262142976 + i * 50000000}") for i in range(25)]' > "$work/ts20.csv"
+check "--bitrate 1M with --timestamps encodes" 0 "" "$enc" "${inputs[@]}" --bitrate 1M \
+  --timestamps "$work/ts20.csv" -o "$work/t.scast"
+bytes=$(stat -c %s "$work/t.scast")
+python3 -c "import sys; sys.exit(0 if abs($bytes * 8 / 1.25e6 - 1) <= 0.10 else 1)" &&
+  pass "--bitrate 1M at 20 frames/s: $bytes bytes within 10% of rate x 1.25 s" ||
+  fail "--bitrate 1M at 20 frames/s: $bytes bytes, not within 10% of 156250"
+
 check "--quality 30 --gop 0.4 encodes" 0 "" "$enc" "${inputs[@]}" --quality 30 --gop 0.4 -o "$work/q.scast"
 check "the stream is valid" 0 "" "$inspect" --check "$work/q.scast"
 ra=$("$inspect" --json "$work/q.scast" | python3 -c '
