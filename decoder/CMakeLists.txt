@@ -10,6 +10,7 @@ add_library(stereocast_decoder
   src/decoder.cpp
   src/viewing_zone.cpp
   src/view_synthesis.cpp
+  src/view_density.cpp
   src/resample.cpp
   src/fetch_backward.cpp
   src/fetch_backward_fast.cpp

@@ -117,6 +117,11 @@ stereocast_test(test_occlusion_layer unit/test_occlusion_layer.cpp)
 target_link_libraries(test_occlusion_layer PRIVATE stereocast_encoder stereocast_synth)
 
 # Every entry of the row-kernel table at every CPU level against the baseline entry.
+# Magnified views synthesised at the references' density (decoder/src/view_density.h).
+stereocast_test(test_view_density unit/test_view_density.cpp)
+target_link_libraries(test_view_density PRIVATE stereocast_decoder stereocast_synth)
+target_include_directories(test_view_density PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)
+
 stereocast_test(test_row_kernels unit/test_row_kernels.cpp)
 target_link_libraries(test_row_kernels PRIVATE stereocast_decoder)
 target_include_directories(test_row_kernels PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)

@@ -9,6 +9,7 @@
 #include "back_projection.h"
 #include "delta_refinement.h"
 #include "stereocast/composite.h"
+#include "view_density.h"
 #include "warp_kernels.h"
 
 namespace stereocast {
@@ -146,7 +147,17 @@ void synthesize_view(std::span<const Reference* const> references, const View& d
                    [&](const Reference* a, const Reference* b) {
                      return centre_distance(*a, desired) < centre_distance(*b, desired);
                    });
-  composite_forward(by_distance, desired, options, out, scratch);
+  // The surfaces carry no detail finer than a reference pixel: where those cover several
+  // desired pixels, the forward part runs at the references' density.
+  if (const int k = detail::density_factor(references, desired, options.max_density_factor);
+      k >= 2) {
+    composite_forward(by_distance, detail::coarser_view(desired, k), options, scratch.coarse,
+                      scratch);
+    detail::upsample_forward(scratch.coarse, k, kSameSurface, desired.width(), desired.height(),
+                             out);
+  } else {
+    composite_forward(by_distance, desired, options, out, scratch);
+  }
   const bool backward = options.fetch != ColourFetch::kForwardWarp;
   if (backward && by_distance.size() >= 2)
     detail::refine_delta_by_photo_consistency(*by_distance[0], *by_distance[1], desired,

@@ -139,11 +139,11 @@ void facets_magnified(benchmark::State& state, const detail::WarpKernels& kernel
   }
 }
 
-// Both eyes at 1920x1080 from two 480x270 references, the default synthesis, 2 threads.
-void stereo_frame_magnified(benchmark::State& state) {
+// Both eyes at 1920x1080 from two 480x270 references, 2 threads.
+void stereo_frame_magnified(benchmark::State& state, const SynthesisOptions& options) {
   const BenchScene& s = scene_of_size(480, 270);
   const std::array<const Reference*, 2> refs{s.left.get(), s.right.get()};
-  Receiver receiver(2, SynthesisOptions{});
+  Receiver receiver(2, options);
   receiver.set_references(refs);
   const std::array<View, 2> eyes{magnified(s.left_eye, 4), magnified(s.right_eye, 4)};
   std::array<WarpedImage, 2> out;
@@ -214,7 +214,22 @@ void register_all() {
                 [](benchmark::State& st) { facets_magnified(st, detail::active_warp_kernels()); });
   add_magnified("facets_plain",
                 [](benchmark::State& st) { facets_magnified(st, detail::plain_warp_kernels()); });
-  add_magnified("stereo_frame_default_threads_2", stereo_frame_magnified);
+  // The forward part at the references' density (4x coarser here: view_density.h), and
+  // the same at full size (max_density_factor = 1), what every view cost before.
+  SynthesisOptions full_size;
+  full_size.max_density_factor = 1;
+  SynthesisOptions real_time_full_size = real_time();
+  real_time_full_size.max_density_factor = 1;
+  const std::pair<std::string, SynthesisOptions> magnified_configurations[] = {
+      {"default", SynthesisOptions{}},
+      {"default_full_size", full_size},
+      {"real_time", real_time()},
+      {"real_time_full_size", real_time_full_size}};
+  for (const auto& [name, options] : magnified_configurations) {
+    const SynthesisOptions o = options;
+    add_magnified("stereo_frame_" + name + "_threads_2",
+                  [o](benchmark::State& st) { stereo_frame_magnified(st, o); });
+  }
 }
 
 // ---- Receiver figures (issue 6): peak memory, memory per viewer, pose-to-frame time.

@@ -115,6 +115,11 @@ struct SynthesisOptions {
   double distance_exponent = 1.0;
   // When on, applied before the backward fetch, with the two references nearest the view.
   DeltaRefinementOptions refinement;
+  // Where the desired view magnifies every reference (each reference pixel covering k x k
+  // desired pixels or more, k >= 2), the forward part is synthesised on a view k times
+  // coarser and brought up (decoder/src/view_density.h); the colours are still read back per
+  // desired pixel. k is at most this; 1 synthesises every view at its own size.
+  int max_density_factor = 8;
   // The exposure correction each reference's texture carries (UnitReferences::exposure), in
   // the order of the references; empty: none. The output is returned to the exposure
   // interpolated at the desired view (exposure_at_view, by the blending weights).
@@ -128,6 +133,7 @@ SynthesisOptions real_time_synthesis();
 // Storage a synthesis reuses from call to call (no per-frame allocation once sized).
 struct SynthesisScratch {
   WarpedImage warped;
+  WarpedImage coarse;  // the forward part at the references' density (max_density_factor)
   Plane<float> weight;
   // The δ' refinement's per-pixel step and cost, its window sums, and the windowed cost of
   // each hypothesis.
