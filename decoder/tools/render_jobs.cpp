@@ -12,6 +12,12 @@
 #include <thread>
 #include <vector>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "stereocast/image_io.h"
 #include "stereocast/pose_prediction.h"
 
@@ -98,6 +104,12 @@ class FileWriter {
 
  private:
   void work() {
+    // Below the synthesis threads: writing is what may wait (the queue holds the frames), and
+    // the frame times -v reports are then the synthesis's own, not a share of the cores.
+    // Linux gives each thread its own nice value; elsewhere this may lower the whole process.
+#ifdef __linux__
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
     while (true) {
       std::function<Status()> job;
       {
@@ -119,6 +131,30 @@ class FileWriter {
   std::deque<std::function<Status()>> jobs_;
   bool closing_ = false;
   std::vector<std::thread> threads_;  // last: started once the rest is built
+};
+
+// Images the writers are done with, for the next ones to be rendered into: a fresh 1080p eye
+// image (colour, δ', holes: 16 MB) costs its first-touch page faults, which on a virtual
+// machine took longer than synthesising it (about 40 ms). Declared before the FileWriter, so
+// it outlives the writers' threads.
+template <typename T>
+class Recycler {
+ public:
+  T take() {
+    std::lock_guard lock(mutex_);
+    if (free_.empty()) return T{};
+    T item = std::move(free_.back());
+    free_.pop_back();
+    return item;
+  }
+  void give(T item) {
+    std::lock_guard lock(mutex_);
+    free_.push_back(std::move(item));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<T> free_;
 };
 
 // Frames are written one after another, beside the synthesis: fast PNG compression.
@@ -172,6 +208,7 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
   SummaryCollector summary;
   bool damaged = false;
   {
+    Recycler<WarpedImage> recycled;
     FileWriter writer(summary, 4 * std::max<std::size_t>(1, cameras.size()), decoder.threads());
     std::vector<View> desired;
     for (const RigCamera& c : cameras) desired.push_back(c.view);
@@ -197,10 +234,12 @@ RenderSummary render_cameras(Decoder& decoder, const std::vector<RigCamera>& cam
         }
         summary.add_image(images[c].hole_fraction());
         const std::string stem = single ? name : name + "_" + six_digits(position);
-        writer.add([&settings, stem, image = std::move(images[c])] {
-          return write_outputs(settings, stem, image);
+        writer.add([&settings, &recycled, stem, image = std::move(images[c])]() mutable {
+          const Status written = write_outputs(settings, stem, image);
+          recycled.give(std::move(image));
+          return written;
         });
-        images[c] = WarpedImage{};
+        images[c] = recycled.take();
       }
     }
     damaged |= report_stream_errors(decoder, settings.input);
@@ -231,6 +270,7 @@ RenderSummary render_stereo_samples(Decoder& decoder, long count, TimeOf time_of
   SummaryCollector summary;
   bool damaged = false;
   {
+    Recycler<StereoFrame> recycled;
     FileWriter writer(summary, 4, decoder.threads());
     StereoFrame frame;
     for (long job = 0; job < count; ++job) {
@@ -261,16 +301,23 @@ RenderSummary render_stereo_samples(Decoder& decoder, long count, TimeOf time_of
       }
       summary.add_image(frame.left.hole_fraction());
       summary.add_image(frame.right.hole_fraction());
-      writer.add([&settings, name = six_digits(std::uint64_t(job)), eyes = std::move(frame)] {
-        const bool separate = settings.layout == StereoLayout::kSeparate;
-        STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_left", eyes.left, separate));
-        STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_right", eyes.right, separate));
-        if (separate) return Status::Ok();
-        return write_image(in_dir(settings.output_dir, name + ".png"),
-                           compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout),
-                           kFrameWriting);
+      writer.add([&settings, &recycled, name = six_digits(std::uint64_t(job)),
+                  eyes = std::move(frame)]() mutable {
+        const auto write = [&]() -> Status {
+          const bool separate = settings.layout == StereoLayout::kSeparate;
+          STEREOCAST_RETURN_IF_ERROR(write_outputs(settings, name + "_left", eyes.left, separate));
+          STEREOCAST_RETURN_IF_ERROR(
+              write_outputs(settings, name + "_right", eyes.right, separate));
+          if (separate) return Status::Ok();
+          return write_image(in_dir(settings.output_dir, name + ".png"),
+                             compose_stereo(eyes.left.colour, eyes.right.colour, settings.layout),
+                             kFrameWriting);
+        };
+        const Status written = write();
+        recycled.give(std::move(eyes));
+        return written;
       });
-      frame = StereoFrame{};
+      frame = recycled.take();
       report_progress(job + 1, count, settings.verbose);
     }
   }
