@@ -112,6 +112,25 @@ TEST(Composite, NearerSampleWinsSameSurfaceBlendsAndHolesFillFromTheBackgroundSi
   }
 }
 
+// Large references are fitted on a regular subsample (every third sample of every third row
+// at 1024x768): the same correction, within the same bounds.
+TEST(Exposure, FitOnASubsampleOfLargeReferencesUndoesAGainAndOffset) {
+  const synth::Scene scene = synth::make_scene("boxes").value();
+  const synth::Rig rig = synth::default_rig(scene, 1024, 768);
+  synth::Rendering l = synth::render(scene, rig.left), r = synth::render(scene, rig.right);
+  for (std::size_t i = 0; i < r.colour.size(); ++i)
+    r.colour.data()[i] = std::uint8_t(std::lround(0.8 * r.colour.data()[i] + 10));
+  const ExposureCorrection c =
+      fit_exposure(Reference::create(rig.left, l.colour, l.delta).value(),
+                   Reference::create(rig.right, r.colour, r.delta).value());
+  EXPECT_GT(c.samples, 20000);
+  EXPECT_LT(c.samples, 1024 * 768 / 4) << "fitted on a subsample";
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(c.gain[k], 1.25, 0.03) << k;
+    EXPECT_NEAR(c.offset[k], -12.5, 3.0) << k;
+  }
+}
+
 TEST(Exposure, FitBetweenReferencesUndoesAGainAndOffset) {
   const synth::Scene scene = synth::make_scene("boxes").value();
   const synth::Rig rig = synth::default_rig(scene, 320, 240);
