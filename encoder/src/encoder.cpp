@@ -130,25 +130,38 @@ ReferenceView reference_of(const ViewInput& input, DeltaMap delta) {
 // `status` with its code replaced: a failure kind the caller's exit code depends on.
 Status as(ErrorCode code, const Status& status) { return Status(code, status.message()); }
 
-// The sparse stage: features, matches, RANSAC inliers (reported in `diagnostics`).
+// The sparse stage: features, matches, RANSAC inliers (reported in `diagnostics`). The
+// preset's ORB features (kLive), where they give fewer inliers than the encoder needs
+// (smooth textures starve a corner detector), give way to SIFT's: the faster features never
+// fail a pair that the default ones match.
 Result<EpipolarFit> sparse_matches(const Image& left, const Image& right,
                                    const EncoderOptions& options, int threads,
                                    EncodeDiagnostics& diagnostics) {
   StageClock clock;
-  Result<FeatureMatches> matches =
-      match_features(left, right, options.features, kFeatureMaxSide, threads);
-  diagnostics.times.features = clock.lap();
-  if (!matches.ok()) return matches.status();
-  MatchReport& report = diagnostics.matches;
-  report.keypoints_left = matches->keypoints_left;
-  report.keypoints_right = matches->keypoints_right;
-  report.matches = static_cast<int>(matches->pairs.size());
-  EpipolarFit fit = fit_epipolar_geometry(matches->pairs);
-  diagnostics.times.matching = clock.lap();
-  report.inliers = static_cast<int>(fit.inliers.size());
-  report.residual_px = fit.residual_px;
-  report.median_row_offset_px = fit.median_row_offset_px;
-  return fit;
+  const bool orb_first = !options.features && options.preset == EncoderPreset::kLive;
+  FeatureKind kind = options.features.value_or(orb_first ? FeatureKind::kOrb : FeatureKind::kSift);
+  diagnostics.times.features = 0;
+  diagnostics.times.matching = 0;
+  while (true) {
+    Result<FeatureMatches> matches = match_features(left, right, kind, kFeatureMaxSide, threads);
+    diagnostics.times.features += clock.lap();
+    if (!matches.ok()) return matches.status();
+    EpipolarFit fit = fit_epipolar_geometry(matches->pairs);
+    diagnostics.times.matching += clock.lap();
+    if (kind == FeatureKind::kOrb && orb_first &&
+        static_cast<int>(fit.inliers.size()) < options.min_inliers) {
+      kind = FeatureKind::kSift;
+      continue;
+    }
+    MatchReport& report = diagnostics.matches;
+    report.keypoints_left = matches->keypoints_left;
+    report.keypoints_right = matches->keypoints_right;
+    report.matches = static_cast<int>(matches->pairs.size());
+    report.inliers = static_cast<int>(fit.inliers.size());
+    report.residual_px = fit.residual_px;
+    report.median_row_offset_px = fit.median_row_offset_px;
+    return fit;
+  }
 }
 
 // The support points (`support`, rectified coordinates) that are row-aligned, and the

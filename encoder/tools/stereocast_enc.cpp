@@ -56,7 +56,8 @@ constexpr const char* kExitCodeTable =
 
 struct ToolOptions {
   InputSpec input;
-  std::string output, dump_delta, dump_matches, texture = "lossless", features = "sift";
+  std::string output, dump_delta, dump_matches, texture = "lossless",
+                                                features;  // empty: the preset's
   std::string packing, container, send_log;
   double delta_precision_px = 0.05;
   int threads = 0;
@@ -236,7 +237,7 @@ class Progress {
 };
 
 // Encodes every frame and writes the outputs; returns the exit code.
-int run(const ToolOptions& o, const TextureChoice& texture, FeatureKind features) {
+int run(const ToolOptions& o, const TextureChoice& texture, std::optional<FeatureKind> features) {
   const auto start = std::chrono::steady_clock::now();
   Result<FrameReader> opened = FrameReader::open(o.input);
   if (!opened.ok())
@@ -494,7 +495,8 @@ int main(int argc, char** argv) {
                  "containers: a CSV line per unit sent (index,pts,random_access,sent_us), for "
                  "measuring a live chain");
   app.add_option("--texture", o.texture, "lossless | jpeg:QUALITY (1..100)");
-  app.add_option("--features", o.features, "sift | orb | akaze");
+  app.add_option("--features", o.features,
+                 "sift | orb | akaze (default: the preset's, orb for live, sift otherwise)");
   app.add_option("--preset", o.preset,
                  "δ estimation: best (every stage), balanced (no segment-plane repair), live "
                  "(coarser matching, no repairs): docs/encoder_presets.md")
@@ -535,8 +537,10 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kUsage;
   }
   TextureChoice texture;
-  FeatureKind features = FeatureKind::kSift;
-  if (!parse_texture(o.texture, texture) || !parse_features(o.features, features))
+  std::optional<FeatureKind> features;  // none: the preset's
+  FeatureKind chosen = FeatureKind::kSift;
+  if (!o.features.empty() && parse_features(o.features, chosen)) features = chosen;
+  if (!parse_texture(o.texture, texture) || (!o.features.empty() && !features))
     return report(kUsage, Status(ErrorCode::kInvalidArgument,
                                  "--texture takes lossless or jpeg:1..100, --features "
                                  "sift, orb or akaze"));

@@ -4,6 +4,7 @@
 // disparity is off by more than T px; a pixel a method leaves invalid counts as wrong.
 //
 //   stereocast-eval-disparity DATA_DIR [--require-better] [--preset best|balanced|live]
+//                             [--features sift|orb|akaze]
 //
 // DATA_DIR holds middlebury2003/{cones,teddy}/{im2.png,im6.png,disp2.pgm,disp6.pgm}
 // (ground truth: grey / 4 px, 0 unknown). With --require-better the exit status is 1 unless
@@ -150,6 +151,14 @@ int main(int argc, char** argv) {
         options.preset = stereocast::EncoderPreset::kBalanced;
       else if (preset != "best")
         return std::fprintf(stderr, "unknown preset %s\n", preset.c_str()), 2;
+    } else if (a == "--features" && i + 1 < argc) {
+      const std::string kind = argv[++i];
+      if (kind == "orb")
+        options.features = stereocast::FeatureKind::kOrb;
+      else if (kind == "akaze")
+        options.features = stereocast::FeatureKind::kAkaze;
+      else if (kind != "sift")
+        return std::fprintf(stderr, "unknown features %s\n", kind.c_str()), 2;
     } else {
       return std::fprintf(stderr, "unexpected argument %s\n", a.c_str()), 2;
     }

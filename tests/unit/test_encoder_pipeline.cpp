@@ -129,6 +129,32 @@ TEST(Encoder, CoarseToFineStaysClose) {
   EXPECT_LT(bad2, 15.0);
 }
 
+// The live preset's ORB features give way to SIFT's where they find fewer inliers than the
+// encoder needs: on the boxes pair (smooth procedural texture, few corners) a bound between
+// the two counts fails ORB alone and passes the preset.
+TEST(Encoder, LivePresetFallsBackToSiftWhereOrbFindsTooFewMatches) {
+  const SyntheticPair p = render_pair("boxes");
+  const auto inliers = [&](std::optional<FeatureKind> features, int min_inliers) {
+    EncoderOptions options;
+    options.preset = EncoderPreset::kLive;
+    options.features = features;
+    options.min_inliers = min_inliers;
+    EncodeDiagnostics diagnostics;
+    const auto views =
+        encode_frame(input_of("left", p.rig.left, p.left.colour),
+                     input_of("right", p.rig.right, p.right.colour), options, &diagnostics);
+    return views.ok() ? diagnostics.matches.inliers : -1;
+  };
+  const int orb = inliers(FeatureKind::kOrb, 8), sift = inliers(FeatureKind::kSift, 8);
+  std::printf("boxes inliers: ORB %d, SIFT %d\n", orb, sift);
+  ASSERT_GT(orb, 8);
+  ASSERT_GT(sift, orb + 1) << "the scene no longer separates the two";
+  const int bound = orb + 1;
+  EXPECT_EQ(inliers(FeatureKind::kOrb, bound), -1) << "ORB alone has too few";
+  EXPECT_EQ(inliers(std::nullopt, bound), sift) << "the preset fell back to SIFT";
+  EXPECT_EQ(inliers(std::nullopt, 8), orb) << "and uses ORB where it finds enough";
+}
+
 TEST(Encoder, TexturelessPairIsTooFewMatches) {
   const RigCamera l = default_left_camera(200, 150), r = default_right_camera(200, 150);
   const Image flat(200, 150, 3, 128);

@@ -45,13 +45,17 @@ enum class FeatureKind { kSift, kOrb, kAkaze };
 //   kBest:     every stage (the default);
 //   kBalanced: the colour-segment plane repair skipped, the rest as kBest;
 //   kLive:     matched at a quarter of the full-resolution cost volume's size at most, without
-//              the two repair stages, with a lighter final smoothing.
+//              the two repair stages, with a lighter final smoothing, and ORB features
+//              (unless `features` says otherwise).
 // Measured per preset (time per 1080p frame, Middlebury bad-1): docs/encoder_presets.md.
 enum class EncoderPreset { kBest, kBalanced, kLive };
 
 struct EncoderOptions {
   EncoderPreset preset = EncoderPreset::kBest;
-  FeatureKind features = FeatureKind::kSift;
+  // The sparse stage's features; none: the preset's, ORB for kLive (the same bad-1 on
+  // Middlebury as SIFT within 0.01 points, in half the time of both pairs, a ninth of the
+  // features' time), SIFT otherwise.
+  std::optional<FeatureKind> features;
   // Worker threads for every stage (OpenCV's included); 0 = all hardware threads.
   int threads = 0;
   // Fewer RANSAC inliers than this fails with EncodeFailure::kTooFewMatches.
