@@ -35,7 +35,7 @@ std::vector<double> magnifications(const Reference& r, const View& desired) {
       if (!pixel(x, y, d, x0, y0) || !pixel(x + 1, y, d, x1, y1) || !pixel(x, y + 1, d, x2, y2))
         continue;
       if (x0 < 0 || y0 < 0 || x0 > desired.width() - 1 || y0 > desired.height() - 1) continue;
-      // J = [a b; c d]; σ_min² = (|J|² − √(|J|⁴ − 4 det²)) / 2.
+      // J = [a b; c e]; σ_min² = (|J|² − √(|J|⁴ − 4 det²)) / 2.
       const double a = x1 - x0, b = x2 - x0, c = y1 - y0, e = y2 - y0;
       const double f2 = a * a + b * b + c * c + e * e, det = a * e - b * c;
       const double s2 = 0.5 * (f2 - std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det)));
