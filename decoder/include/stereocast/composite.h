@@ -148,10 +148,11 @@ struct SynthesisScratch {
 // plane covered, and the residual holes are filled from the background side. With a backward
 // ColourFetch the δ' of the pixels the two nearest references both see is refined by their colour
 // agreement, and the colour of every covered pixel is read back from the references that see
-// its surface (SynthesisOptions). `out.holes` marks what no reference's forward warp (main
-// plane or layer) covered;
-// `out.delta` is the δ' the colours were fetched with. The exposure, when given, is returned
-// to the one interpolated at the desired view.
+// its surface (SynthesisOptions). A view that magnifies every reference has its forward part
+// done at the references' density and brought up (max_density_factor). `out.holes` marks what
+// no reference's forward warp (main plane or layer) covered; `out.delta` is the δ' the colours
+// were fetched with. The exposure, when given, is returned to the one interpolated at the
+// desired view.
 void synthesize_view(std::span<const Reference* const> references, const View& desired,
                      const SynthesisOptions& options, WarpedImage& out, SynthesisScratch& scratch);
 // The same with default synthesis options around `options`.
