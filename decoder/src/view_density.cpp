@@ -194,7 +194,7 @@ void upsample_forward(const WarpedImage& coarse, int k, double same_surface, int
   };
   const float tolerance = float(same_surface);
   std::vector<Cell> cells(2 * std::size_t(w));
-  int cells_for = -1;  // the coarse row pair (its first row) `cells` describes
+  int cells_for = -1;  // the coarse row pair `cells` describes, as i0·h + i1
   for (int y = 0; y < H; ++y) {
     const Tap ty = rows[std::size_t(y)];
     const std::uint8_t* c0 = coarse.colour.row(ty.i0);
@@ -207,8 +207,10 @@ void upsample_forward(const WarpedImage& coarse, int k, double same_surface, int
       for (int i = 0; i < w; ++i) {
         const int j = std::min(i + 1, w - 1);
         cells[2 * std::size_t(i)] = split({d0[i], d0[j], d1[i], d1[j]}, tolerance);
-        cells[2 * std::size_t(i) + 1] = split({d0[i], d0[i], d1[i], d1[i]}, tolerance);
       }
+      // A column alone is the run before the first coarse centre and the one after the last.
+      for (const int i : {0, w - 1})
+        cells[2 * std::size_t(i) + 1] = split({d0[i], d0[i], d1[i], d1[i]}, tolerance);
     }
     // Everywhere the bilinear blend (one pass down the row, which vectorises) ...
     const WideRow& top = widen(ty.i0);
