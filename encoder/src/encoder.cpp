@@ -127,6 +127,24 @@ ReferenceView reference_of(const ViewInput& input, DeltaMap delta) {
                        std::nullopt};
 }
 
+}  // namespace
+
+std::optional<FeatureKind> parse_feature_kind(std::string_view name) {
+  if (name == "sift") return FeatureKind::kSift;
+  if (name == "orb") return FeatureKind::kOrb;
+  if (name == "akaze") return FeatureKind::kAkaze;
+  return std::nullopt;
+}
+
+std::optional<EncoderPreset> parse_encoder_preset(std::string_view name) {
+  if (name == "best") return EncoderPreset::kBest;
+  if (name == "balanced") return EncoderPreset::kBalanced;
+  if (name == "live") return EncoderPreset::kLive;
+  return std::nullopt;
+}
+
+namespace {
+
 // `status` with its code replaced: a failure kind the caller's exit code depends on.
 Status as(ErrorCode code, const Status& status) { return Status(code, status.message()); }
 

@@ -137,18 +137,6 @@ bool parse_texture(const std::string& text, TextureChoice& choice) {
   }
 }
 
-bool parse_features(const std::string& text, FeatureKind& kind) {
-  if (text == "sift")
-    kind = FeatureKind::kSift;
-  else if (text == "orb")
-    kind = FeatureKind::kOrb;
-  else if (text == "akaze")
-    kind = FeatureKind::kAkaze;
-  else
-    return false;
-  return true;
-}
-
 struct RunTotals {
   StageTimes times;
   double coding = 0;
@@ -264,9 +252,8 @@ int run(const ToolOptions& o, const TextureChoice& texture, std::optional<Featur
                  "right (rectified from its matches if their rows do not line up)\n");
   EncoderOptions options;
   options.features = features;
-  options.preset = o.preset == "live"       ? EncoderPreset::kLive
-                   : o.preset == "balanced" ? EncoderPreset::kBalanced
-                                            : EncoderPreset::kBest;
+  options.preset =
+      parse_encoder_preset(o.preset).value_or(EncoderPreset::kBest);  // CLI11 checked it
   options.threads = o.threads;
 #ifdef STEREOCAST_HAVE_BITSTREAM
   StreamOptions stream_options;
@@ -537,9 +524,9 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kUsage;
   }
   TextureChoice texture;
-  std::optional<FeatureKind> features;  // none: the preset's
-  FeatureKind chosen = FeatureKind::kSift;
-  if (!o.features.empty() && parse_features(o.features, chosen)) features = chosen;
+  // None: the preset's.
+  const std::optional<FeatureKind> features =
+      o.features.empty() ? std::nullopt : parse_feature_kind(o.features);
   if (!parse_texture(o.texture, texture) || (!o.features.empty() && !features))
     return report(kUsage, Status(ErrorCode::kInvalidArgument,
                                  "--texture takes lossless or jpeg:1..100, --features "

@@ -14,9 +14,7 @@ namespace stereocast::python {
 namespace {
 
 FeatureKind feature_kind(const std::string& name) {
-  if (name == "sift") return FeatureKind::kSift;
-  if (name == "orb") return FeatureKind::kOrb;
-  if (name == "akaze") return FeatureKind::kAkaze;
+  if (const std::optional<FeatureKind> kind = parse_feature_kind(name)) return *kind;
   throw py::value_error("features must be 'sift', 'orb' or 'akaze', not '" + name + "'");
 }
 

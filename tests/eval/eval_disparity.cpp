@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -145,20 +146,12 @@ int main(int argc, char** argv) {
       require_better = true;
     } else if (a == "--preset" && i + 1 < argc) {
       preset = argv[++i];
-      if (preset == "live")
-        options.preset = stereocast::EncoderPreset::kLive;
-      else if (preset == "balanced")
-        options.preset = stereocast::EncoderPreset::kBalanced;
-      else if (preset != "best")
-        return std::fprintf(stderr, "unknown preset %s\n", preset.c_str()), 2;
+      const std::optional<stereocast::EncoderPreset> p = stereocast::parse_encoder_preset(preset);
+      if (!p) return std::fprintf(stderr, "unknown preset %s\n", preset.c_str()), 2;
+      options.preset = *p;
     } else if (a == "--features" && i + 1 < argc) {
-      const std::string kind = argv[++i];
-      if (kind == "orb")
-        options.features = stereocast::FeatureKind::kOrb;
-      else if (kind == "akaze")
-        options.features = stereocast::FeatureKind::kAkaze;
-      else if (kind != "sift")
-        return std::fprintf(stderr, "unknown features %s\n", kind.c_str()), 2;
+      options.features = stereocast::parse_feature_kind(argv[++i]);
+      if (!options.features) return std::fprintf(stderr, "unknown features %s\n", argv[i]), 2;
     } else {
       return std::fprintf(stderr, "unexpected argument %s\n", a.c_str()), 2;
     }

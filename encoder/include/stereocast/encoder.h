@@ -29,6 +29,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stereocast/access_unit.h"
@@ -49,6 +50,11 @@ enum class FeatureKind { kSift, kOrb, kAkaze };
 //              (unless `features` says otherwise).
 // Measured per preset (time per 1080p frame, Middlebury bad-1): docs/encoder_presets.md.
 enum class EncoderPreset { kBest, kBalanced, kLive };
+
+// "sift", "orb", "akaze" and "best", "balanced", "live" (the tools' and bindings' names);
+// anything else: nothing.
+std::optional<FeatureKind> parse_feature_kind(std::string_view name);
+std::optional<EncoderPreset> parse_encoder_preset(std::string_view name);
 
 struct EncoderOptions {
   EncoderPreset preset = EncoderPreset::kBest;
