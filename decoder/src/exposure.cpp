@@ -4,42 +4,82 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <vector>
+
+#include "back_projection.h"
+#include "resample.h"
 
 namespace stereocast {
 namespace {
 
-// Samples of `anchor` that `warped` (the other reference in the anchor's view) reproduces
-// as the same surface, with a margin of one pixel where δ agrees all around.
-std::vector<std::size_t> co_visible_samples(const Reference& anchor, const WarpedImage& warped) {
+// One co-visible sample: the anchor's colour at one of its pixels and the other reference's
+// at the same surface point.
+struct ColourPair {
+  std::array<float, 3> anchor, other;
+};
+
+// The anchor's pixels on a grid of step `step` whose surface the other reference sees too,
+// away from edges in both: the anchor's δ agrees with the grid pixel's to 1% over its 3x3
+// neighbourhood, and the pixel's surface point, found in `other` by that δ
+// (BackProjection::locate), has `other`'s own δ within 1% of that point's δ there at all four
+// samples around it. An occluder in front of the point, or another surface, fails the second
+// test; the other's colour is read there bilinearly. Nothing is warped: each candidate costs
+// one projection and thirteen δ reads.
+//
+// Into `samples`, whose storage a caller keeps from one unit to the next (fresh pages cost
+// more than the fit on the machines measured).
+void co_visible_samples(const Reference& anchor, const Reference& other, int step,
+                        std::vector<ColourPair>& samples) {
   const int W = anchor.view().width(), H = anchor.view().height();
-  const auto agrees = [&](int x, int y) {
-    const float a = anchor.delta().at(x, y), w = warped.delta.at(x, y);
-    return !warped.holes.at(x, y) && is_known_delta(a) && std::abs(w - a) <= 0.01f * a;
-  };
-  std::vector<std::size_t> samples;
-  for (int y = 1; y + 1 < H; ++y) {
-    for (int x = 1; x + 1 < W; ++x) {
-      bool all = true;
-      for (int dy = -1; dy <= 1 && all; ++dy)
-        for (int dx = -1; dx <= 1 && all; ++dx) all = agrees(x + dx, y + dy);
-      if (all) samples.push_back(std::size_t(y) * W + x);
+  const int OW = other.view().width(), OH = other.view().height();
+  const detail::BackProjection to_other(other, anchor.view());
+  const auto close = [](float d, double ref) { return std::abs(d - ref) <= 0.01 * ref; };
+  samples.clear();
+  for (int y = 1; y + 1 < H; y += step) {
+    for (int x = 1; x + 1 < W; x += step) {
+      const float a = anchor.delta().at(x, y);
+      if (!is_known_delta(a)) continue;
+      bool smooth = true;
+      for (int dy = -1; dy <= 1 && smooth; ++dy)
+        for (int dx = -1; dx <= 1 && smooth; ++dx)
+          smooth = is_known_delta(anchor.delta().at(x + dx, y + dy)) &&
+                   close(anchor.delta().at(x + dx, y + dy), a);
+      double u, v;
+      if (!smooth || !to_other.locate(x, y, a, u, v)) continue;
+      const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
+      if (u0 < 0 || v0 < 0 || u0 + 1 >= OW || v0 + 1 >= OH) continue;
+      const double expected = to_other.reference_delta(x, y, a);
+      bool seen = expected > 0;
+      for (int k = 0; k < 4 && seen; ++k) {
+        const float d = other.delta().at(u0 + (k & 1), v0 + (k >> 1));
+        seen = is_known_delta(d) && close(d, expected);
+      }
+      if (!seen) continue;
+      ColourPair pair;
+      for (int c = 0; c < 3; ++c) pair.anchor[c] = anchor.colour().at(x, y, c);
+      pair.other = detail::sample_bilinear(other.colour(), u, v);
+      samples.push_back(pair);
     }
   }
-  return samples;
 }
 
 struct LineFit {
   double gain = 1, offset = 0, sigma = 0;
 };
 
-// Least squares a ≈ gain·b + offset over the samples with keep[i].
-LineFit fit_line(const std::vector<double>& a, const std::vector<double>& b,
-                 const std::vector<char>& keep) {
+// Least squares anchor ≈ gain·other + offset in channel c over the samples, or with `trim`
+// over those within 3 sigma (+ half a level) of that earlier fit only.
+LineFit fit_line(std::span<const ColourPair> samples, int c, const LineFit* trim = nullptr) {
+  const auto kept = [&](const ColourPair& p) {
+    return !trim || std::abs(p.anchor[c] - (trim->gain * p.other[c] + trim->offset)) <=
+                        3 * trim->sigma + 0.5;
+  };
   double n = 0, sa = 0, sb = 0, sbb = 0, sab = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!keep[i]) continue;
-    n += 1, sa += a[i], sb += b[i], sbb += b[i] * b[i], sab += a[i] * b[i];
+  for (const ColourPair& p : samples) {
+    if (!kept(p)) continue;
+    const double a = p.anchor[c], b = p.other[c];
+    n += 1, sa += a, sb += b, sbb += b * b, sab += a * b;
   }
   LineFit f;
   const double var_b = n * sbb - sb * sb;
@@ -50,63 +90,35 @@ LineFit fit_line(const std::vector<double>& a, const std::vector<double>& b,
     f.offset = (sa - f.gain * sb) / n;
   }
   double sse = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (keep[i]) sse += std::pow(a[i] - (f.gain * b[i] + f.offset), 2);
+  for (const ColourPair& p : samples) {
+    if (!kept(p)) continue;
+    const double r = p.anchor[c] - (f.gain * p.other[c] + f.offset);
+    sse += r * r;
+  }
   f.sigma = n > 0 ? std::sqrt(sse / n) : 0;
   return f;
 }
 
-// Every k-th sample of every k-th row of `r`, as the view whose pixel (x, y) is r's (kx, ky):
-// the same C and O, U and V k times longer (spec/conventions.md's P = [U | V | O]).
-Reference decimated(const Reference& r, int k) {
-  const View& v = r.view();
-  const int w = (v.width() + k - 1) / k, h = (v.height() + k - 1) / k;
-  Image colour(w, h, 3);
-  DeltaMap delta(w, h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      for (int c = 0; c < 3; ++c) colour.at(x, y, c) = r.colour().at(k * x, k * y, c);
-      delta.at(x, y) = r.delta().at(k * x, k * y);
-    }
-  const View small =
-      View::from_uvo(v.C(), v.U() * double(k), v.V() * double(k), v.O(), w, h).value();
-  return Reference::create(small, std::move(colour), std::move(delta)).value();
-}
-
 }  // namespace
 
-ExposureCorrection fit_exposure(const Reference& anchor_in, const Reference& other_in,
+ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
                                 long min_samples) {
   // A global gain and offset per channel: tens of thousands of co-visible samples fix them
   // as well as millions (the standard error of a least-squares fit falls as 1/√n), so large
-  // references are fitted on a regular subsample of both, at most about 2^16 samples (the
-  // receiver does this for every unit: at 1080p on 2^18 samples it cost 43 ms a unit, more
-  // than decoding it; now 6 ms).
+  // references are fitted on a regular grid of the anchor's pixels, at most about 2^16 of
+  // them (the receiver does this for every unit: at 1080p it cost 43 ms a unit on 2^18
+  // samples, more than decoding the unit, and 6 ms on a warp of both references decimated).
   constexpr double kSampleBudget = 1 << 16;
-  const double pixels = double(anchor_in.view().width()) * anchor_in.view().height();
+  const double pixels = double(anchor.view().width()) * anchor.view().height();
   const int k = std::max(1, static_cast<int>(std::floor(std::sqrt(pixels / kSampleBudget))));
-  const std::optional<Reference> small_anchor =
-      k > 1 ? std::optional(decimated(anchor_in, k)) : std::nullopt;
-  const std::optional<Reference> small_other =
-      k > 1 ? std::optional(decimated(other_in, k)) : std::nullopt;
-  const Reference& anchor = small_anchor ? *small_anchor : anchor_in;
-  const Reference& other = small_other ? *small_other : other_in;
   min_samples = std::max(1L, min_samples / (long(k) * k));
   ExposureCorrection correction;
-  const WarpedImage warped = warp(other, anchor.view());
-  const std::vector<std::size_t> samples = co_visible_samples(anchor, warped);
+  thread_local std::vector<ColourPair> samples;
+  co_visible_samples(anchor, other, k, samples);
   if (long(samples.size()) < min_samples) return correction;
   for (int c = 0; c < 3; ++c) {
-    std::vector<double> a(samples.size()), b(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      a[i] = anchor.colour().data()[3 * samples[i] + c];
-      b[i] = warped.colour.data()[3 * samples[i] + c];
-    }
-    std::vector<char> keep(samples.size(), 1);
-    LineFit f = fit_line(a, b, keep);
-    for (std::size_t i = 0; i < samples.size(); ++i)
-      keep[i] = std::abs(a[i] - (f.gain * b[i] + f.offset)) <= 3 * f.sigma + 0.5;
-    f = fit_line(a, b, keep);
+    const LineFit first = fit_line(samples, c);
+    const LineFit f = fit_line(samples, c, &first);
     correction.gain[c] = f.gain;
     correction.offset[c] = f.offset;
   }

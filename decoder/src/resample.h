@@ -14,7 +14,7 @@ namespace stereocast::detail {
 // rounds and clamps once after blending.
 std::array<float, 3> sample_bicubic(const Image& texture, double u, double v);
 
-// Bilinear interpolation at (u, v), for comparison and for tests.
+// Bilinear interpolation at (u, v), edge pixels repeated beyond the border.
 std::array<float, 3> sample_bilinear(const Image& texture, double u, double v);
 
 }  // namespace stereocast::detail

@@ -24,6 +24,7 @@
 #include "bench_report.h"
 #include "bench_scene.h"
 #include "stereocast/composite.h"
+#include "stereocast/exposure.h"
 #include "stereocast/pose_prediction.h"
 #include "stereocast/receiver.h"
 #include "warp_kernels.h"
@@ -153,6 +154,15 @@ void stereo_frame_magnified(benchmark::State& state, const SynthesisOptions& opt
   }
 }
 
+// What the receiver does between the references of every unit (prepare_references): fit the
+// second reference's exposure to the first's.
+void exposure_fit(benchmark::State& state, const BenchScene& s) {
+  for (auto _ : state) {
+    const ExposureCorrection c = fit_exposure(*s.left, *s.right);
+    benchmark::DoNotOptimize(c);
+  }
+}
+
 struct Size {
   const char* label;
   int width, height;
@@ -170,6 +180,7 @@ void register_all() {
     };
     add("memory_floor", memory_floor);
     add("zbuffer_reference", zbuffer_reference);
+    add("exposure_fit", exposure_fit);
     const std::pair<const char*, Reconstruction> methods[] = {{"points", Reconstruction::kPoints},
                                                               {"splats", Reconstruction::kSplats},
                                                               {"facets", Reconstruction::kFacets}};
