@@ -101,8 +101,7 @@ LineFit fit_line(std::span<const ColourPair> samples, int c, const LineFit* trim
 
 }  // namespace
 
-ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
-                                long min_samples) {
+ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other, long min_samples) {
   // A global gain and offset per channel: tens of thousands of co-visible samples fix them
   // as well as millions (the standard error of a least-squares fit falls as 1/√n), so large
   // references are fitted on a regular grid of the anchor's pixels, at most about 2^16 of
