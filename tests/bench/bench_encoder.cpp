@@ -9,6 +9,7 @@
 
 #include "stereocast/bitstream.h"
 #include "stereocast/encoder.h"
+#include "stereocast/process_memory.h"
 #include "stereocast/synth.h"
 
 namespace {
@@ -48,10 +49,12 @@ double peak_memory_mib() {
   return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+// range(0): threads; range(1): the preset (EncoderPreset's order: best, balanced, live).
 void BM_Encode1080p(benchmark::State& state) {
   const BenchPair& pair = bench_pair();
   EncoderOptions options;
   options.threads = static_cast<int>(state.range(0));
+  options.preset = static_cast<EncoderPreset>(state.range(1));
   StageTimes total;
   double coding = 0;
   for (auto _ : state) {
@@ -85,8 +88,22 @@ void BM_Encode1080p(benchmark::State& state) {
   state.counters["max_disparity_px"] = pair.max_disparity;
   state.counters["peak_MiB"] = peak_memory_mib();
 }
-BENCHMARK(BM_Encode1080p)->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Encode1080p)
+    ->ArgNames({"threads", "preset"})
+    ->Args({2, int(EncoderPreset::kBest)})
+    ->Args({1, int(EncoderPreset::kBest)})
+    ->Args({2, int(EncoderPreset::kBalanced)})
+    ->Args({2, int(EncoderPreset::kLive)})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // as stereocast-enc runs: process_memory.h
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
