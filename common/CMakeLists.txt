@@ -10,6 +10,7 @@ add_library(stereocast_common
   src/json_error.cpp
   src/image_structure.cpp
   src/placement.cpp
+  src/process_memory.cpp
   src/rig_file.cpp
   src/status.cpp)
 add_library(stereocast::common ALIAS stereocast_common)

@@ -22,6 +22,7 @@
 #include "render_jobs.h"
 #include "stereocast/decoder.h"
 #include "stereocast/input_file.h"
+#include "stereocast/process_memory.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -220,6 +221,7 @@ int run(const Options& o) {
 }  // namespace stereocast::dec
 
 int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // frame after frame: process_memory.h
   using namespace stereocast::dec;
   Options o;
   CLI::App app{"stereocast-dec: synthesise each camera's or each tracked eye's view from a stream"};

@@ -23,6 +23,7 @@
 #include "overlay_text.h"
 #include "stereocast/decoder.h"
 #include "stereocast/head_track.h"
+#include "stereocast/process_memory.h"
 #include "stereocast/stereo_layout.h"
 
 #ifndef STEREOCAST_VERSION
@@ -280,6 +281,7 @@ int run(const Options& o) {
 }  // namespace stereocast::view
 
 int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // frame after frame: process_memory.h
   stereocast::view::Options o;
   CLI::App app{"stereocast-view: look at a stream with a simulated, or replayed, head"};
   app.set_version_flag("--version", std::string("stereocast-view ") + STEREOCAST_VERSION);

@@ -29,6 +29,7 @@
 #include "stereocast/encoder.h"
 #include "stereocast/image_io.h"
 #include "stereocast/occlusion_layer.h"
+#include "stereocast/process_memory.h"
 #include "stereocast/sequence_encoder.h"
 #ifdef STEREOCAST_HAVE_BITSTREAM
 #include "enc_output.h"
@@ -422,6 +423,7 @@ int run(const ToolOptions& o, const TextureChoice& texture, std::optional<Featur
 }  // namespace
 
 int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // frame after frame: process_memory.h
   CLI::App app{"stereocast-enc: a stereo pair (or one view with its δ) to a .scast stream"};
   app.footer(
       std::string(

@@ -26,6 +26,7 @@
 #include "stereocast/composite.h"
 #include "stereocast/exposure.h"
 #include "stereocast/pose_prediction.h"
+#include "stereocast/process_memory.h"
 #include "stereocast/receiver.h"
 #include "warp_kernels.h"
 
@@ -388,6 +389,7 @@ void print_receiver_figures(const std::vector<ReceiverFigures>& figures,
 }  // namespace stereocast::bench
 
 int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // frame after frame: process_memory.h
   // Defaults first, so that the same flags given on the command line override them.
   std::vector<char*> args{argv[0]};
   std::string repetitions = "--benchmark_repetitions=5";

@@ -25,6 +25,7 @@
 #include "stereocast/bitstream.h"
 #include "stereocast/decoder.h"
 #include "stereocast/image_io.h"
+#include "stereocast/process_memory.h"
 #include "stereocast/synth_sequence.h"
 
 namespace {
@@ -238,6 +239,7 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  stereocast::keep_freed_memory();  // frame after frame: process_memory.h
   std::vector<char*> args{argv[0]};
   std::string repetitions = "--benchmark_repetitions=5";
   std::string aggregates = "--benchmark_report_aggregates_only=true";
