@@ -5,6 +5,7 @@ add_library(stereocast_encoder
   src/background_fill.cpp
   src/band_refinement.cpp
   src/census_cost.cpp
+  src/census_rows.cpp
   src/delta_conversion.cpp
   src/dense_disparity.cpp
   src/disparity_selection.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "census_rows.h"
 #include "disparity_selection.h"
 #include "parallel_rows.h"
 
@@ -99,49 +100,56 @@ DisparityMap refine_in_band_reference(const CensusImage& self, const CensusImage
 DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
                             const DisparityMap& prior, float sign, int band, int window,
                             int threads) {
-  const int w = self.width(), h = self.height(), n = 2 * band + 1;
-  const Plane<int> base = rounded(prior);
+  const int w = self.width(), h = self.height(), n = 2 * band + 1, span = 2 * window + 1;
   const int step = static_cast<int>(sign);
-  // Row box sums of the census distance, one plane per offset k.
-  std::vector<Plane<std::uint16_t>> costs(n, Plane<std::uint16_t>(w, h));
-  parallel_rows(threads, h, [&](int y) {
-    std::vector<int> prefix(w + 1);
-    const std::uint64_t* own = self.row(y);
-    const std::uint64_t* match = other.row(y);
-    const int* prior_row = base.row(y);
-    for (int k = 0; k < n; ++k) {
-      for (int x = 0; x < w; ++x) {
-        const int xo = x + step * (prior_row[x] + k - band);
-        prefix[x + 1] =
-            prefix[x] + ((xo >= 0 && xo < w) ? census_distance(own[x], match[xo]) : kOutsideCost);
-      }
-      std::uint16_t* out = costs[k].row(y);
-      for (int x = 0; x < w; ++x)
-        out[x] = static_cast<std::uint16_t>(prefix[std::min(w - 1, x + window) + 1] -
-                                            prefix[std::max(0, x - window)]);
-    }
-  });
+  const CensusRowKernels& kernels = census_row_kernels();
   DisparityMap refined(w, h);
-  parallel_rows(threads, h, [&](int y) {
-    std::vector<std::vector<int>> column(n, std::vector<int>(w, 0));
-    const int q0 = std::max(0, y - window), q1 = std::min(h - 1, y + window);
-    for (int k = 0; k < n; ++k) {
-      int* sum = column[k].data();
-      for (int q = q0; q <= q1; ++q) {
-        const std::uint16_t* row = costs[k].row(q);
-        for (int x = 0; x < w; ++x) sum[x] += row[x];
+  // Each chunk of rows keeps the row box sums of the 2·window + 1 rows its current row needs
+  // (row q in slot q mod span, one plane of w per offset k): every cost row is computed once
+  // per chunk (the window's rows at a chunk's border twice), and nothing the size of the
+  // image is allocated beside the output (fresh planes cost more than the search here).
+  parallel_chunks(threads, h, [&](int begin, int end) {
+    std::vector<std::uint16_t> ring(static_cast<std::size_t>(span) * n * w);
+    std::vector<int> base(w), prefix(w + 1), column(static_cast<std::size_t>(n) * w);
+    std::vector<std::uint8_t> raw(w);
+    const auto round_prior = [&](int y) {
+      const float* p = prior.row(y);
+      for (int x = 0; x < w; ++x) base[x] = static_cast<int>(std::lround(p[x]));
+    };
+    int next = std::max(0, begin - window);  // the first row not yet in the ring
+    for (int y = begin; y < end; ++y) {
+      const int q0 = std::max(0, y - window), q1 = std::min(h - 1, y + window);
+      for (; next <= q1; ++next) {
+        round_prior(next);
+        std::uint16_t* slot = ring.data() + static_cast<std::size_t>(next % span) * n * w;
+        for (int k = 0; k < n; ++k) {
+          kernels.band_row(self.row(next), other.row(next), base.data(), step, k - band, w,
+                           raw.data());
+          for (int x = 0; x < w; ++x) prefix[x + 1] = prefix[x] + raw[x];
+          std::uint16_t* out = slot + static_cast<std::size_t>(k) * w;
+          for (int x = 0; x < w; ++x)
+            out[x] = static_cast<std::uint16_t>(prefix[std::min(w - 1, x + window) + 1] -
+                                                prefix[std::max(0, x - window)]);
+        }
       }
-    }
-    const int* prior_row = base.row(y);
-    float* out = refined.row(y);
-    for (int x = 0; x < w; ++x) {
-      int best = 0;  // the first minimum, as std::min_element
-      for (int k = 1; k < n; ++k)
-        if (column[k][x] < column[best][x]) best = k;
-      float offset = 0.0f;
-      if (best > 0 && best + 1 < n)
-        offset = parabola_offset(column[best - 1][x], column[best][x], column[best + 1][x]);
-      out[x] = static_cast<float>(prior_row[x] + best - band) + offset;
+      // The vertical half of the box sum.
+      std::fill(column.begin(), column.end(), 0);
+      for (int q = q0; q <= q1; ++q) {
+        const std::uint16_t* slot = ring.data() + static_cast<std::size_t>(q % span) * n * w;
+        for (std::size_t i = 0; i < column.size(); ++i) column[i] += slot[i];
+      }
+      round_prior(y);
+      float* out = refined.row(y);
+      for (int x = 0; x < w; ++x) {
+        const int* c = column.data() + x;
+        int best = 0;  // the first minimum, as std::min_element
+        for (int k = 1; k < n; ++k)
+          if (c[k * w] < c[best * w]) best = k;
+        float offset = 0.0f;
+        if (best > 0 && best + 1 < n)
+          offset = parabola_offset(c[(best - 1) * w], c[best * w], c[(best + 1) * w]);
+        out[x] = static_cast<float>(base[x] + best - band) + offset;
+      }
     }
   });
   return refined;

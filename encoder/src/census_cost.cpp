@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "census_rows.h"
 #include "parallel_rows.h"
 
 namespace stereocast::encoder_internal {
@@ -80,16 +81,10 @@ CostVolume census_cost_volume(const CensusImage& left, const CensusImage& right,
   volume.range = range;
   const int count = range.count();
   volume.cost.resize(static_cast<std::size_t>(volume.width) * volume.height * count);
+  const CensusRowKernels& kernels = census_row_kernels();
   parallel_rows(threads, volume.height, [&](int y) {
-    const std::uint64_t* l = left.row(y);
-    const std::uint64_t* r = right.row(y);
-    std::uint8_t* out = volume.cost.data() + static_cast<std::size_t>(y) * volume.width * count;
-    for (int x = 0; x < volume.width; ++x, out += count) {
-      for (int k = 0; k < count; ++k) {
-        const int xr = x - (range.min + k);
-        out[k] = (xr >= 0 && xr < volume.width) ? census_distance(l[x], r[xr]) : kOutsideCost;
-      }
-    }
+    kernels.volume_row(left.row(y), right.row(y), volume.width, range.min, count,
+                       volume.cost.data() + static_cast<std::size_t>(y) * volume.width * count);
   });
   return volume;
 }

@@ -1,11 +1,16 @@
-// The encoder's fast kernels against their plain reference twins: equal, sample for sample.
+// The encoder's fast kernels against their plain reference twins: equal, sample for sample;
+// the census distance rows (census_rows.h) at every CPU level this machine can run against
+// their baseline copies.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
+#include <vector>
 
+#include "../support/cpu_levels.h"
 #include "band_refinement.h"
 #include "census_cost.h"
+#include "census_rows.h"
 #include "edge_aware_smoothing.h"
 
 namespace stereocast::encoder_internal {
@@ -103,6 +108,47 @@ TEST(BilateralMean, SmoothsNoiseAndKeepsSteps) {
     for (int x = 0; x < w; ++x)
       EXPECT_NEAR(d.at(x, y), x < w / 2 ? 5.0f : 20.0f, 0.2f) << x << "," << y;
 }
+
+class CensusRows : public ::testing::TestWithParam<CpuLevel> {
+ protected:
+  void SetUp() override { force_cpu_level(GetParam()); }
+  void TearDown() override { force_cpu_level(std::nullopt); }
+};
+
+// Codes with every bit pattern density (0 to 62 bits apart), rows of every length from 1,
+// disparity ranges and band offsets that leave the row on both sides.
+TEST_P(CensusRows, AreTheBaselineBits) {
+  std::mt19937_64 rng(17);
+  const auto codes = [&](int n) {
+    std::vector<std::uint64_t> c(static_cast<std::size_t>(n));
+    for (std::uint64_t& v : c) v = (rng() & rng()) >> (rng() % 3);  // sparse and dense codes
+    return c;
+  };
+  const CensusRowKernels& fast = census_row_kernels();
+  const CensusRowKernels& plain = plain_census_row_kernels();
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 1 + (trial < 40 ? trial : int(rng() % 700));
+    const auto a = codes(w), b = codes(w);
+    const int min = int(rng() % 40) - 20, count = 1 + int(rng() % 70);
+    std::vector<std::uint8_t> want(static_cast<std::size_t>(w) * count), got(want.size(), 0xAA);
+    plain.volume_row(a.data(), b.data(), w, min, count, want.data());
+    fast.volume_row(a.data(), b.data(), w, min, count, got.data());
+    ASSERT_EQ(got, want) << "volume row, w " << w << " min " << min << " count " << count;
+    std::vector<int> base(static_cast<std::size_t>(w));
+    for (int& d : base) d = int(rng() % 300) - 100;
+    for (int step : {-1, 1})
+      for (int k : {-2, 0, 3}) {
+        std::vector<std::uint8_t> band_want(static_cast<std::size_t>(w)),
+            band_got(band_want.size(), 0xAA);
+        plain.band_row(a.data(), b.data(), base.data(), step, k, w, band_want.data());
+        fast.band_row(a.data(), b.data(), base.data(), step, k, w, band_got.data());
+        ASSERT_EQ(band_got, band_want) << "band row, w " << w << " step " << step << " k " << k;
+      }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CpuLevels, CensusRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
+                         test::level_test_name);
 
 }  // namespace
 }  // namespace stereocast::encoder_internal
