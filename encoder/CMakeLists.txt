@@ -15,6 +15,7 @@ add_library(stereocast_encoder
   src/epipolar.cpp
   src/photo_consistency_repair.cpp
   src/segment_plane_repair.cpp
+  src/smoothing_rows.cpp
   src/sequence_encoder.cpp
   src/features.cpp
   src/sgm.cpp
@@ -29,6 +30,11 @@ target_include_directories(stereocast_encoder
   # Internal headers, for the encoder's own tests.
   INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
 target_include_directories(stereocast_encoder SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The row loops vectorise only when both sides of a select may be evaluated
+# (-fno-trapping-math); -ffp-contract=off keeps every CPU level's sums bit-identical (no
+# multiply-add fused at one level and not at another). Neither changes what the code computes.
+set_source_files_properties(src/smoothing_rows.cpp src/census_rows.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 target_link_libraries(stereocast_encoder PUBLIC stereocast_common
                       PRIVATE stereocast_warnings opencv_core opencv_imgproc opencv_features2d
                               opencv_flann opencv_calib3d opencv_ximgproc)

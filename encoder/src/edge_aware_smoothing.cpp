@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parallel_rows.h"
+#include "smoothing_rows.h"
 
 namespace stereocast::encoder_internal {
 
@@ -117,8 +118,9 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
   });
 }
 
-void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
-                           const WeightedMedianParameters& parameters, float within, int threads) {
+void bilateral_mean_refine_reference(DisparityMap& disparity, const Mask& targets,
+                                     const Image& guide, const WeightedMedianParameters& parameters,
+                                     float within, int threads) {
   const DisparityMap source = disparity;
   const WeightTables tables = make_tables(parameters);
   const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
@@ -142,6 +144,44 @@ void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const I
         }
       }
       if (total > 0) disparity.at(x, y) = static_cast<float>(sum / total);
+    }
+  });
+}
+
+void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
+                           const WeightedMedianParameters& parameters, float within, int threads) {
+  const DisparityMap source = disparity;
+  const WeightTables tables = make_tables(parameters);
+  const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
+  // The guide's channels as planes, so that the row loop reads each with unit stride.
+  Plane<std::uint8_t> channels[3] = {Plane<std::uint8_t>(w, h), Plane<std::uint8_t>(w, h),
+                                     Plane<std::uint8_t>(w, h)};
+  for (std::size_t i = 0; i < std::size_t(w) * h; ++i)
+    for (int c = 0; c < 3; ++c) channels[c].data()[i] = guide.data()[3 * i + c];
+  const SmoothingRowKernels& kernels = smoothing_row_kernels();
+  parallel_chunks(threads, h, [&](int begin, int end) {
+    std::vector<double> sum(w), total(w);
+    for (int y = begin; y < end; ++y) {
+      std::fill(sum.begin(), sum.end(), 0.0);
+      std::fill(total.begin(), total.end(), 0.0);
+      // Offsets in the definition's order (rows, then columns), so that each pixel's terms
+      // are added in the same order and its sums are the same numbers.
+      for (int qy = std::max(0, y - r); qy <= std::min(h - 1, y + r); ++qy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const int x0 = std::max(0, -dx), x1 = std::min(w, w - dx);  // x + dx inside
+          if (x0 >= x1) continue;
+          const int r2 = dx * dx + (qy - y) * (qy - y);
+          kernels.bilateral_offset_row(
+              source.row(y) + x0, source.row(qy) + x0 + dx, channels[0].row(y) + x0,
+              channels[1].row(y) + x0, channels[2].row(y) + x0, channels[0].row(qy) + x0 + dx,
+              channels[1].row(qy) + x0 + dx, channels[2].row(qy) + x0 + dx, tables.colour.data(),
+              tables.spatial[r2], within, x1 - x0, sum.data() + x0, total.data() + x0);
+        }
+      }
+      const std::uint8_t* target_row = targets.row(y);
+      float* out = disparity.row(y);
+      for (int x = 0; x < w; ++x)
+        if (target_row[x] && total[x] > 0) out[x] = static_cast<float>(sum[x] / total[x]);
     }
   });
 }

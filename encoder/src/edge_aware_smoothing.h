@@ -27,7 +27,15 @@ void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets, 
 
 // Joint bilateral mean at each target over the window's disparities within `within` px of
 // the centre's (so it smooths sub-pixel noise on a surface, never across a depth step).
+// It runs the window one offset at a time along whole rows (smoothing_rows.h, a loop per CPU
+// level), for every pixel, and keeps the targets' results: for the dense stage's all-pixel
+// masks.
 void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,
                            const WeightedMedianParameters& parameters, float within, int threads);
+// The definition, one pixel's window at a time; the tests compare the two (equal: each
+// pixel's terms are added in the same order, in double).
+void bilateral_mean_refine_reference(DisparityMap& disparity, const Mask& targets,
+                                     const Image& guide, const WeightedMedianParameters& parameters,
+                                     float within, int threads);
 
 }  // namespace stereocast::encoder_internal

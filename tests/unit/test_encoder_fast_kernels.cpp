@@ -3,6 +3,7 @@
 // their baseline copies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "census_cost.h"
 #include "census_rows.h"
 #include "edge_aware_smoothing.h"
+#include "smoothing_rows.h"
 
 namespace stereocast::encoder_internal {
 namespace {
@@ -108,6 +110,67 @@ TEST(BilateralMean, SmoothsNoiseAndKeepsSteps) {
     for (int x = 0; x < w; ++x)
       EXPECT_NEAR(d.at(x, y), x < w / 2 ? 5.0f : 20.0f, 0.2f) << x << "," << y;
 }
+
+TEST(FastBilateralMean, EqualsTheReference) {
+  std::mt19937 rng(9);
+  for (const auto& [w, h] : {std::pair{1, 1}, {3, 2}, {40, 30}, {123, 61}})
+    for (int radius : {1, 2, 3}) {
+      DisparityMap d(w, h);
+      Image guide(w, h, 3);
+      Mask targets(w, h);
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        d.data()[i] = static_cast<float>(rng() % 400) * 0.05f - 3.0f;  // steps and noise
+        targets.data()[i] = rng() % 4 != 0;
+      }
+      for (std::size_t i = 0; i < guide.size(); ++i)
+        guide.data()[i] = static_cast<std::uint8_t>(rng() % 256);
+      WeightedMedianParameters weights;
+      weights.radius = radius;
+      DisparityMap fast = d, reference = d;
+      bilateral_mean_refine(fast, targets, guide, weights, 2.0f, 3);
+      bilateral_mean_refine_reference(reference, targets, guide, weights, 2.0f, 1);
+      ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius;
+    }
+}
+
+class SmoothingRows : public ::testing::TestWithParam<CpuLevel> {
+ protected:
+  void SetUp() override { force_cpu_level(GetParam()); }
+  void TearDown() override { force_cpu_level(std::nullopt); }
+};
+
+// Rows of every length from 1, colours across the whole table, disparities on both sides of
+// `within`.
+TEST_P(SmoothingRows, AreTheBaselineBits) {
+  std::mt19937 rng(23);
+  std::vector<float> colour_weight(766);
+  for (int s = 0; s <= 765; ++s) colour_weight[s] = std::exp(-float(s) / 36.0f);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + (trial < 40 ? trial : int(rng() % 900));
+    std::vector<float> d(n), nd(n);
+    std::vector<std::uint8_t> c[3], q[3];
+    for (int k = 0; k < 3; ++k) c[k].resize(n), q[k].resize(n);
+    for (int x = 0; x < n; ++x) {
+      d[x] = static_cast<float>(rng() % 1000) * 0.01f;
+      nd[x] = d[x] + static_cast<float>(int(rng() % 600) - 300) * 0.01f;
+      for (int k = 0; k < 3; ++k) c[k][x] = std::uint8_t(rng()), q[k][x] = std::uint8_t(rng());
+    }
+    std::vector<double> want_sum(n, 1.5), want_total(n, 0.25), got_sum = want_sum,
+                                                               got_total = want_total;
+    const float spatial = 0.3f + 0.001f * float(trial);
+    plain_smoothing_row_kernels().bilateral_offset_row(
+        d.data(), nd.data(), c[0].data(), c[1].data(), c[2].data(), q[0].data(), q[1].data(),
+        q[2].data(), colour_weight.data(), spatial, 2.0f, n, want_sum.data(), want_total.data());
+    smoothing_row_kernels().bilateral_offset_row(
+        d.data(), nd.data(), c[0].data(), c[1].data(), c[2].data(), q[0].data(), q[1].data(),
+        q[2].data(), colour_weight.data(), spatial, 2.0f, n, got_sum.data(), got_total.data());
+    ASSERT_EQ(got_sum, want_sum) << "n " << n;
+    ASSERT_EQ(got_total, want_total) << "n " << n;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(CpuLevels, SmoothingRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
+                         test::level_test_name);
 
 class CensusRows : public ::testing::TestWithParam<CpuLevel> {
  protected:
