@@ -10,7 +10,8 @@
 //   3  inconsistent input (sizes that differ, left and right of different frame counts or
 //      rates, a packing that does not divide the picture, a rig that does not fit the images
 //      or whose lens model folds within them,
-//      a pair that cannot be rectified or is too small to match, a lone view without δ)
+//      a pair that cannot be rectified or is too small to match, a lone view without δ, a
+//      video-profile programme whose times give more than 1000 frames/s)
 //   4  too few matches (a textureless pair, or two images of different scenes)
 //   5  output failure (the stream or a --dump-* file cannot be written)
 #include <CLI/CLI.hpp>
@@ -261,6 +262,19 @@ int run(const ToolOptions& o, const TextureChoice& texture, std::optional<Featur
   Result<std::optional<VideoOptions>> video =
       tools::video_options_from(o.video, reader.frame_rate());
   if (!video.ok()) return report(kUsage, video.status());
+  // The video writer takes frame rates in (0, 1000] (VideoOptions): name where a rate
+  // beyond it came from rather than let the writer refuse the first unit.
+  if (video->has_value() && !(reader.frame_rate() > 0 && reader.frame_rate() <= 1000)) {
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.6g", reader.frame_rate());
+    const std::string source =
+        o.input.timestamps.empty()
+            ? std::string("the input's frame rate is ")
+            : "--timestamps " + o.input.timestamps + ": the frames' times give ";
+    return report(kInconsistent,
+                  Status(ErrorCode::kInvalidArgument,
+                         source + rate + " frames/s; the video profile takes at most 1000"));
+  }
   stream_options.video = *video;
   if (video->has_value() && o.texture != "lossless")
     return report(kUsage, Status(ErrorCode::kInvalidArgument,

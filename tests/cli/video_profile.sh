@@ -43,6 +43,12 @@ python3 -c "import sys; sys.exit(0 if abs($bytes * 8 / 1.25e6 - 1) <= 0.10 else 
   pass "--bitrate 1M at 20 frames/s: $bytes bytes within 10% of rate x 1.25 s" ||
   fail "--bitrate 1M at 20 frames/s: $bytes bytes, not within 10% of 156250"
 
+# Times 0.5 ms apart give 2000 frames/s, beyond what the video profile takes: an inconsistent
+# input (exit 3) that names the timestamps file, before anything is encoded.
+python3 -c 'print("frame,timestamp_ns"); [print(f"{i},{i * 500000}") for i in range(25)]' > "$work/ts2000.csv"
+check "--timestamps at 2000 frames/s is refused, naming the file" 3 "ts2000.csv.*2000" "$enc" \
+  "${inputs[@]}" --bitrate 1M --timestamps "$work/ts2000.csv" -o "$work/fast.scast"
+
 check "--quality 30 --gop 0.4 encodes" 0 "" "$enc" "${inputs[@]}" --quality 30 --gop 0.4 -o "$work/q.scast"
 check "the stream is valid" 0 "" "$inspect" --check "$work/q.scast"
 ra=$("$inspect" --json "$work/q.scast" | python3 -c '
