@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,38 @@ void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets, 
   });
 }
 
+namespace {
+
+// A sample as one integer that orders as the pair (value, weight) does: the value's bits made
+// to order as the float (negative ones inverted, the others with the sign bit set) above the
+// weight's (a weight is >= 0, whose bits already order as it does). −0 is taken as +0 first,
+// since the pair calls them equal. One comparison per step of the insertion instead of two.
+std::uint64_t sample_key(float value, float weight) {
+  std::uint32_t v, w;
+  const float canonical = value + 0.0f;  // −0 + 0 = +0
+  std::memcpy(&v, &canonical, 4);
+  std::memcpy(&w, &weight, 4);
+  v = (v & 0x80000000u) ? ~v : (v | 0x80000000u);
+  return (std::uint64_t(v) << 32) | w;
+}
+
+float key_value(std::uint64_t key) {
+  std::uint32_t v = std::uint32_t(key >> 32);
+  v = (v & 0x80000000u) ? (v & 0x7fffffffu) : ~v;
+  float value;
+  std::memcpy(&value, &v, 4);
+  return value;
+}
+
+float key_weight(std::uint64_t key) {
+  const std::uint32_t w = std::uint32_t(key);
+  float weight;
+  std::memcpy(&weight, &w, 4);
+  return weight;
+}
+
+}  // namespace
+
 void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Image& guide,
                         const WeightedMedianParameters& parameters, int threads) {
   const DisparityMap source = disparity;
@@ -78,7 +111,7 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
   const int w = disparity.width(), h = disparity.height(), r = parameters.radius;
   const int side = 2 * r + 1;
   parallel_rows(threads, h, [&](int y) {
-    std::vector<std::pair<float, float>> sorted(static_cast<std::size_t>(side) * side);
+    std::vector<std::uint64_t> sorted(static_cast<std::size_t>(side) * side);
     const std::uint8_t* target_row = targets.row(y);
     for (int x = 0; x < w; ++x) {
       if (!target_row[x]) continue;
@@ -97,19 +130,19 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
           const int colour =
               std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) + std::abs(q[2] - centre[2]);
           const float weight = tables.colour[colour] * tables.spatial[(qx - x) * (qx - x) + dy2];
-          const std::pair<float, float> sample{values[qx], weight};
+          const std::uint64_t key = sample_key(values[qx], weight);
           int i = count++;
-          for (; i > 0 && sample < sorted[i - 1]; --i) sorted[i] = sorted[i - 1];
-          sorted[i] = sample;
+          for (; i > 0 && key < sorted[i - 1]; --i) sorted[i] = sorted[i - 1];
+          sorted[i] = key;
           total += weight;
         }
       }
       if (total <= 0) continue;
-      float running = 0, median = sorted[count - 1].first;
+      float running = 0, median = key_value(sorted[count - 1]);
       for (int i = 0; i < count; ++i) {
-        running += sorted[i].second;
+        running += key_weight(sorted[i]);
         if (running >= 0.5f * total) {
-          median = sorted[i].first;
+          median = key_value(sorted[i]);
           break;
         }
       }

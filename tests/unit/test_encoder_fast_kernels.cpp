@@ -55,8 +55,10 @@ TEST(FastWeightedMedian, EqualsTheReference) {
         Mask targets(w, h);
         std::uniform_real_distribution<double> unit(0, 1);
         for (std::size_t i = 0; i < disparity.size(); ++i) {
-          // Quarter-pixel values: many equal values, so ties in the ordering are exercised.
-          disparity.data()[i] = static_cast<float>(rng() % 40) * 0.25f;
+          // Quarter-pixel values on both sides of 0, and −0 beside +0: many equal values, so
+          // ties in the ordering are exercised.
+          const int k = int(rng() % 41);
+          disparity.data()[i] = k == 40 ? -0.0f : static_cast<float>(k) * 0.25f - 5.0f;
           targets.data()[i] = unit(rng) < target_share ? 1 : 0;
         }
         WeightedMedianParameters parameters;
