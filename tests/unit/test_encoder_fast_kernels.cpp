@@ -13,6 +13,7 @@
 #include "census_cost.h"
 #include "census_rows.h"
 #include "edge_aware_smoothing.h"
+#include "photo_consistency_repair.h"
 #include "smoothing_rows.h"
 
 namespace stereocast::encoder_internal {
@@ -132,6 +133,39 @@ TEST(FastBilateralMean, EqualsTheReference) {
       bilateral_mean_refine(fast, targets, guide, weights, 2.0f, 3);
       bilateral_mean_refine_reference(reference, targets, guide, weights, 2.0f, 1);
       ASSERT_EQ(fast, reference) << w << "x" << h << " r " << radius;
+    }
+}
+
+// The repair's row-cached adaptive-support costs against the definition, window by window:
+// both views, every column (windows cut by either image's border) and disparities whose
+// match leaves the other image, colours spanning the truncation.
+TEST(SupportCosts, EqualTheDefinition) {
+  std::mt19937 rng(31);
+  for (const auto& [w, h] : {std::pair{6, 3}, {41, 17}})
+    for (int radius : {1, 4}) {
+      Image left(w, h, 3), right(w, h, 3);
+      for (Image* image : {&left, &right})
+        for (std::size_t i = 0; i < image->size(); ++i)
+          image->data()[i] =
+              static_cast<std::uint8_t>(rng() % 4 == 0 ? rng() % 256 : 100 + rng() % 20);
+      PairDisparities pair{DisparityMap(w, h), DisparityMap(w, h)};
+      PhotoConsistencyRepairParameters p;
+      p.radius = radius;
+      for (const StereoSide& side : {left_side(pair, left, right), right_side(pair, left, right)}) {
+        SupportCosts costs(side, p);
+        for (int y = 0; y < h; ++y) {
+          costs.start_row(y);
+          for (int x = 0; x < w; ++x) {
+            costs.centre_on(x);
+            for (int d = -2; d <= w / 2; ++d) {
+              const double want = adaptive_support_cost(side, x, y, d, p), got = costs.cost(d);
+              ASSERT_TRUE(want == got || (std::isinf(want) && std::isinf(got)))
+                  << w << "x" << h << " r " << radius << " (" << x << ", " << y << ") d " << d
+                  << ": " << got << " against " << want;
+            }
+          }
+        }
+      }
     }
 }
 
