@@ -225,7 +225,9 @@ Result<PairDisparities> dense_stage(const Image& first, const Image& second, Dis
       parameters.repair_segments = false;
       break;
     case EncoderPreset::kLive:
-      parameters.max_volume = options.max_full_resolution_volume / 4;
+      // The same levels as the other presets (a quarter of their volume put inputs of
+      // Cones' size on the coarse-first path, 15% bad-1 there against 11.5%; at 1080p with
+      // 192 px of disparity every preset matches at a quarter of the size anyway).
       parameters.repair_mismatching = parameters.repair_segments = false;
       parameters.smoothing_radius = 2;
       break;

@@ -45,9 +45,8 @@ enum class FeatureKind { kSift, kOrb, kAkaze };
 // Speed against accuracy of the dense stage (stereocast-enc --preset):
 //   kBest:     every stage (the default);
 //   kBalanced: the colour-segment plane repair skipped, the rest as kBest;
-//   kLive:     matched at a quarter of the full-resolution cost volume's size at most, without
-//              the two repair stages, with a lighter final smoothing, and ORB features
-//              (unless `features` says otherwise).
+//   kLive:     without the two repair stages, with a lighter final smoothing, and ORB
+//              features (unless `features` says otherwise).
 // Measured per preset (time per 1080p frame, Middlebury bad-1): docs/encoder_presets.md.
 enum class EncoderPreset { kBest, kBalanced, kLive };
 
