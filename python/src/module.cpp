@@ -4,6 +4,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "stereocast/process_memory.h"
 
 #ifndef STEREOCAST_VERSION
 #define STEREOCAST_VERSION "unknown"
@@ -47,4 +48,9 @@ PYBIND11_MODULE(stereocast, m) {
   bind_views(m);
   bind_stream(m);
   bind_decoder(m);
+  m.def("keep_freed_memory", &stereocast::keep_freed_memory,
+        "Keeps the memory the process frees for its next allocations (glibc): for a program "
+        "that encodes or decodes frame after frame, where each frame's planes would otherwise "
+        "be fresh pages (stereocast/process_memory.h). Sets the allocator of the whole process; "
+        "results never depend on it.");
 }

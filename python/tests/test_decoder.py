@@ -43,6 +43,12 @@ class DecoderMatchesTool(unittest.TestCase):
         np.testing.assert_array_equal(
             self.decoder().render(view.C, view.U, view.V, view.O, 160, 120), expected)
 
+    def test_keep_freed_memory_changes_no_result(self):
+        view = stereocast.View.pinhole(160, 120, 160, [0.5, 0, 0])
+        before = self.decoder().render(view)
+        self.assertIsNone(stereocast.keep_freed_memory())
+        np.testing.assert_array_equal(self.decoder().render(view), before)
+
     def test_eyes_equal_stereocast_dec(self):
         track = self.s.write("head.csv", ("0 %g %g %g 1 0 0 0\n" % tuple(HEAD)).encode())
         self.assertEqual(tool("decoder/stereocast-dec", self.stream, "--display", DISPLAY,
