@@ -130,13 +130,14 @@ void weighted_median_at(DisparityMap& disparity, const Mask& targets, const Imag
           const int colour =
               std::abs(q[0] - centre[0]) + std::abs(q[1] - centre[1]) + std::abs(q[2] - centre[2]);
           const float weight = tables.colour[colour] * tables.spatial[(qx - x) * (qx - x) + dy2];
-          sorted[count++] = sample_key(values[qx], weight);
+          const std::uint64_t key = sample_key(values[qx], weight);
+          int i = count++;
+          for (; i > 0 && key < sorted[i - 1]; --i) sorted[i] = sorted[i - 1];
+          sorted[i] = key;
           total += weight;
         }
       }
       if (total <= 0) continue;
-      // Equal keys are equal samples, so any sort gives the definition's sequence.
-      std::sort(sorted.begin(), sorted.begin() + count);
       float running = 0, median = key_value(sorted[count - 1]);
       for (int i = 0; i < count; ++i) {
         running += key_weight(sorted[i]);
