@@ -5,9 +5,9 @@ add_library(stereocast_encoder
   src/background_fill.cpp
   src/band_refinement.cpp
   src/census_cost.cpp
-  src/census_rows.cpp
   src/delta_conversion.cpp
   src/dense_disparity.cpp
+  src/dense_rows.cpp
   src/disparity_selection.cpp
   src/edge_aware_smoothing.cpp
   src/rectification.cpp
@@ -15,7 +15,6 @@ add_library(stereocast_encoder
   src/epipolar.cpp
   src/photo_consistency_repair.cpp
   src/segment_plane_repair.cpp
-  src/smoothing_rows.cpp
   src/sequence_encoder.cpp
   src/features.cpp
   src/sgm.cpp
@@ -33,7 +32,7 @@ target_include_directories(stereocast_encoder SYSTEM PRIVATE ${OpenCV_INCLUDE_DI
 # The row loops vectorise only when both sides of a select may be evaluated
 # (-fno-trapping-math); -ffp-contract=off keeps every CPU level's sums bit-identical (no
 # multiply-add fused at one level and not at another). Neither changes what the code computes.
-set_source_files_properties(src/smoothing_rows.cpp src/census_rows.cpp
+set_source_files_properties(src/dense_rows.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 target_link_libraries(stereocast_encoder PUBLIC stereocast_common
                       PRIVATE stereocast_warnings opencv_core opencv_imgproc opencv_features2d

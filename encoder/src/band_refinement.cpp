@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "census_rows.h"
+#include "dense_rows.h"
 #include "disparity_selection.h"
 #include "parallel_rows.h"
 
@@ -102,7 +102,7 @@ DisparityMap refine_in_band(const CensusImage& self, const CensusImage& other,
                             int threads) {
   const int w = self.width(), h = self.height(), n = 2 * band + 1, span = 2 * window + 1;
   const int step = static_cast<int>(sign);
-  const CensusRowKernels& kernels = census_row_kernels();
+  const DenseRowKernels& kernels = dense_row_kernels();
   DisparityMap refined(w, h);
   // Each chunk of rows keeps the row box sums of the 2·window + 1 rows its current row needs
   // (row q in slot q mod span, one plane of w per offset k): every cost row is computed once

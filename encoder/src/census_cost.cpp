@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "census_rows.h"
+#include "dense_rows.h"
 #include "parallel_rows.h"
 
 namespace stereocast::encoder_internal {
@@ -81,7 +81,7 @@ CostVolume census_cost_volume(const CensusImage& left, const CensusImage& right,
   volume.range = range;
   const int count = range.count();
   volume.cost.resize(static_cast<std::size_t>(volume.width) * volume.height * count);
-  const CensusRowKernels& kernels = census_row_kernels();
+  const DenseRowKernels& kernels = dense_row_kernels();
   parallel_rows(threads, volume.height, [&](int y) {
     kernels.volume_row(left.row(y), right.row(y), volume.width, range.min, count,
                        volume.cost.data() + static_cast<std::size_t>(y) * volume.width * count);

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "dense_rows.h"
 #include "parallel_rows.h"
-#include "smoothing_rows.h"
 
 namespace stereocast::encoder_internal {
 
@@ -191,7 +191,7 @@ void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const I
                                      Plane<std::uint8_t>(w, h)};
   for (std::size_t i = 0; i < std::size_t(w) * h; ++i)
     for (int c = 0; c < 3; ++c) channels[c].data()[i] = guide.data()[3 * i + c];
-  const SmoothingRowKernels& kernels = smoothing_row_kernels();
+  const DenseRowKernels& kernels = dense_row_kernels();
   parallel_chunks(threads, h, [&](int begin, int end) {
     std::vector<double> sum(w), total(w);
     for (int y = begin; y < end; ++y) {

@@ -30,7 +30,7 @@ void weighted_median_at_reference(DisparityMap& disparity, const Mask& targets, 
 
 // Joint bilateral mean at each target over the window's disparities within `within` px of
 // the centre's (so it smooths sub-pixel noise on a surface, never across a depth step).
-// It runs the window one offset at a time along whole rows (smoothing_rows.h, a loop per CPU
+// It runs the window one offset at a time along whole rows (dense_rows.h, a loop per CPU
 // level), for every pixel, and keeps the targets' results: for the dense stage's all-pixel
 // masks.
 void bilateral_mean_refine(DisparityMap& disparity, const Mask& targets, const Image& guide,

@@ -119,30 +119,27 @@ void SupportCosts::start_row(int y) {
   x_ = -1;
 }
 
-void SupportCosts::centre_on(int x) {
-  x_ = x;
-  const std::uint8_t* centre = &side_.self.at(x, y_);
+void SupportCosts::window_weights(const Image& image, int column, float* weights) const {
+  const std::uint8_t* centre = &image.at(column, y_);
   for (int qy = q0_; qy <= q1_; ++qy)
     for (int dx = -radius_; dx <= radius_; ++dx) {
-      const int qx = x + dx;
-      if (qx < 0 || qx >= w_) continue;
-      self_weights_[(qy - q0_) * side_length_ + dx + radius_] =
-          weight_by_sum_[abs_rgb_sum(&side_.self.at(qx, qy), centre)];
+      const int q = column + dx;
+      if (q < 0 || q >= w_) continue;
+      weights[(qy - q0_) * side_length_ + dx + radius_] =
+          weight_by_sum_[abs_rgb_sum(&image.at(q, qy), centre)];
     }
+}
+
+void SupportCosts::centre_on(int x) {
+  x_ = x;
+  window_weights(side_.self, x, self_weights_.data());
 }
 
 const float* SupportCosts::other_weights(int column) {
   float* weights =
       other_cache_.data() + static_cast<std::size_t>(column) * side_length_ * side_length_;
   if (other_ready_[column]) return weights;
-  const std::uint8_t* centre = &side_.other.at(column, y_);
-  for (int qy = q0_; qy <= q1_; ++qy)
-    for (int dx = -radius_; dx <= radius_; ++dx) {
-      const int qo = column + dx;
-      if (qo < 0 || qo >= w_) continue;
-      weights[(qy - q0_) * side_length_ + dx + radius_] =
-          weight_by_sum_[abs_rgb_sum(&side_.other.at(qo, qy), centre)];
-    }
+  window_weights(side_.other, column, weights);
   other_ready_[column] = 1;
   return weights;
 }

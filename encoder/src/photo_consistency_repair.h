@@ -49,6 +49,9 @@ class SupportCosts {
   double cost(int d);  // of the centred column
 
  private:
+  // The support weights of the window around (column, row) of `image` to its centre, by
+  // window position (those outside the image left as they are).
+  void window_weights(const Image& image, int column, float* weights) const;
   const float* other_weights(int column);
   const StereoSide& side_;
   const int radius_, side_length_, w_;

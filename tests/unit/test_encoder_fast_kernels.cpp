@@ -1,5 +1,5 @@
 // The encoder's fast kernels against their plain reference twins: equal, sample for sample;
-// the census distance rows (census_rows.h) at every CPU level this machine can run against
+// the dense stage's row loops (dense_rows.h) at every CPU level this machine can run against
 // their baseline copies.
 #include <gtest/gtest.h>
 
@@ -11,10 +11,9 @@
 #include "../support/cpu_levels.h"
 #include "band_refinement.h"
 #include "census_cost.h"
-#include "census_rows.h"
+#include "dense_rows.h"
 #include "edge_aware_smoothing.h"
 #include "photo_consistency_repair.h"
-#include "smoothing_rows.h"
 
 namespace stereocast::encoder_internal {
 namespace {
@@ -169,7 +168,7 @@ TEST(SupportCosts, EqualTheDefinition) {
     }
 }
 
-class SmoothingRows : public ::testing::TestWithParam<CpuLevel> {
+class DenseRows : public ::testing::TestWithParam<CpuLevel> {
  protected:
   void SetUp() override { force_cpu_level(GetParam()); }
   void TearDown() override { force_cpu_level(std::nullopt); }
@@ -177,7 +176,7 @@ class SmoothingRows : public ::testing::TestWithParam<CpuLevel> {
 
 // Rows of every length from 1, colours across the whole table, disparities on both sides of
 // `within`.
-TEST_P(SmoothingRows, AreTheBaselineBits) {
+TEST_P(DenseRows, BilateralOffsetRowsAreTheBaselineBits) {
   std::mt19937 rng(23);
   std::vector<float> colour_weight(766);
   for (int s = 0; s <= 765; ++s) colour_weight[s] = std::exp(-float(s) / 36.0f);
@@ -194,10 +193,10 @@ TEST_P(SmoothingRows, AreTheBaselineBits) {
     std::vector<double> want_sum(n, 1.5), want_total(n, 0.25), got_sum = want_sum,
                                                                got_total = want_total;
     const float spatial = 0.3f + 0.001f * float(trial);
-    plain_smoothing_row_kernels().bilateral_offset_row(
+    plain_dense_row_kernels().bilateral_offset_row(
         d.data(), nd.data(), c[0].data(), c[1].data(), c[2].data(), q[0].data(), q[1].data(),
         q[2].data(), colour_weight.data(), spatial, 2.0f, n, want_sum.data(), want_total.data());
-    smoothing_row_kernels().bilateral_offset_row(
+    dense_row_kernels().bilateral_offset_row(
         d.data(), nd.data(), c[0].data(), c[1].data(), c[2].data(), q[0].data(), q[1].data(),
         q[2].data(), colour_weight.data(), spatial, 2.0f, n, got_sum.data(), got_total.data());
     ASSERT_EQ(got_sum, want_sum) << "n " << n;
@@ -205,26 +204,17 @@ TEST_P(SmoothingRows, AreTheBaselineBits) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CpuLevels, SmoothingRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
-                         test::level_test_name);
-
-class CensusRows : public ::testing::TestWithParam<CpuLevel> {
- protected:
-  void SetUp() override { force_cpu_level(GetParam()); }
-  void TearDown() override { force_cpu_level(std::nullopt); }
-};
-
 // Codes with every bit pattern density (0 to 62 bits apart), rows of every length from 1,
 // disparity ranges and band offsets that leave the row on both sides.
-TEST_P(CensusRows, AreTheBaselineBits) {
+TEST_P(DenseRows, CensusRowsAreTheBaselineBits) {
   std::mt19937_64 rng(17);
   const auto codes = [&](int n) {
     std::vector<std::uint64_t> c(static_cast<std::size_t>(n));
     for (std::uint64_t& v : c) v = (rng() & rng()) >> (rng() % 3);  // sparse and dense codes
     return c;
   };
-  const CensusRowKernels& fast = census_row_kernels();
-  const CensusRowKernels& plain = plain_census_row_kernels();
+  const DenseRowKernels& fast = dense_row_kernels();
+  const DenseRowKernels& plain = plain_dense_row_kernels();
   for (int trial = 0; trial < 300; ++trial) {
     const int w = 1 + (trial < 40 ? trial : int(rng() % 700));
     const auto a = codes(w), b = codes(w);
@@ -246,7 +236,7 @@ TEST_P(CensusRows, AreTheBaselineBits) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(CpuLevels, CensusRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
+INSTANTIATE_TEST_SUITE_P(CpuLevels, DenseRows, ::testing::ValuesIn(test::levels_of_this_cpu()),
                          test::level_test_name);
 
 }  // namespace

@@ -1,11 +1,32 @@
-#include "smoothing_rows.h"
+#include "dense_rows.h"
 
 #include <cmath>
 
+#include "census_cost.h"
 #include "stereocast/cpu_level.h"
 
 namespace stereocast::encoder_internal {
 namespace {
+
+STEREOCAST_ROW_BODY
+void volume_row_body(const std::uint64_t* left, const std::uint64_t* right, int w, int min,
+                     int count, std::uint8_t* out) {
+  for (int x = 0; x < w; ++x, out += count) {
+    for (int k = 0; k < count; ++k) {
+      const int xr = x - (min + k);
+      out[k] = (xr >= 0 && xr < w) ? census_distance(left[x], right[xr]) : kOutsideCost;
+    }
+  }
+}
+
+STEREOCAST_ROW_BODY
+void band_row_body(const std::uint64_t* own, const std::uint64_t* match, const int* base, int step,
+                   int k, int w, std::uint8_t* out) {
+  for (int x = 0; x < w; ++x) {
+    const int xo = x + step * (base[x] + k);
+    out[x] = (xo >= 0 && xo < w) ? census_distance(own[x], match[xo]) : kOutsideCost;
+  }
+}
 
 inline int absolute_difference(std::uint8_t a, std::uint8_t b) { return a > b ? a - b : b - a; }
 
@@ -29,20 +50,22 @@ void bilateral_offset_row_body(const float* __restrict d, const float* __restric
   }
 }
 
-SmoothingRowKernels make_table(CpuLevel level) {
-  SmoothingRowKernels table{};
+DenseRowKernels table_for(CpuLevel level) {
+  DenseRowKernels table{};
+  STEREOCAST_FILL_ROW_KERNEL(table, volume_row, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, band_row, level);
   STEREOCAST_FILL_ROW_KERNEL(table, bilateral_offset_row, level);
   return table;
 }
 
 }  // namespace
 
-const SmoothingRowKernels& smoothing_row_kernels() {
-  return detail::table_at_level<SmoothingRowKernels, make_table>();
+const DenseRowKernels& dense_row_kernels() {
+  return detail::table_at_level<DenseRowKernels, table_for>();
 }
 
-const SmoothingRowKernels& plain_smoothing_row_kernels() {
-  static const SmoothingRowKernels table = make_table(CpuLevel::kBaseline);
+const DenseRowKernels& plain_dense_row_kernels() {
+  static const DenseRowKernels table = table_for(CpuLevel::kBaseline);
   return table;
 }
 
