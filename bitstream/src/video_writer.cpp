@@ -22,7 +22,7 @@
 namespace stereocast::bitstream_internal {
 
 Status check_video_options(const VideoOptions& o) {
-  if (!(std::isfinite(o.frame_rate) && o.frame_rate > 0 && o.frame_rate <= 1000))
+  if (!(std::isfinite(o.frame_rate) && o.frame_rate > 0 && o.frame_rate <= kMaxVideoFrameRate))
     return {ErrorCode::kInvalidArgument, "video frame rate outside (0, 1000]"};
   if (!(std::isfinite(o.gop_seconds) && o.gop_seconds >= 0 && o.gop_seconds <= 3600))
     return {ErrorCode::kInvalidArgument, "random-access interval outside 0..3600 s"};

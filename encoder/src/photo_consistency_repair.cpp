@@ -97,7 +97,6 @@ SupportCosts::SupportCosts(const StereoSide& side, const PhotoConsistencyRepairP
       radius_(p.radius),
       side_length_(2 * p.radius + 1),
       w_(side.self.width()),
-      truncation_(p.truncation),
       weight_by_sum_(766),
       truncated_by_sum_(766),
       self_weights_(static_cast<std::size_t>(side_length_) * side_length_),
@@ -107,7 +106,7 @@ SupportCosts::SupportCosts(const StereoSide& side, const PhotoConsistencyRepairP
   for (int s = 0; s <= 765; ++s) {
     // mean_abs_rgb_difference is s / 3.0: the same rounding and the same truncation.
     weight_by_sum_[s] = weight_of[std::lround(s / 3.0)];
-    truncated_by_sum_[s] = std::min(s / 3.0, truncation_);
+    truncated_by_sum_[s] = std::min(s / 3.0, p.truncation);
   }
 }
 

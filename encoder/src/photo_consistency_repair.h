@@ -56,7 +56,6 @@ class SupportCosts {
   const StereoSide& side_;
   const int radius_, side_length_, w_;
   int y_ = 0, q0_ = 0, q1_ = 0;
-  double truncation_;
   std::vector<float> weight_by_sum_;      // weight_of[round(s / 3)] for |ΔRGB| sums s, 0..765
   std::vector<double> truncated_by_sum_;  // min(s / 3, truncation)
   int x_ = -1;

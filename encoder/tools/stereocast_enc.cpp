@@ -259,21 +259,20 @@ int run(const ToolOptions& o, const TextureChoice& texture, std::optional<Featur
   options.threads = o.threads;
 #ifdef STEREOCAST_HAVE_BITSTREAM
   StreamOptions stream_options;
-  Result<std::optional<VideoOptions>> video =
-      tools::video_options_from(o.video, reader.frame_rate());
+  const double frame_rate = reader.frame_rate();
+  Result<std::optional<VideoOptions>> video = tools::video_options_from(o.video, frame_rate);
   if (!video.ok()) return report(kUsage, video.status());
-  // The video writer takes frame rates in (0, 1000] (VideoOptions): name where a rate
-  // beyond it came from rather than let the writer refuse the first unit.
-  if (video->has_value() && !(reader.frame_rate() > 0 && reader.frame_rate() <= 1000)) {
-    char rate[32];
-    std::snprintf(rate, sizeof rate, "%.6g", reader.frame_rate());
+  // The video writer takes frame rates in (0, kMaxVideoFrameRate]: name where a rate beyond
+  // it came from rather than let the writer refuse the first unit.
+  if (video->has_value() && !(frame_rate > 0 && frame_rate <= kMaxVideoFrameRate)) {
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.6g frames/s; the video profile takes at most %g",
+                  frame_rate, kMaxVideoFrameRate);
     const std::string source =
         o.input.timestamps.empty()
             ? std::string("the input's frame rate is ")
             : "--timestamps " + o.input.timestamps + ": the frames' times give ";
-    return report(kInconsistent,
-                  Status(ErrorCode::kInvalidArgument,
-                         source + rate + " frames/s; the video profile takes at most 1000"));
+    return report(kInconsistent, Status(ErrorCode::kInvalidArgument, source + rate));
   }
   stream_options.video = *video;
   if (video->has_value() && o.texture != "lossless")

@@ -37,8 +37,11 @@ enum class Predictor : std::uint8_t { kNone = 0, kLeft = 1, kMed = 2 /* LOCO-I m
 // prediction, in random-access periods that start with a random-access unit (an IDR picture of
 // every plane, the stream header repeated). Units are buffered a period at a time, since the δ
 // mapping is chosen per period, and the codec looks ahead; finish() codes what remains.
+// The highest frame_rate a StreamWriter takes (units per second).
+inline constexpr double kMaxVideoFrameRate = 1000;
+
 struct VideoOptions {
-  double frame_rate = 25;  // units per second: the codec's timing and rate control
+  double frame_rate = 25;  // units per second, (0, kMaxVideoFrameRate]: timing, rate control
   double gop_seconds = 1;  // random-access interval; 0 = every unit (all intra)
   double bitrate = 0;      // bits/s of the whole stream; 0 = constant quality
   double quality = 28;     // constant quality of the textures, x265's CRF scale 0..51
