@@ -307,9 +307,12 @@ std::optional<StreamError> UnitBody::decode_video_planes(std::vector<ReferenceVi
                                                          std::vector<ViewCodingInfo>& infos) {
   const bool ra = unit_.random_access;
   while (ra && video_->texture.size() < views_.size()) {
-    // Each plane sequence of a view gets its decoder at the first random-access unit.
-    auto texture = HevcDecoder::open(2);
-    auto delta = HevcDecoder::open(2);
+    // Each plane sequence of a view gets its decoder at the first random-access unit, on one
+    // thread: the planes of a unit are decoded at once already (four for a stereo unit), and
+    // the Decoder decodes the next unit while the current one renders. Wavefront threads on
+    // top made a 1080p stereo unit no faster to decode and cost 2 ms more CPU.
+    auto texture = HevcDecoder::open(1);
+    auto delta = HevcDecoder::open(1);
     if (!texture.ok() || !delta.ok())
       return error_at(views_.front().texture_offset, StreamErrorId::kPlaneDecodeFailed,
                       "no HEVC decoder: " + (texture.ok() ? delta : texture).status().message());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <future>
 #include <string>
 #include <utility>
 
@@ -15,6 +16,7 @@ struct Decoder::State {
       : options(std::move(o)),
         reader(options.limits, options.start),
         receiver(options.threads, options.synthesis) {}
+  ~State() { settle(); }  // the thread decoding ahead uses the reader and the file
 
   DecoderOptions options;
   StreamReader reader;
@@ -53,18 +55,20 @@ struct Decoder::State {
   std::optional<DisplaySetup> display;
   std::optional<Placement> placement;  // chosen once
 
-  void collect_reader_errors() {
+  void collect_reader_errors(std::vector<StreamError>& out) {
     const std::vector<StreamError>& all = reader.errors();
     for (; reader_errors_seen < all.size(); ++reader_errors_seen)
-      errors.push_back(all[reader_errors_seen]);
+      out.push_back(all[reader_errors_seen]);
   }
 
+  using Next = Result<std::optional<std::pair<UnitReferences, double>>>;
+
   // The next decodable unit from the input, prepared for warping, or nothing at the end (or
-  // when pushed input needs more bytes).
-  Result<std::optional<std::pair<UnitReferences, double>>> decode_next() {
+  // when pushed input needs more bytes); the damage met on the way goes to `met`.
+  Next decode_next(std::vector<StreamError>& met) {
     while (true) {
       std::optional<DecodedUnit> unit = reader.next();
-      collect_reader_errors();
+      collect_reader_errors(met);
       if (unit) {
         const TimeBase time_base = reader.header() ? reader.header()->time_base : TimeBase{};
         const double seconds =
@@ -74,7 +78,7 @@ struct Decoder::State {
             prepare_references(std::move(unit->unit), options.compensate_exposure);
         if (!refs.ok()) {
           // Planes that do not fit their views cost the unit, as any other damage.
-          errors.push_back({StreamErrorId::kInvalidField, offset, refs.status().message()});
+          met.push_back({StreamErrorId::kInvalidField, offset, refs.status().message()});
           continue;
         }
         return std::optional<std::pair<UnitReferences, double>>(
@@ -87,6 +91,47 @@ struct Decoder::State {
       else
         reader.push({piece.data(), got});
     }
+  }
+
+  // Decoding ahead. With two threads or more, the unit after the current one is decoded and
+  // prepared on a thread of its own while the caller renders the current one: the two use
+  // different cores (the HEVC pictures and the exposure fit against the warps) where one after
+  // the other left one core idle. The thread has the reader, the file and the timeline to
+  // itself until settle() has joined it; every call that touches them settles first. Its
+  // damage joins `errors` when it is settled, in stream order as before.
+  struct Ahead {
+    Next next;
+    std::vector<StreamError> met;
+  };
+  std::future<Ahead> pending;
+  std::optional<Next> settled;  // pending's unit (or failure) once joined
+
+  void start_ahead() {
+    if (options.threads < 2 || pending.valid() || settled) return;
+    pending = std::async(std::launch::async, [this] {
+      Ahead a{Next(std::nullopt), {}};
+      a.next = decode_next(a.met);
+      return a;
+    });
+  }
+
+  void settle() {
+    if (!pending.valid()) return;
+    Ahead a = pending.get();
+    errors.insert(errors.end(), a.met.begin(), a.met.end());
+    settled = std::move(a.next);
+  }
+
+  // The next unit: the one decoded ahead if there is one, else decoded now. A unit decoded
+  // ahead found "nothing yet" may be out of date (bytes pushed since), so that is asked again.
+  Next take_next() {
+    settle();
+    if (settled) {
+      Next next = std::move(*settled);
+      settled.reset();
+      if (!next.ok() || next->has_value()) return next;
+    }
+    return decode_next(errors);
   }
 
   void make_current(UnitReferences refs, double seconds) {
@@ -105,6 +150,7 @@ struct Decoder::State {
         reader.recycle(std::move(planes.colour));
         reader.recycle(std::move(planes.delta));
       }
+    start_ahead();
   }
 };
 
@@ -113,9 +159,18 @@ Decoder::~Decoder() = default;
 Decoder::Decoder(Decoder&&) noexcept = default;
 Decoder& Decoder::operator=(Decoder&&) noexcept = default;
 
-void Decoder::read_from(StreamFile file) { state_->file.emplace(std::move(file)); }
-void Decoder::push(std::span<const std::uint8_t> bytes) { state_->reader.push(bytes); }
-void Decoder::close() { state_->reader.close(); }
+void Decoder::read_from(StreamFile file) {
+  state_->settle();
+  state_->file.emplace(std::move(file));
+}
+void Decoder::push(std::span<const std::uint8_t> bytes) {
+  state_->settle();
+  state_->reader.push(bytes);
+}
+void Decoder::close() {
+  state_->settle();
+  state_->reader.close();
+}
 
 Result<bool> Decoder::next_unit() {
   State& s = *state_;
@@ -124,7 +179,7 @@ Result<bool> Decoder::next_unit() {
     s.ahead.reset();
     return true;
   }
-  STEREOCAST_ASSIGN_OR_RETURN(auto next, s.decode_next());
+  STEREOCAST_ASSIGN_OR_RETURN(auto next, s.take_next());
   if (!next) return false;
   s.make_current(std::move(next->first), next->second);
   return true;
@@ -138,7 +193,7 @@ Result<bool> Decoder::advance_to(double seconds) {
   }
   while (true) {
     if (!s.ahead) {
-      STEREOCAST_ASSIGN_OR_RETURN(auto next, s.decode_next());
+      STEREOCAST_ASSIGN_OR_RETURN(auto next, s.take_next());
       if (!next) return true;
       s.ahead = std::move(next->first);
       s.ahead_seconds = next->second;
@@ -150,7 +205,12 @@ Result<bool> Decoder::advance_to(double seconds) {
   }
 }
 
-bool Decoder::done() const { return !state_->ahead && state_->reader.done(); }
+bool Decoder::done() const {
+  State& s = *state_;
+  s.settle();
+  const bool unit_waiting = s.ahead || (s.settled && (!s.settled->ok() || s.settled->value()));
+  return !unit_waiting && s.reader.done();
+}
 
 std::vector<StreamError> Decoder::take_errors() { return std::exchange(state_->errors, {}); }
 

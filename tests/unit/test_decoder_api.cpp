@@ -2,6 +2,11 @@
 // renders what the plain synthesis of the same references renders.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "stereocast/decoder.h"
 #include "stereocast/synth.h"
 
@@ -32,9 +37,22 @@ View middle_camera(int width = 160, int height = 120) {
   return View::from_p((rig.left.C() + rig.right.C()) * 0.5, rig.left.P(), width, height).value();
 }
 
-TEST(DecoderApi, AUnitDecodesAsSoonAsItsLastByteIsIn) {
+// With two threads or more the Decoder decodes the next unit while the current one renders:
+// what it hands out, and when, must not change.
+class DecoderThreads : public ::testing::TestWithParam<int> {
+ protected:
+  static DecoderOptions options() {
+    DecoderOptions o;
+    o.threads = GetParam();
+    return o;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(OneAndTwo, DecoderThreads, ::testing::Values(1, 2),
+                         [](const auto& p) { return "threads_" + std::to_string(p.param); });
+
+TEST_P(DecoderThreads, AUnitDecodesAsSoonAsItsLastByteIsIn) {
   const std::vector<std::uint8_t> bytes = pair_stream(2);
-  Decoder decoder;
+  Decoder decoder(options());
   // Every byte but the last: the first unit is complete, the second is not.
   decoder.push({bytes.data(), bytes.size() - 1});
   ASSERT_TRUE(decoder.next_unit().value());
@@ -79,11 +97,11 @@ TEST(DecoderApi, RendersWhatThePlainSynthesisRendersWithTheUnitsExposure) {
       << "the same view on the other thread";
 }
 
-TEST(DecoderApi, ADamagedUnitCostsOnlyItselfAndIsReported) {
+TEST_P(DecoderThreads, ADamagedUnitCostsOnlyItselfAndIsReported) {
   std::vector<std::uint8_t> bytes = pair_stream(3);
   // Flip a byte in the middle of the stream: the unit holding it is lost.
   bytes[bytes.size() / 2] ^= 0x5A;
-  Decoder decoder;
+  Decoder decoder(options());
   decoder.push(bytes);
   decoder.close();
   int units = 0;
@@ -92,6 +110,49 @@ TEST(DecoderApi, ADamagedUnitCostsOnlyItselfAndIsReported) {
   const std::vector<StreamError> errors = decoder.take_errors();
   ASSERT_FALSE(errors.empty());
   EXPECT_TRUE(decoder.take_errors().empty()) << "errors are handed out once";
+}
+
+TEST(DecoderApi, DecodingAheadChangesNoUnitErrorOrImage) {
+  std::vector<std::uint8_t> bytes = pair_stream(5);
+  bytes[bytes.size() / 2] ^= 0x5A;  // one unit lost on the way
+  const View desired[] = {middle_camera()};
+  struct Seen {
+    std::vector<std::uint64_t> indices;
+    std::vector<std::pair<int, std::uint64_t>> errors;  // id, offset
+    std::vector<std::vector<std::uint8_t>> images;
+  };
+  const auto play = [&](int threads) {
+    DecoderOptions o;
+    o.threads = threads;
+    Decoder decoder(o);
+    Seen seen;
+    const auto take_errors = [&] {
+      for (const StreamError& e : decoder.take_errors())
+        seen.errors.emplace_back(int(e.id), e.offset);
+    };
+    // Pushed in pieces of 997 bytes, each unit taken as soon as it is in.
+    for (std::size_t at = 0; at < bytes.size(); at += 997) {
+      decoder.push({bytes.data() + at, std::min<std::size_t>(997, bytes.size() - at)});
+      while (decoder.next_unit().value()) {
+        seen.indices.push_back(decoder.unit().index);
+        WarpedImage out[1];
+        decoder.render(desired, out);
+        seen.images.emplace_back(out[0].colour.data(), out[0].colour.data() + out[0].colour.size());
+        take_errors();
+      }
+    }
+    decoder.close();
+    while (decoder.next_unit().value()) seen.indices.push_back(decoder.unit().index);
+    EXPECT_TRUE(decoder.done());
+    take_errors();
+    return seen;
+  };
+  const Seen one = play(1), two = play(2);
+  EXPECT_EQ(one.indices.size(), 4u) << "one of the five units is damaged";
+  EXPECT_FALSE(one.errors.empty());
+  EXPECT_EQ(one.indices, two.indices);
+  EXPECT_EQ(one.errors, two.errors);
+  EXPECT_TRUE(one.images == two.images);
 }
 
 TEST(DecoderApi, AWholeStreamInMemoryOpensAtItsFirstUnitOrNamesItsDamage) {
@@ -112,11 +173,11 @@ TEST(DecoderApi, AWholeStreamInMemoryOpensAtItsFirstUnitOrNamesItsDamage) {
   EXPECT_FALSE(Decoder::of_whole_stream(header_only).ok());
 }
 
-TEST(DecoderApi, StreamsOneAfterAnotherMakeOneTimeline) {
+TEST_P(DecoderThreads, StreamsOneAfterAnotherMakeOneTimeline) {
   std::vector<std::uint8_t> bytes = pair_stream(2);
   const std::vector<std::uint8_t> second = pair_stream(2);
   bytes.insert(bytes.end(), second.begin(), second.end());
-  Decoder decoder;
+  Decoder decoder(options());
   decoder.push(bytes);
   decoder.close();
   std::vector<double> times;
@@ -127,9 +188,9 @@ TEST(DecoderApi, StreamsOneAfterAnotherMakeOneTimeline) {
   EXPECT_NEAR(times[3], 0.12, 1e-9);
 }
 
-TEST(DecoderApi, AdvanceToTakesTheLatestUnitNotAfterTheTime) {
+TEST_P(DecoderThreads, AdvanceToTakesTheLatestUnitNotAfterTheTime) {
   const std::vector<std::uint8_t> bytes = pair_stream(3);
-  Decoder decoder;
+  Decoder decoder(options());
   decoder.push(bytes);
   decoder.close();
   ASSERT_TRUE(decoder.advance_to(-1.0).value());

@@ -33,7 +33,10 @@
 namespace stereocast {
 
 struct DecoderOptions {
-  int threads = 1;  // >= 1; the calling thread counts as one
+  // >= 1; the calling thread counts as one. With two or more, the unit after the current one
+  // is decoded on a thread of its own while the current one renders (what is handed out, and
+  // when, is the same as with one).
+  int threads = 1;
   // How each view is synthesised. Its `exposure` is set by the decoder from each unit.
   SynthesisOptions synthesis;
   // Return every reference to view 0's exposure (fit between the references) before warping,

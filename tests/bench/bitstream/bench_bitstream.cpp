@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -143,25 +144,41 @@ void decode_stereo_unit(benchmark::State& state) {
 }
 
 // The whole programme through the Decoder on 2 threads, one stereo frame (the bench scene's
-// eyes, 0.13 units in from each reference) synthesised per unit.
-void playback_stereo(benchmark::State& state, const SynthesisOptions& synthesis) {
+// eyes, 0.13 units in from each reference) synthesised per unit. `steady`: one Decoder for
+// every pass, fed the programme again each time (a long programme of 1 s streams one after
+// another, spec/track.md), so a pass sees the decoder's planes, pools and HEVC decoders' buffers
+// as a receiver does after its first second; otherwise each pass starts a new Decoder and pays
+// for its start-up (the first second a receiver plays).
+void playback_stereo(benchmark::State& state, const SynthesisOptions& synthesis, bool steady) {
   const Programme& p = programme();
   const View eyes[] = {View::pinhole(kWidth, kHeight, kWidth, {0.08, 0.04, 0.1}).value(),
                        View::pinhole(kWidth, kHeight, kWidth, {0.92, 0.04, 0.1}).value()};
-  for (auto _ : state) {
-    DecoderOptions options;
-    options.threads = 2;
-    options.synthesis = synthesis;
-    Decoder decoder(options);
+  DecoderOptions options;
+  options.threads = 2;
+  options.synthesis = synthesis;
+  std::optional<Decoder> kept;
+  WarpedImage out[2];
+  const auto pass = [&](Decoder& decoder) {
     decoder.push(p.bytes);
-    decoder.close();
-    WarpedImage out[2];
+    if (!steady) decoder.close();
     int units = 0;
     while (decoder.next_unit().value_or(false)) {
       decoder.render(eyes, out);
       ++units;
     }
     if (units != kUnits) state.SkipWithError("playback lost units");
+  };
+  if (steady) {
+    kept.emplace(options);
+    pass(*kept);  // the start-up, not timed
+  }
+  for (auto _ : state) {
+    if (steady) {
+      pass(*kept);
+    } else {
+      Decoder decoder(options);
+      pass(decoder);
+    }
     benchmark::DoNotOptimize(out[0].colour.data());
   }
 }
@@ -213,7 +230,7 @@ void register_all() {
   intra("BM_ReadView_LosslessLeft", TextureCoding::kLossless, Predictor::kLeft);
   intra("BM_ReadView_LosslessNone", TextureCoding::kLossless, Predictor::kNone);
   intra("BM_ReadView_Jpeg", TextureCoding::kJpeg, Predictor::kMed);
-  // The reader's HEVC decoders run 2 slice threads each (the library's fixed choice).
+  // The reader decodes a unit's four pictures at once, one thread each (the library's choice).
   benchmark::RegisterBenchmark("1920x1080/decode_stereo_unit_threads_2", decode_stereo_unit)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
@@ -228,9 +245,11 @@ void register_all() {
         ->Repetitions(3);
   };
   programme_row("1920x1080/playback_stereo_threads_2",
-                [](benchmark::State& s) { playback_stereo(s, SynthesisOptions{}); });
+                [](benchmark::State& s) { playback_stereo(s, SynthesisOptions{}, false); });
   programme_row("1920x1080/playback_stereo_real_time_threads_2",
-                [](benchmark::State& s) { playback_stereo(s, real_time_synthesis()); });
+                [](benchmark::State& s) { playback_stereo(s, real_time_synthesis(), false); });
+  programme_row("1920x1080/playback_stereo_real_time_steady_threads_2",
+                [](benchmark::State& s) { playback_stereo(s, real_time_synthesis(), true); });
   for (const std::string preset : {"ultrafast", "veryfast", "medium"})
     programme_row("1920x1080/encode_stereo_" + preset,
                   [preset](benchmark::State& s) { encode_stereo(s, preset); });
