@@ -4,6 +4,7 @@
 option(STEREOCAST_FAST_PATHS "Use the optimised warp kernels (OFF: plain scalar versions only)" ON)
 
 add_library(stereocast_decoder
+  src/colour_tables.cpp
   src/composite.cpp
   src/hole_fill.cpp
   src/row_kernels.cpp

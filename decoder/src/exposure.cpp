@@ -9,6 +9,7 @@
 
 #include "back_projection.h"
 #include "resample.h"
+#include "row_kernels.h"
 
 namespace stereocast {
 namespace {
@@ -127,52 +128,42 @@ ExposureCorrection fit_exposure(const Reference& anchor, const Reference& other,
 
 namespace {
 
-// One table per channel: the same rounding as per sample, 256 evaluations instead of 3·w·h.
-struct ExposureTable {
-  std::array<std::array<std::uint8_t, 256>, 3> table;
-  explicit ExposureTable(const ExposureCorrection& correction) {
-    for (int c = 0; c < 3; ++c)
-      for (int u = 0; u < 256; ++u)
-        table[c][u] = std::uint8_t(
-            std::clamp(std::lround(correction.gain[c] * u + correction.offset[c]), 0L, 255L));
-  }
-  Image applied(Image texture) const {
-    std::uint8_t* p = texture.data();
-    for (std::size_t i = 0; i + 2 < texture.size(); i += 3) {
-      p[i] = table[0][p[i]];
-      p[i + 1] = table[1][p[i + 1]];
-      p[i + 2] = table[2][p[i + 2]];
-    }
-    return texture;
-  }
-};
-
 // The layer shows the same camera's exposure, so it gets the same correction.
-void correct_layer(const Reference* layer, const ExposureTable& table, Reference& out) {
-  if (layer) (void)out.set_occlusion_layer(table.applied(layer->colour()), layer->delta());
+void correct_layer(const Reference* layer, const ExposureCorrection& correction, Reference& out) {
+  if (!layer) return;
+  Image colour = layer->colour();
+  correct_colours(correction, colour);
+  (void)out.set_occlusion_layer(std::move(colour), layer->delta());
 }
 
 }  // namespace
 
+// One table per channel: the same rounding as per sample, 256 evaluations instead of 3·w·h.
+void correct_colours(const ExposureCorrection& correction, Image& image) {
+  detail::ChannelTables table;
+  for (int c = 0; c < 3; ++c)
+    for (int u = 0; u < 256; ++u)
+      table[c][u] = std::uint8_t(std::clamp(std::lround(corrected(correction, c, u)), 0L, 255L));
+  detail::map_colours(table, image);
+}
+
 Reference apply_exposure(const Reference& reference, const ExposureCorrection& correction) {
-  const ExposureTable table(correction);
-  Reference out =
-      Reference::create(reference.view(), table.applied(reference.colour()), reference.delta())
-          .value();
-  correct_layer(reference.occlusion_layer(), table, out);
+  Image colour = reference.colour();
+  correct_colours(correction, colour);
+  Reference out = Reference::create(reference.view(), std::move(colour), reference.delta()).value();
+  correct_layer(reference.occlusion_layer(), correction, out);
   return out;
 }
 
 Reference apply_exposure(Reference&& reference, const ExposureCorrection& correction) {
-  const ExposureTable table(correction);
   const View view = reference.view();
   std::optional<Reference> layer;
   if (reference.occlusion_layer()) layer = *reference.occlusion_layer();
   Reference::Planes planes = std::move(reference).release();
+  correct_colours(correction, planes.colour);
   Reference out =
-      Reference::create(view, table.applied(std::move(planes.colour)), std::move(planes.delta))
-          .value();
-  correct_layer(layer ? &*layer : nullptr, table, out);
+      Reference::create(view, std::move(planes.colour), std::move(planes.delta)).value();
+  correct_layer(layer ? &*layer : nullptr, correction, out);
   return out;
 }
 

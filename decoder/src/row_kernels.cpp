@@ -14,6 +14,7 @@ RowKernels table_for(CpuLevel level) {
   init_cell_row_kernels(table, level);
   init_composite_row_kernels(table, level);
   init_fetch_row_kernels(table, level);
+  init_colour_row_kernels(table, level);
   return table;
 }
 

@@ -14,10 +14,23 @@
 // init_*_row_kernels() puts the copies in the table (row_kernels.cpp builds the tables).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "warp_kernels.h"
 #include "warp_rows_fast.h"
+
+namespace stereocast::detail {
+
+// One table per channel of an RGB image, indexed by the byte.
+using ChannelTables = std::array<std::array<std::uint8_t, 256>, 3>;
+
+// Every pixel of `image` (RGB) through `tables`, by the table for cpu_level()
+// (colour_tables.cpp).
+void map_colours(const ChannelTables& tables, Image& image);
+
+}  // namespace stereocast::detail
 
 namespace stereocast::detail::fast {
 
@@ -92,6 +105,9 @@ struct RowKernels {
                    std::int32_t* seen);
   void (*accumulate)(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
                      const float* v, float weight, int n, const RowSums& sums);
+  // Exposure (colour_tables.cpp): `pixels` RGB pixels through one table per channel, in
+  // place. x86-64-v4 has its own copy only where the CPU also has AVX-512 VBMI.
+  void (*map_colours)(const ChannelTables& tables, std::uint8_t* rgb, std::size_t pixels);
 };
 
 // The table for cpu_level(): look it up once per warp, not per row.
@@ -108,5 +124,6 @@ void init_facet_row_kernels(RowKernels& table, CpuLevel level);
 void init_cell_row_kernels(RowKernels& table, CpuLevel level);
 void init_composite_row_kernels(RowKernels& table, CpuLevel level);
 void init_fetch_row_kernels(RowKernels& table, CpuLevel level);
+void init_colour_row_kernels(RowKernels& table, CpuLevel level);
 
 }  // namespace stereocast::detail::fast

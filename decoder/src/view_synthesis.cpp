@@ -108,14 +108,7 @@ void restore_view_exposure(std::span<const Reference* const> references, const V
   std::vector<double> weights;
   for (const Reference* r : references) weights.push_back(blend_weight(*r, desired));
   const ExposureCorrection at_view = exposure_at_view(applied, weights);
-  std::array<std::array<std::uint8_t, 256>, 3> table;
-  for (int c = 0; c < 3; ++c)
-    for (int v = 0; v < 256; ++v)
-      table[c][v] = std::uint8_t(std::clamp(std::lround(corrected(at_view, c, v)), 0L, 255L));
-  std::uint8_t* p = out.colour.data();
-  const std::size_t pixels = out.colour.size() / 3;
-  for (std::size_t i = 0; i < pixels; ++i, p += 3)  // per pixel: no modulo per byte
-    for (int c = 0; c < 3; ++c) p[c] = table[c][p[c]];
+  correct_colours(at_view, out.colour);
 }
 
 }  // namespace

@@ -83,7 +83,8 @@ TEST(RowKernelTable, EachLevelHasItsTableAndEveryEntry) {
                              reinterpret_cast<const void*>(k.locate_row),
                              reinterpret_cast<const void*>(k.gather_own_delta),
                              reinterpret_cast<const void*>(k.sees_row),
-                             reinterpret_cast<const void*>(k.accumulate)};
+                             reinterpret_cast<const void*>(k.accumulate),
+                             reinterpret_cast<const void*>(k.map_colours)};
     for (const void* e : entries) EXPECT_NE(e, nullptr) << cpu_level_name(CpuLevel(l));
     // A higher level runs its own copy of each loop, not the baseline's.
     if (l > 0) {
@@ -259,6 +260,27 @@ TEST_P(RowKernelLevels, FetchRowsGiveTheBaselineBits) {
     for (const std::int32_t s : std::get<2>(base)) seen_pixels += s;
   }
   EXPECT_GT(seen_pixels, 1000) << "the rows should exercise the texture reads";
+}
+
+TEST_P(RowKernelLevels, ColourTablesGiveTheBaselineBits) {
+  std::mt19937 rng(17);
+  // Sizes around the 64-pixel blocks of the vector copy, so that its tail runs too.
+  for (const std::size_t pixels : {0u, 1u, 2u, 63u, 64u, 65u, 127u, 128u, 129u, 1000u, 4099u}) {
+    ChannelTables tables;
+    for (auto& t : tables)
+      for (std::uint8_t& e : t) e = std::uint8_t(rng());
+    std::vector<std::uint8_t> rgb(3 * pixels);
+    for (std::uint8_t& c : rgb) c = std::uint8_t(rng());
+    // Every byte value in every channel, where the image is large enough.
+    for (std::size_t i = 0; i < rgb.size() && i < 3 * 256; ++i) rgb[i] = std::uint8_t(i / 3);
+    std::vector<std::uint8_t> expected = rgb;
+    for (std::size_t i = 0; i < expected.size(); ++i) expected[i] = tables[i % 3][expected[i]];
+    for (const CpuLevel level : {CpuLevel::kBaseline, GetParam()}) {
+      std::vector<std::uint8_t> mapped = rgb;
+      at(level).map_colours(tables, mapped.data(), pixels);
+      EXPECT_EQ(mapped, expected) << cpu_level_name(level) << ", " << pixels << " pixels";
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryLevelOfThisCpu, RowKernelLevels,

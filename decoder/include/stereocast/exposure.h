@@ -31,6 +31,10 @@ Reference apply_exposure(const Reference& reference, const ExposureCorrection& c
 // 14 MB a unit that the copy would write).
 Reference apply_exposure(Reference&& reference, const ExposureCorrection& correction);
 
+// Every pixel of an RGB image through `correction`, each channel rounded to the nearest level
+// and clamped to [0, 255] (the texture part of apply_exposure).
+void correct_colours(const ExposureCorrection& correction, Image& image);
+
 // The mapping back from the common exposure (the one every corrected texture shares) to the
 // exposure interpolated at a desired view: `applied[i]` is the correction reference i's
 // texture carries, `weights[i]` (>= 0, not all 0) how much reference i counts at the desired
