@@ -283,6 +283,24 @@ void gather_own_delta_body(const float* source_delta, const std::int32_t* at, in
   gather_own_delta_from(0, source_delta, at, n, own);
 }
 
+// The row's colours from its sums: each pixel some source sees gets the weighted mean, rounded
+// and clamped to a byte; the others keep the colour they have (the forward warp's).
+STEREOCAST_ROW_BODY
+void resolve_row_body(const float* __restrict r, const float* __restrict g,
+                      const float* __restrict b, const float* __restrict total, int n,
+                      std::uint8_t* __restrict colour) {
+  STEREOCAST_ROW_LOOP_IVDEP
+  for (int x = 0; x < n; ++x) {
+    const bool seen = total[x] > 0;
+    const float inv = 1.0f / (seen ? total[x] : 1.0f);
+    const float rgb[3] = {r[x], g[x], b[x]};
+    for (int c = 0; c < 3; ++c) {
+      const std::uint8_t mean = std::uint8_t(int(clamp_to(rgb[c] * inv, 0.0f, 255.0f) + 0.5f));
+      colour[3 * x + c] = seen ? mean : colour[3 * x + c];
+    }
+  }
+}
+
 // Adds what the source shows at every pixel it sees to `sums`, one pixel at a time.
 void accumulate_body(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
                      const float* v, float weight, int n, const RowSums& sums) {
@@ -344,20 +362,14 @@ void fetch_backward(std::span<const FetchSource> sources, const View& desired, d
       kernels.sees_row(BackWarp(from_source[i]), u, v, at, own, W, y, tolerance_squared, seen);
       kernels.accumulate(ref.colour(), bicubic, seen, u, v, float(sources[i].weight), W, sums);
     }
-    std::uint8_t* colour = out.colour.row(y);
-    for (int x = 0; x < W; ++x) {
-      if (!(sums.total[x] > 0)) continue;
-      const float inv = 1.0f / sums.total[x];
-      const float rgb[3] = {sums.r[x], sums.g[x], sums.b[x]};
-      for (int c = 0; c < 3; ++c)
-        colour[3 * x + c] = std::uint8_t(int(clamp_to(rgb[c] * inv, 0.0f, 255.0f) + 0.5f));
-    }
+    kernels.resolve_row(sums.r, sums.g, sums.b, sums.total, W, out.colour.row(y));
   }
 }
 
 void init_fetch_row_kernels(RowKernels& table, CpuLevel level) {
   STEREOCAST_FILL_ROW_KERNEL(table, locate_row, level);
   STEREOCAST_FILL_ROW_KERNEL(table, sees_row, level);
+  STEREOCAST_FILL_ROW_KERNEL(table, resolve_row, level);
   table.gather_own_delta = gather_own_delta_body;
   table.accumulate = accumulate_body;
 #if defined(STEREOCAST_FETCH_GATHERS)

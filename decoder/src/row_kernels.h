@@ -105,6 +105,9 @@ struct RowKernels {
                    std::int32_t* seen);
   void (*accumulate)(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
                      const float* v, float weight, int n, const RowSums& sums);
+  // Then the row's colours: the weighted mean where the sums' weight is positive.
+  void (*resolve_row)(const float* r, const float* g, const float* b, const float* total, int n,
+                      std::uint8_t* colour);
   // Exposure (colour_tables.cpp): `pixels` RGB pixels through one table per channel, in
   // place. x86-64-v4 has its own copy only where the CPU also has AVX-512 VBMI.
   void (*map_colours)(const ChannelTables& tables, std::uint8_t* rgb, std::size_t pixels);

@@ -84,6 +84,7 @@ TEST(RowKernelTable, EachLevelHasItsTableAndEveryEntry) {
                              reinterpret_cast<const void*>(k.gather_own_delta),
                              reinterpret_cast<const void*>(k.sees_row),
                              reinterpret_cast<const void*>(k.accumulate),
+                             reinterpret_cast<const void*>(k.resolve_row),
                              reinterpret_cast<const void*>(k.map_colours)};
     for (const void* e : entries) EXPECT_NE(e, nullptr) << cpu_level_name(CpuLevel(l));
     // A higher level runs its own copy of each loop, not the baseline's.
@@ -253,7 +254,11 @@ TEST_P(RowKernelLevels, FetchRowsGiveTheBaselineBits) {
       std::memcpy(bits.data(), sums.data(), sums.size() * sizeof(float));
       std::vector<std::uint32_t> own_bits(kN);
       std::memcpy(own_bits.data(), own.data(), kN * sizeof(float));
-      return std::make_tuple(at_sample, own_bits, seen_before, bits);
+      // The colours from those sums, over a row that already has some (kept where unseen).
+      std::vector<std::uint8_t> colours(3 * kN);
+      for (std::size_t i = 0; i < colours.size(); ++i) colours[i] = std::uint8_t(i * 7);
+      k.resolve_row(row_sums.r, row_sums.g, row_sums.b, row_sums.total, kN, colours.data());
+      return std::make_tuple(at_sample, own_bits, seen_before, bits, colours);
     };
     const auto base = run(at(CpuLevel::kBaseline));
     ASSERT_TRUE(base == run(at(GetParam()))) << "fetch rows, trial " << trial;
