@@ -15,6 +15,7 @@ add_library(stereocast_decoder
   src/resample.cpp
   src/fetch_backward.cpp
   src/fetch_backward_fast.cpp
+  src/fetch_window.cpp
   src/back_projection.cpp
   src/delta_refinement.cpp
   src/display.cpp
@@ -48,7 +49,7 @@ target_link_libraries(stereocast_decoder PUBLIC stereocast_common stereocast_bit
 # the target CPU flags). Neither changes what the code computes.
 set_source_files_properties(src/warp_points.cpp src/warp_facets.cpp src/warp_points_fast.cpp
                             src/warp_facets_fast.cpp src/warp_facet_cells_fast.cpp
-                            src/composite.cpp src/fetch_backward_fast.cpp
+                            src/composite.cpp src/fetch_backward_fast.cpp src/fetch_window.cpp
                             PROPERTIES COMPILE_OPTIONS
                             "-fno-trapping-math;-ffp-contract=off;$<$<CXX_COMPILER_ID:Clang>:-Wno-bitwise-instead-of-logical;-Wno-bitwise-conditional-parentheses>")
 # (The row kernels combine bools with & and | on purpose, so that both sides are evaluated and

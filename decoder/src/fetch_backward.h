@@ -7,7 +7,8 @@
 // Two twins, as for the warp kernels (warp_kernels.h): the plain definition in double
 // precision (fetch_backward.cpp) and a fast one in single precision whose location and
 // visibility passes are row kernels compiled per CPU level, and whose taps are gathered eight
-// pixels at a time where the CPU has AVX2 (fetch_backward_fast.cpp);
+// pixels at a time where the CPU has AVX2 (fetch_backward_fast.cpp), or read sixteen at a time
+// from windows of the texture where it has AVX-512 VBMI (fetch_window.cpp);
 // tests/unit/test_warp_fast.cpp checks the fast one against the plain one at every level.
 #pragma once
 

@@ -5,14 +5,17 @@
 // every pixel's surface in the source and decide whether the source sees it, around a loop
 // that reads the source's δ at the nearest samples. The last pass reads the texture
 // (bicubically or bilinearly) where the source sees the surface and adds it, weighted, to the
-// row's sums: where the CPU has AVX2, the pixels whose taps all lie inside the texture eight at
-// a time by gathers, the others (and every pixel on other CPUs) one at a time with the taps
-// clamped to the border, in the same arithmetic, so that every level gives the same image.
+// row's sums: where the CPU has AVX-512 VBMI, sixteen pixels at a time whose taps lie in one
+// window of the texture (fetch_window.cpp); where it has AVX2, the pixels whose taps all lie
+// inside the texture eight at a time by gathers; the others (and every pixel on other CPUs)
+// one at a time with the taps clamped to the border, in the same arithmetic, so that every
+// level gives the same image.
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "fetch_backward.h"
+#include "fetch_window.h"
 #include "row_kernels.h"
 
 #if defined(__x86_64__)
@@ -327,6 +330,12 @@ void accumulate_with_gathers(const Image& texture, bool bicubic, std::int32_t* s
   accumulate_gathered(texture, bicubic, seen, u, v, weight, n, sums);  // clears what it did
   accumulate_body(texture, bicubic, seen, u, v, weight, n, sums);
 }
+// The x86-64-v4 entry where the CPU has AVX-512 VBMI: windows of the texture, then the same.
+void accumulate_with_windows(const Image& texture, bool bicubic, std::int32_t* seen, const float* u,
+                             const float* v, float weight, int n, const RowSums& sums) {
+  accumulate_windowed(texture, bicubic, seen, u, v, weight, n, sums);  // clears what it did
+  accumulate_with_gathers(texture, bicubic, seen, u, v, weight, n, sums);
+}
 #endif
 
 }  // namespace
@@ -377,6 +386,8 @@ void init_fetch_row_kernels(RowKernels& table, CpuLevel level) {
     table.gather_own_delta = gather_own_delta_with_gathers;
     table.accumulate = accumulate_with_gathers;
   }
+  if (level >= CpuLevel::kX86_64_v4 && fetch_window_available())
+    table.accumulate = accumulate_with_windows;
 #endif
 }
 

@@ -7,6 +7,7 @@
 // kernel bug. (The whole warps against the plain kernels are test_warp_fast's.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "../support/cpu_levels.h"
+#include "fetch_window.h"
 #include "row_kernels.h"
 #include "warp_facet_cells_fast.h"
 
@@ -265,6 +267,53 @@ TEST_P(RowKernelLevels, FetchRowsGiveTheBaselineBits) {
     for (const std::int32_t s : std::get<2>(base)) seen_pixels += s;
   }
   EXPECT_GT(seen_pixels, 1000) << "the rows should exercise the texture reads";
+}
+
+// Smooth rows, whose taps lie close together in the texture: where the CPU has AVX-512 VBMI,
+// x86-64-v4 reads those from windows of the texture instead of gathering them (fetch_window.h).
+TEST_P(RowKernelLevels, TexturesReadFromWindowsGiveTheBaselineBits) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<float> unit(0, 1);
+  long windowed = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int TW = 60 + int(rng() % 200), TH = 8 + int(rng() % 40);
+    Image texture(TW, TH, 3);
+    for (std::size_t i = 0; i < texture.size(); ++i) texture.data()[i] = std::uint8_t(rng());
+    // A row that runs across the texture at a slope (rows change within groups), reaching its
+    // borders and its last row, with a jump now and then.
+    std::vector<float> u(kN), v(kN);
+    const float step = 0.5f + unit(rng), slope = 0.2f * (unit(rng) - 0.5f);
+    const float u0 = -3 + 6 * unit(rng), v0 = float(TH - 1) * unit(rng);
+    for (int x = 0; x < kN; ++x) {
+      u[x] = std::fmod(u0 + step * float(x) + 0.3f * unit(rng), float(TW + 4)) - 2;
+      v[x] = std::clamp(v0 + slope * float(x) + 0.2f * unit(rng), -0.49f, float(TH) - 0.51f);
+      if (rng() % 40 == 0) u[x] = float(TW - 1) * unit(rng);
+    }
+    std::vector<std::int32_t> seen(kN);
+    for (std::int32_t& s : seen) s = rng() % 10 != 0;
+    const bool bicubic = trial % 2 == 0;
+    const auto run = [&](const RowKernels& k) {
+      std::vector<float> sums(4 * kN, 0.0f);
+      std::vector<std::int32_t> left = seen;
+      k.accumulate(texture, bicubic, left.data(), u.data(), v.data(), 0.6f, kN,
+                   {sums.data(), sums.data() + kN, sums.data() + 2 * kN, sums.data() + 3 * kN});
+      std::vector<std::uint32_t> bits(sums.size());
+      std::memcpy(bits.data(), sums.data(), sums.size() * sizeof(float));
+      return bits;
+    };
+    ASSERT_EQ(run(at(CpuLevel::kBaseline)), run(at(GetParam()))) << "trial " << trial;
+    if (fetch_window_available()) {
+      std::vector<float> sums(4 * kN, 0.0f);
+      std::vector<std::int32_t> left = seen;
+      accumulate_windowed(
+          texture, bicubic, left.data(), u.data(), v.data(), 0.6f, kN,
+          {sums.data(), sums.data() + kN, sums.data() + 2 * kN, sums.data() + 3 * kN});
+      for (int x = 0; x < kN; ++x) windowed += seen[x] && !left[x];
+    }
+  }
+  if (fetch_window_available()) {
+    EXPECT_GT(windowed, 5000) << "most of the smooth rows' pixels should be read from windows";
+  }
 }
 
 TEST_P(RowKernelLevels, ColourTablesGiveTheBaselineBits) {
