@@ -302,6 +302,24 @@ TEST_P(RowKernelLevels, TexturesReadFromWindowsGiveTheBaselineBits) {
       return bits;
     };
     ASSERT_EQ(run(at(CpuLevel::kBaseline)), run(at(GetParam()))) << "trial " << trial;
+    // The source's δ at the samples nearest those positions, the plane's last among them.
+    std::vector<float> delta(std::size_t(TW) * TH);
+    for (float& d : delta) d = unit(rng) < 0.1f ? kUnknownDelta : unit(rng);
+    std::vector<std::int32_t> nearest(kN);
+    for (int x = 0; x < kN; ++x) {
+      const int iu = std::clamp(int(std::lround(u[x])), 0, TW - 1);
+      const int iv = std::clamp(int(std::lround(v[x])), 0, TH - 1);
+      nearest[x] = seen[x] ? iv * TW + iu : -1;
+    }
+    nearest[kN - 1] = TW * TH - 1;  // the plane's last sample
+    const auto own = [&](const RowKernels& k) {
+      std::vector<float> values(kN);
+      k.gather_own_delta(delta.data(), nearest.data(), kN, values.data());
+      std::vector<std::uint32_t> bits(kN);
+      std::memcpy(bits.data(), values.data(), kN * sizeof(float));
+      return bits;
+    };
+    ASSERT_EQ(own(at(CpuLevel::kBaseline)), own(at(GetParam()))) << "own δ, trial " << trial;
     if (fetch_window_available()) {
       std::vector<float> sums(4 * kN, 0.0f);
       std::vector<std::int32_t> left = seen;
