@@ -8,13 +8,17 @@
 // page is a page fault: on the 2-core virtual machines the project is measured on, about
 // 10 µs each, 40 ms for a 16 MB plane. Keeping freed memory for reuse took a 1080p `live`
 // encode from 1.43 to 1.17 s a pair and a decoded 1080p stereo unit from 23 to 17 ms
-// (docs/benchmarks.md).
+// (docs/benchmarks.md). Blocks above 32 MiB (the threshold's largest value), as the semi-global
+// aggregation's two sums over a wide disparity range (58 MB each on EuRoC), were still mapped
+// afresh every frame; taking them from the heap too cut EuRoC's densification by 8%
+// (docs/encoder_presets.md), for 3.5% more peak memory.
 #pragma once
 
 namespace stereocast {
 
-// Asks the C library to keep the memory the process frees for its next allocations: blocks
-// up to 32 MiB come from the heap, and up to 1 GiB of free heap stays mapped. The tools and
+// Asks the C library to keep the memory the process frees for its next allocations: every
+// block comes from the heap (none is mapped on its own), and up to 1 GiB of free heap stays
+// mapped. The tools and
 // the benchmarks call it first thing; the library never does (it sets the allocator of the
 // whole process), so an application that codes or renders frame after frame may call it
 // itself. Does nothing where the C library is not glibc. Results never depend on it.
