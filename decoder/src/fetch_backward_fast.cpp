@@ -16,6 +16,7 @@
 
 #include "fetch_backward.h"
 #include "fetch_window.h"
+#include "keys_weights.h"
 #include "row_kernels.h"
 
 #if defined(__x86_64__)
@@ -74,15 +75,6 @@ void sees_row_body(const BackWarp& from_source, const float* __restrict u,
     const float du = qx * inv_q - float(x), dv = qy * inv_q - yf;
     seen[x] = (at[x] >= 0) & known_delta(d) & (qw > 0) & (du * du + dv * dv <= tolerance_squared);
   }
-}
-
-// Keys' cubic convolution weights (a = −0.5) for taps −1, 0, 1, 2 from floor(t), t ∈ [0, 1).
-inline void keys_weights(float t, float (&w)[4]) {
-  const float s = 1 + t, r = 2 - t, q = 1 - t;
-  w[0] = ((-0.5f * s + 2.5f) * s - 4.0f) * s + 2.0f;
-  w[1] = (1.5f * t - 2.5f) * t * t + 1;
-  w[2] = (1.5f * q - 2.5f) * q * q + 1;
-  w[3] = ((-0.5f * r + 2.5f) * r - 4.0f) * r + 2.0f;
 }
 
 // A located position's tap origin (x0, y0) = (⌊u⌋, ⌊v⌋) and the weights across and down:
@@ -157,19 +149,6 @@ __attribute__((target("avx2"))) inline __m256i gather(const std::uint8_t* textur
                                                       __m256i mask) {
   return _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int*>(texture),
                                      offset, mask, 1);
-}
-
-// Keys' weights of eight positions, in keys_weights' arithmetic.
-__attribute__((target("avx2"))) inline void keys_weights(__m256 t, __m256 (&w)[4]) {
-  const auto mul = _mm256_mul_ps;
-  const auto add = _mm256_add_ps;
-  const auto sub = _mm256_sub_ps;
-  const auto c = _mm256_set1_ps;
-  const __m256 s = add(c(1), t), r = sub(c(2), t), q = sub(c(1), t);
-  w[0] = add(mul(sub(mul(add(mul(c(-0.5f), s), c(2.5f)), s), c(4.0f)), s), c(2.0f));
-  w[1] = add(mul(mul(sub(mul(c(1.5f), t), c(2.5f)), t), t), c(1));
-  w[2] = add(mul(mul(sub(mul(c(1.5f), q), c(2.5f)), q), q), c(1));
-  w[3] = add(mul(sub(mul(add(mul(c(-0.5f), r), c(2.5f)), r), c(4.0f)), r), c(2.0f));
 }
 
 // Adds the interior pixels the source sees, eight at a time, to `sums`, in the arithmetic of

@@ -8,6 +8,8 @@
 // compiled with -ffp-contract=off), so the sums are bit for bit the same.
 #include "fetch_window.h"
 
+#include "keys_weights.h"
+
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 // GCC 12 takes the "undefined" source operand of its own AVX-512 intrinsics (conversions,
 // reductions) for an uninitialised variable.
@@ -22,19 +24,6 @@ namespace stereocast::detail::fast {
 namespace {
 
 #define STEREOCAST_VBMI_TARGET __attribute__((target("avx512f,avx512bw,avx512vbmi")))
-
-// Keys' weights of sixteen positions, in keys_weights' arithmetic (fetch_backward_fast.cpp).
-STEREOCAST_VBMI_TARGET inline void keys_weights16(__m512 t, __m512 (&w)[4]) {
-  const auto mul = _mm512_mul_ps;
-  const auto add = _mm512_add_ps;
-  const auto sub = _mm512_sub_ps;
-  const auto c = _mm512_set1_ps;
-  const __m512 s = add(c(1), t), r = sub(c(2), t), q = sub(c(1), t);
-  w[0] = add(mul(sub(mul(add(mul(c(-0.5f), s), c(2.5f)), s), c(4.0f)), s), c(2.0f));
-  w[1] = add(mul(mul(sub(mul(c(1.5f), t), c(2.5f)), t), t), c(1));
-  w[2] = add(mul(mul(sub(mul(c(1.5f), q), c(2.5f)), q), q), c(1));
-  w[3] = add(mul(sub(mul(add(mul(c(-0.5f), r), c(2.5f)), r), c(4.0f)), r), c(2.0f));
-}
 
 // 64 bytes of the texture from `offset`, those past its end zero (a masked load reads none).
 STEREOCAST_VBMI_TARGET inline __m512i load64(const std::uint8_t* data, std::size_t offset,
@@ -105,8 +94,8 @@ STEREOCAST_VBMI_TARGET void accumulate_windowed(const Image& texture, bool bicub
     __m512 rgb[3];
     if (bicubic) {
       __m512 wx[4], wy[4];
-      keys_weights16(tx, wx);
-      keys_weights16(ty, wy);
+      keys_weights(tx, wx);
+      keys_weights(ty, wy);
       for (int c = 0; c < 3; ++c) {
         __m512 column[4];
         for (int i = 0; i < 4; ++i) {
