@@ -16,7 +16,7 @@ struct Decoder::State {
       : options(std::move(o)),
         reader(options.limits, options.start),
         receiver(options.threads, options.synthesis) {}
-  ~State() { settle(); }  // the thread decoding ahead uses the reader and the file
+  ~State() { settle(); }  // the prefetching thread uses the reader and the file
 
   DecoderOptions options;
   StreamReader reader;
@@ -93,37 +93,37 @@ struct Decoder::State {
     }
   }
 
-  // Decoding ahead. With two threads or more, the unit after the current one is decoded and
+  // Prefetching. With two threads or more, the unit after the current one is decoded and
   // prepared on a thread of its own while the caller renders the current one: the two use
   // different cores (the HEVC pictures and the exposure fit against the warps) where one after
   // the other left one core idle. The thread has the reader, the file and the timeline to
   // itself until settle() has joined it; every call that touches them settles first. Its
   // damage joins `errors` when it is settled, in stream order as before.
-  struct Ahead {
+  struct Prefetch {
     Next next;
     std::vector<StreamError> met;
   };
-  std::future<Ahead> pending;
+  std::future<Prefetch> pending;
   std::optional<Next> settled;  // pending's unit (or failure) once joined
 
-  void start_ahead() {
+  void start_prefetch() {
     if (options.threads < 2 || pending.valid() || settled) return;
     pending = std::async(std::launch::async, [this] {
-      Ahead a{Next(std::nullopt), {}};
-      a.next = decode_next(a.met);
-      return a;
+      Prefetch p{Next(std::nullopt), {}};
+      p.next = decode_next(p.met);
+      return p;
     });
   }
 
   void settle() {
     if (!pending.valid()) return;
-    Ahead a = pending.get();
-    errors.insert(errors.end(), a.met.begin(), a.met.end());
-    settled = std::move(a.next);
+    Prefetch p = pending.get();
+    errors.insert(errors.end(), p.met.begin(), p.met.end());
+    settled = std::move(p.next);
   }
 
-  // The next unit: the one decoded ahead if there is one, else decoded now. A unit decoded
-  // ahead found "nothing yet" may be out of date (bytes pushed since), so that is asked again.
+  // The next unit: the one prefetched if there is one, else decoded now. A prefetch that found
+  // "nothing yet" may be out of date (bytes pushed since), so that is asked again.
   Next take_next() {
     settle();
     if (settled) {
@@ -150,7 +150,7 @@ struct Decoder::State {
         reader.recycle(std::move(planes.colour));
         reader.recycle(std::move(planes.delta));
       }
-    start_ahead();
+    start_prefetch();
   }
 };
 
