@@ -30,6 +30,15 @@ std::atomic<int>& level_in_use() {
 
 }  // namespace
 
+bool cpu_has_avx512_vbmi() {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+  static const bool has = (__builtin_cpu_init(), __builtin_cpu_supports("avx512vbmi"));
+  return has;
+#else
+  return false;
+#endif
+}
+
 CpuLevel best_cpu_level() {
   static const CpuLevel best = detect();
   return best;

@@ -8,6 +8,7 @@
 // or upper half, chosen by its top bit, and in an interleaved row each byte position of a
 // 192-byte block (64 pixels, three registers) has a fixed channel, which selects among the
 // three channels' lookups. The same entries either way: test_row_kernels checks the bits.
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 
@@ -66,8 +67,7 @@ void map_colours_body(const ChannelTables& tables, std::uint8_t* __restrict rgb,
 void init_colour_row_kernels(RowKernels& table, CpuLevel level) {
   STEREOCAST_FILL_ROW_KERNEL(table, map_colours, level);
 #if defined(STEREOCAST_VBMI)
-  if (level >= CpuLevel::kX86_64_v4 && __builtin_cpu_supports("avx512vbmi"))
-    table.map_colours = map_colours_vbmi;
+  if (level >= CpuLevel::kX86_64_v4 && cpu_has_avx512_vbmi()) table.map_colours = map_colours_vbmi;
 #endif
 }
 
@@ -76,6 +76,7 @@ void init_colour_row_kernels(RowKernels& table, CpuLevel level) {
 namespace stereocast::detail {
 
 void map_colours(const ChannelTables& tables, Image& image) {
+  assert(image.channels() == 3);
   fast::row_kernels().map_colours(tables, image.data(), image.size() / 3);
 }
 

@@ -43,7 +43,7 @@ STEREOCAST_VBMI_TARGET inline __m512 tap(__m512i lower, __m512i upper, __m512i i
 
 }  // namespace
 
-bool fetch_window_available() { return __builtin_cpu_supports("avx512vbmi"); }
+bool fetch_window_available() { return cpu_has_avx512_vbmi(); }
 
 STEREOCAST_VBMI_TARGET void accumulate_windowed(const Image& texture, bool bicubic,
                                                 std::int32_t* seen, const float* u, const float* v,

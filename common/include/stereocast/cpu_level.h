@@ -26,6 +26,10 @@ void force_cpu_level(std::optional<CpuLevel> level);
 const char* cpu_level_name(CpuLevel level);
 // "baseline", "x86-64-v3" or "x86-64-v4"; anything else is nothing.
 std::optional<CpuLevel> parse_cpu_level(std::string_view name);
+// Whether the CPU has AVX-512 VBMI (byte permutes across two registers), which some
+// x86-64-v4 kernels use beyond the level's own instructions (they test it once, when their
+// table is filled).
+bool cpu_has_avx512_vbmi();
 
 namespace detail {
 
